@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs, with apt, exactly the Debian 12 packages kerf needs to build and test.
+# Idempotent and quiet: when everything is already installed it prints nothing.
+set -euo pipefail
+
+packages=(
+  g++                 # the compiler (C++20)
+  cmake               # the build
+  ninja-build         # the generator the presets use
+  libgtest-dev        # unit tests
+  libbenchmark-dev    # kerf-bench
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
+  [[ $status == "install ok installed" ]] || missing+=("$p")
+done
+((${#missing[@]} == 0)) && exit 0
+
+echo "install-deps: installing ${missing[*]}"
+sudo=""
+((EUID == 0)) || sudo="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

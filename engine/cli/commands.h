@@ -1,0 +1,8 @@
+// The verbs of kerf-sim, one file each. Each returns the process exit code.
+#pragma once
+
+namespace kerf::cli {
+
+int run_contact_demo(int argc, char** argv);
+
+}  // namespace kerf::cli

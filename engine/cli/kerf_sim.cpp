@@ -1,0 +1,42 @@
+// kerf-sim: the engine without a server. One verb per capability.
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+
+#include "cli/commands.h"
+
+namespace {
+
+void print_usage(std::FILE* to) {
+  std::fputs(
+      "usage: kerf-sim <command> [options]\n"
+      "\n"
+      "commands:\n"
+      "  contact    overlap and contact force of a few built-in polygon pairs\n"
+      "  help       this text\n",
+      to);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    print_usage(stderr);
+    return 2;
+  }
+  const std::string command = argv[1];
+  try {
+    if (command == "contact") return kerf::cli::run_contact_demo(argc - 2, argv + 2);
+    if (command == "help" || command == "--help" || command == "-h") {
+      print_usage(stdout);
+      return 0;
+    }
+    std::fprintf(stderr, "kerf-sim: unknown command '%s'\n", command.c_str());
+    print_usage(stderr);
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "kerf-sim: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,82 @@
+// The overlap of two convex polygons: what the contact law needs (physics.md section 2).
+//
+// Call it with both polygons in one pair-local frame (for example centred on one body):
+// overlaps are ~1e-11 m deep on grains of ~1e-5 m, and coordinates of ~1e-4 m would lose
+// that to rounding before any formula here ran.
+//
+// Pipeline: bounding boxes -> separating axis through the centres -> clip (the smaller
+// polygon by the larger, sutherland_hodgman.h) -> area and centroid of the overlap ->
+// contact normal. The result is never NaN: a pair without a usable overlap comes back as
+// kSeparate or kTouching with zero area.
+//
+// Why Sutherland-Hodgman and not the O(n+m) edge-chasing walk of O'Rourke et al. (1982):
+// both were implemented and measured on the benchmark pairs (random overlapping 6-gons).
+// The walk needs about n+m branchy steps even for a small overlap: 90-110 ns for the clip
+// alone, plus a fallback for degenerate input. The O(nm) clip, written as straight loops
+// over coordinate arrays that skip every edge line which does not cut the polygon, takes
+// ~65 ns and has no degenerate cases to special-case. For 3 to 16 vertices the constant wins over the order.
+//
+// The normal. The two points where the boundaries cross define the contact line (its
+// tangent); the normal is perpendicular to it, oriented from a to b (towards b's centre).
+// Fallback, documented: when the boundaries do not cross exactly twice (one polygon inside
+// the other, or a deep overlap with four or more crossings) or the two crossings coincide,
+// the normal is the minimum-penetration axis of the separating-axis test: the face normal
+// along which the polygons overlap least, again oriented from a to b.
+#pragma once
+
+#include "geometry/aabb.h"
+#include "geometry/polygon.h"
+#include "geometry/sutherland_hodgman.h"
+
+namespace kerf {
+
+// A polygon placed in the pair frame, with the two things the reject tests use.
+struct PlacedPolygon {
+  ConvexPolygon polygon;
+  Vec2 center;  // a point inside it: its centroid
+  Aabb box;
+
+  static PlacedPolygon from(const ConvexPolygon& p, Vec2 center) {
+    return {p, center, bounding_box(p.vertices())};
+  }
+  static PlacedPolygon from(const ConvexPolygon& p) {
+    return from(p, centroid(p.vertices()));
+  }
+};
+
+enum class OverlapKind {
+  kSeparate,     // no common point
+  kTouching,     // boundaries meet, zero area (no force)
+  kOverlapping,  // positive area: a contact
+};
+
+enum class OverlapStage {
+  kBoundingBox,     // rejected by the boxes
+  kSeparatingAxis,  // rejected by the separating axis through the centres
+  kClip,            // settled by the clip
+};
+
+enum class NormalSource {
+  kNone,                // no overlap, no normal
+  kCrossingChord,       // perpendicular to the line through the two boundary crossings
+  kMinimumPenetration,  // the documented fallback
+};
+
+struct Overlap {
+  OverlapKind kind = OverlapKind::kSeparate;
+  OverlapStage stage = OverlapStage::kBoundingBox;
+  double area = 0.0;  // A0
+  Vec2 centroid;      // c_O, where the contact forces act
+  Vec2 normal;        // e_n, unit, from a to b
+  Vec2 tangent;       // e_t = e_n rotated by +90 degrees
+  NormalSource normal_source = NormalSource::kNone;
+  int crossing_count = 0;  // distinct points where the boundaries cross
+  Vec2 p1, p2;             // the crossings that define the chord, when there are two
+  OverlapPolygon polygon;  // the overlap polygon, counter-clockwise
+
+  bool overlapping() const { return kind == OverlapKind::kOverlapping; }
+};
+
+Overlap compute_overlap(const PlacedPolygon& a, const PlacedPolygon& b);
+
+}  // namespace kerf

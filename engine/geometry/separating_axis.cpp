@@ -1,0 +1,72 @@
+#include "geometry/separating_axis.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace kerf {
+
+namespace {
+
+// Outward normal (not normalised) of the counter-clockwise edge p->q.
+constexpr Vec2 outward_normal(Vec2 p, Vec2 q) { return {q.y - p.y, p.x - q.x}; }
+
+double min_projection(std::span<const Vec2> poly, Vec2 axis) {
+  double lo = dot(poly[0], axis);
+  for (size_t i = 1; i < poly.size(); ++i) lo = std::min(lo, dot(poly[i], axis));
+  return lo;
+}
+
+double max_projection(std::span<const Vec2> poly, Vec2 axis) {
+  double hi = dot(poly[0], axis);
+  for (size_t i = 1; i < poly.size(); ++i) hi = std::max(hi, dot(poly[i], axis));
+  return hi;
+}
+
+}  // namespace
+
+bool separated_along_centre_line(std::span<const Vec2> a, Vec2 center_a,
+                                 std::span<const Vec2> b, Vec2 center_b) {
+  const Vec2 d = center_b - center_a;
+  return max_projection(a, d) < min_projection(b, d);
+}
+
+bool separated_on_any_face_axis(std::span<const Vec2> a, std::span<const Vec2> b) {
+  for (int pass = 0; pass < 2; ++pass) {
+    const auto p = pass == 0 ? a : b;
+    const auto q = pass == 0 ? b : a;
+    const int n = static_cast<int>(p.size());
+    for (int i = 0; i < n; ++i) {
+      const Vec2 normal = outward_normal(p[i], p[(i + 1) % n]);
+      if (min_projection(q, normal) > dot(normal, p[i])) return true;
+    }
+  }
+  return false;
+}
+
+Vec2 minimum_penetration_axis(std::span<const Vec2> a, std::span<const Vec2> b, double* depth) {
+  // Compare overlap^2 / |normal|^2 so that only the winning axis needs a square root.
+  double best_ratio = std::numeric_limits<double>::infinity();
+  double best_overlap = 0.0;
+  Vec2 best{0.0, 1.0};
+  for (int pass = 0; pass < 2; ++pass) {
+    const auto p = pass == 0 ? a : b;
+    const auto q = pass == 0 ? b : a;
+    const int n = static_cast<int>(p.size());
+    for (int i = 0; i < n; ++i) {
+      const Vec2 normal = outward_normal(p[i], p[i + 1 == n ? 0 : i + 1]);
+      const double overlap = dot(normal, p[i]) - min_projection(q, normal);
+      const double ratio = std::copysign(overlap * overlap, overlap) / norm2(normal);
+      if (ratio < best_ratio) {
+        best_ratio = ratio;
+        best_overlap = overlap;
+        best = pass == 0 ? normal : -normal;  // outward from a points to b; from b, reverse
+      }
+    }
+  }
+  const double length = norm(best);
+  if (depth != nullptr) *depth = best_overlap / length;
+  return (1.0 / length) * best;
+}
+
+}  // namespace kerf

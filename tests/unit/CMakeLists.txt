@@ -1,0 +1,22 @@
+include(GoogleTest)
+
+# One test program per engine concern; ctest sees every test case by name.
+function(kerf_unit_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE kerf_engine GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
+endfunction()
+
+kerf_unit_test(test_geometry
+  geometry/polygon_properties_test.cpp
+  geometry/polygon_validation_test.cpp
+  geometry/overlap_closed_form_test.cpp
+  geometry/overlap_invariance_test.cpp
+  geometry/overlap_degenerate_test.cpp
+  geometry/overlap_property_test.cpp
+)
+kerf_unit_test(test_contact
+  contact/pair_parameters_test.cpp
+  contact/contact_law_test.cpp
+  contact/material_test.cpp
+)

@@ -1,0 +1,127 @@
+// Polygons the geometry tests build, and an independent slow overlap reference.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "geometry/overlap.h"
+#include "geometry/polygon.h"
+
+namespace kerf::testing {
+
+inline ConvexPolygon poly(std::initializer_list<Vec2> v) {
+  return ConvexPolygon::trusted(std::vector<Vec2>(v));
+}
+
+inline ConvexPolygon rectangle(Vec2 lo, Vec2 hi) {
+  return poly({lo, {hi.x, lo.y}, hi, {lo.x, hi.y}});
+}
+
+inline ConvexPolygon square(Vec2 center, double side) {
+  const Vec2 h{0.5 * side, 0.5 * side};
+  return rectangle(center - h, center + h);
+}
+
+inline ConvexPolygon regular_polygon(int sides, double circumradius, Vec2 center = {},
+                                     double rotation = 0.0) {
+  std::vector<Vec2> v;
+  for (int k = 0; k < sides; ++k) {
+    const double a = rotation + 2.0 * std::numbers::pi * k / sides;
+    v.push_back(center + Vec2{circumradius * std::cos(a), circumradius * std::sin(a)});
+  }
+  return ConvexPolygon::trusted(v);
+}
+
+inline Overlap overlap_of(const ConvexPolygon& a, const ConvexPolygon& b) {
+  return compute_overlap(PlacedPolygon::from(a), PlacedPolygon::from(b));
+}
+
+// Convex hull (Andrew's monotone chain), counter-clockwise, strictly convex.
+inline std::vector<Vec2> convex_hull(std::vector<Vec2> p) {
+  std::sort(p.begin(), p.end(), [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  if (p.size() < 3) return p;
+  std::vector<Vec2> h(2 * p.size());
+  size_t k = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && cross(h[k - 1] - h[k - 2], p[i] - h[k - 2]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  for (size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross(h[k - 1] - h[k - 2], p[i - 1] - h[k - 2]) <= 0) --k;
+    h[k++] = p[i - 1];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+// A random convex polygon of 3..max_vertices vertices around `center`, of size ~`radius`:
+// the hull of random points in an ellipse, so shapes range from slivers to near-circles.
+inline ConvexPolygon random_convex_polygon(std::mt19937_64& rng, Vec2 center, double radius,
+                                           int max_vertices = kMaxPolygonVertices) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (;;) {
+    const int points = 3 + static_cast<int>(u(rng) * 14);
+    const double aspect = 0.2 + 0.8 * u(rng);
+    const double tilt = 2.0 * std::numbers::pi * u(rng);
+    std::vector<Vec2> p;
+    for (int i = 0; i < points; ++i) {
+      const double a = 2.0 * std::numbers::pi * u(rng);
+      const double r = radius * std::sqrt(u(rng));
+      const Vec2 q{r * std::cos(a), aspect * r * std::sin(a)};
+      p.push_back(center + Vec2{q.x * std::cos(tilt) - q.y * std::sin(tilt),
+                                q.x * std::sin(tilt) + q.y * std::cos(tilt)});
+    }
+    std::vector<Vec2> h = convex_hull(p);
+    if (h.size() < 3 || static_cast<int>(h.size()) > max_vertices) continue;
+    if (!convex_polygon_defect(h).empty()) continue;
+    return ConvexPolygon::trusted(h);
+  }
+}
+
+// The slow reference, independent of the engine's clipping: the overlap of two convex
+// polygons is the convex hull of the vertices of each inside the other and of the points
+// where their edges cross.
+struct ReferenceOverlap {
+  double area = 0.0;
+  Vec2 centroid;
+};
+
+inline bool inside_or_on(Vec2 p, const ConvexPolygon& q) {
+  for (int i = 0; i < q.size(); ++i) {
+    if (cross(q[(i + 1) % q.size()] - q[i], p - q[i]) < 0) return false;
+  }
+  return true;
+}
+
+inline ReferenceOverlap reference_overlap(const ConvexPolygon& a, const ConvexPolygon& b) {
+  std::vector<Vec2> pts;
+  for (Vec2 p : a) if (inside_or_on(p, b)) pts.push_back(p);
+  for (Vec2 p : b) if (inside_or_on(p, a)) pts.push_back(p);
+  for (int i = 0; i < a.size(); ++i) {
+    const Vec2 p = a[i], r = a[(i + 1) % a.size()] - a[i];
+    for (int j = 0; j < b.size(); ++j) {
+      const Vec2 q = b[j], s = b[(j + 1) % b.size()] - b[j];
+      const double d = cross(r, s);
+      if (d == 0) continue;
+      const double t = cross(q - p, s) / d, w = cross(q - p, r) / d;
+      if (t >= 0 && t <= 1 && w >= 0 && w <= 1) pts.push_back(p + t * r);
+    }
+  }
+  ReferenceOverlap out;
+  const std::vector<Vec2> h = convex_hull(pts);
+  if (h.size() < 3) return out;
+  // Area and centroid by triangle fan from the first hull point.
+  Vec2 m;
+  for (size_t i = 1; i + 1 < h.size(); ++i) {
+    const double t = 0.5 * cross(h[i] - h[0], h[i + 1] - h[0]);
+    out.area += t;
+    m += (t / 3.0) * (h[0] + h[i] + h[i + 1]);
+  }
+  if (out.area > 0) out.centroid = (1.0 / out.area) * m;
+  return out;
+}
+
+}  // namespace kerf::testing
