@@ -196,7 +196,9 @@ TEST(Tangential, StickingSpringAccumulatesTheSlidingDisplacement) {
     EXPECT_FALSE(f.sliding);
     expect_relative(f.sliding_velocity, vt, 1e-12);
     expect_relative(history.tangential_displacement, s, 1e-12);
-    expect_relative(f.tangential_force, ft, 1e-12);
+    // Spring and dashpot nearly cancel here, so compare relative to the terms, not the sum.
+    const double terms = std::abs(p.tangential_stiffness * s) + std::abs(p.tangential_damping * vt);
+    EXPECT_NEAR(f.tangential_force, ft, 1e-12 * terms);
     // Friction on the square points against its motion (-x), and the normal force is intact.
     EXPECT_LT(f.force_on_b.x, 0.0);
     expect_vec_near(f.force_on_b, {-ft, fn}, 1e-12 * fn);
