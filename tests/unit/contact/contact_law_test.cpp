@@ -203,7 +203,10 @@ TEST(Tangential, StickingSpringAccumulatesTheSlidingDisplacement) {
     EXPECT_LT(f.force_on_b.x, 0.0);
     expect_vec_near(f.force_on_b, {-ft, fn}, 1e-12 * fn);
     // Applied at c_O below the square's centre, the backward push turns it clockwise.
-    expect_relative(f.torque_on_b, scene.square_lever() * (-ft), 1e-12);
+    // The centroid's x is exact only to rounding (~1e-15 of the square's size), and that
+    // offset times the large normal force enters the torque too.
+    EXPECT_NEAR(f.torque_on_b, scene.square_lever() * (-ft),
+                1e-12 * std::abs(scene.square_lever() * ft) + 1e-15 * FlatContact::L * fn);
   }
 }
 
