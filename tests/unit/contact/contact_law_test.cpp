@@ -203,10 +203,11 @@ TEST(Tangential, StickingSpringAccumulatesTheSlidingDisplacement) {
     EXPECT_LT(f.force_on_b.x, 0.0);
     expect_vec_near(f.force_on_b, {-ft, fn}, 1e-12 * fn);
     // Applied at c_O below the square's centre, the backward push turns it clockwise.
-    // The centroid's x is exact only to rounding (~1e-15 of the square's size), and that
-    // offset times the large normal force enters the torque too.
+    // The centroid's x is exact only to rounding (~1e-14 of the square's size for this
+    // 1000:1 sliver of overlap), and that offset times the large normal force enters the
+    // torque too.
     EXPECT_NEAR(f.torque_on_b, scene.square_lever() * (-ft),
-                1e-12 * std::abs(scene.square_lever() * ft) + 1e-15 * FlatContact::L * fn);
+                1e-12 * std::abs(scene.square_lever() * ft) + 1e-14 * FlatContact::L * fn);
   }
 }
 
