@@ -7,9 +7,22 @@ add_library(kerf_engine STATIC
   contact/material.cpp
   contact/pair_parameters.cpp
   contact/contact_law.cpp
+  integrate/integrator.cpp
+  integrate/gear5.cpp
+  integrate/velocity_verlet.cpp
+  cases/impacts.cpp
+  cases/shear_cell.cpp
+  world/broad_phase.cpp
+  world/load_control.cpp
+  world/time_step.cpp
+  world/world.cpp
+  world/world_contacts.cpp
+  world/world_pairs.cpp
 )
 target_include_directories(kerf_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kerf_engine PUBLIC kerf_options)
 
-add_executable(kerf-sim cli/kerf_sim.cpp cli/contact_demo.cpp)
+add_executable(kerf-sim cli/kerf_sim.cpp cli/contact_demo.cpp cli/accuracy.cpp cli/plot.cpp)
 target_link_libraries(kerf-sim PRIVATE kerf_engine)
+# Plots come from the Python package in clients/python (see cli/plot.h).
+target_compile_definitions(kerf-sim PRIVATE KERF_PYTHON_DIR="${PROJECT_SOURCE_DIR}/clients/python")

@@ -4,5 +4,6 @@
 namespace kerf::cli {
 
 int run_contact_demo(int argc, char** argv);
+int run_accuracy(int argc, char** argv);
 
 }  // namespace kerf::cli

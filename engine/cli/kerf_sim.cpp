@@ -14,6 +14,8 @@ void print_usage(std::FILE* to) {
       "\n"
       "commands:\n"
       "  contact    overlap and contact force of a few built-in polygon pairs\n"
+      "  accuracy   error against run time of each integrator over a ladder of time steps\n"
+      "             [--json] [--out DIR] [--quick]\n"
       "  help       this text\n",
       to);
 }
@@ -28,6 +30,7 @@ int main(int argc, char** argv) {
   const std::string command = argv[1];
   try {
     if (command == "contact") return kerf::cli::run_contact_demo(argc - 2, argv + 2);
+    if (command == "accuracy") return kerf::cli::run_accuracy(argc - 2, argv + 2);
     if (command == "help" || command == "--help" || command == "-h") {
       print_usage(stdout);
       return 0;

@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "util/format.h"
+
 namespace kerf {
 
 const std::vector<Material>& builtin_materials() {
@@ -30,8 +32,7 @@ void require(const Material& m, const char* field, double value, double lo, doub
   const bool ok = std::isfinite(value) && (lo_open ? value > lo : value >= lo) && value <= hi;
   if (ok) return;
   std::ostringstream s;
-  s.precision(17);
-  s << "material '" << m.name << "': " << field << " = " << value << " is out of range; allowed "
+  s << "material '" << m.name << "': " << field << " = " << format_number(value) << " is out of range; allowed "
     << range_text;
   throw std::invalid_argument(s.str());
 }

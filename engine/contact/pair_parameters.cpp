@@ -6,20 +6,21 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "util/format.h"
+
 namespace kerf {
 
 namespace {
 
 [[noreturn]] void out_of_range(const char* field, double value, const char* range) {
   std::ostringstream s;
-  s.precision(17);
-  s << "contact." << field << " = " << value << " is out of range; allowed " << range;
+  s << "contact." << field << " = " << format_number(value) << " is out of range; allowed " << range;
   throw std::invalid_argument(s.str());
 }
 
 double combine(PairStiffnessRule rule, double ki, double kj) {
   switch (rule) {
-    case PairStiffnessRule::kSeries: return ki * kj / (ki + kj);
+    case PairStiffnessRule::kSeries: return ki + kj > 0.0 ? ki * kj / (ki + kj) : 0.0;
     case PairStiffnessRule::kArithmeticMean: return 0.5 * (ki + kj);
   }
   return 0.0;
@@ -53,6 +54,7 @@ void validate_contact_rules(const ContactRules& r) {
 
 double damping_ratio_for_restitution(double e) {
   const double l = std::log(e);
+  if (l == 0.0) return 0.0;  // e = 1: no damping (and not -0)
   return -l / std::sqrt(std::numbers::pi * std::numbers::pi + l * l);
 }
 

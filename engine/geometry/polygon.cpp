@@ -2,8 +2,9 @@
 
 #include <cmath>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
+
+#include "util/format.h"
 
 namespace kerf {
 
@@ -32,17 +33,6 @@ ConvexPolygon ConvexPolygon::translated(Vec2 offset) const {
   return p;
 }
 
-namespace {
-
-std::string fmt(double x) {
-  std::ostringstream s;
-  s.precision(17);
-  s << x;
-  return s.str();
-}
-
-}  // namespace
-
 std::string convex_polygon_defect(std::span<const Vec2> v) {
   const int n = static_cast<int>(v.size());
   if (n < kMinPolygonVertices || n > kMaxPolygonVertices) {
@@ -51,7 +41,7 @@ std::string convex_polygon_defect(std::span<const Vec2> v) {
   }
   for (int i = 0; i < n; ++i) {
     if (!is_finite(v[i])) {
-      return "vertex " + std::to_string(i) + " = (" + fmt(v[i].x) + ", " + fmt(v[i].y) +
+      return "vertex " + std::to_string(i) + " = (" + format_number(v[i].x) + ", " + format_number(v[i].y) +
              ") is not finite; coordinates must be finite numbers";
     }
   }
@@ -63,11 +53,11 @@ std::string convex_polygon_defect(std::span<const Vec2> v) {
     const int j = (i + 1) % n;
     if (norm(v[j] - v[i]) <= 1e-12 * extent) {
       return "vertices " + std::to_string(i) + " and " + std::to_string(j) +
-             " coincide (distance " + fmt(norm(v[j] - v[i])) + "); vertices must be distinct";
+             " coincide (distance " + format_number(norm(v[j] - v[i])) + "); vertices must be distinct";
     }
   }
   const double area = signed_area(v);
-  if (area < 0.0) return "vertices are clockwise (signed area " + fmt(area) + "); counter-clockwise required";
+  if (area < 0.0) return "vertices are clockwise (signed area " + format_number(area) + "); counter-clockwise required";
   // sin of the turning angle at each vertex: > 0 is a left turn.
   double winding = 0.0;
   for (int i = 0; i < n; ++i) {
@@ -76,17 +66,17 @@ std::string convex_polygon_defect(std::span<const Vec2> v) {
     const double s = cross(e0, e1) / (norm(e0) * norm(e1));
     if (std::abs(s) <= 1e-10 && dot(e0, e1) > 0.0) {
       return "vertex " + std::to_string(i) + " is collinear with its neighbours (sin of turn " +
-             fmt(s) + "); remove it";
+             format_number(s) + "); remove it";
     }
     if (s <= 0.0) {
-      return "not convex at vertex " + std::to_string(i) + " (turns right, sin of turn " + fmt(s) +
+      return "not convex at vertex " + std::to_string(i) + " (turns right, sin of turn " + format_number(s) +
              "); every turn must be to the left";
     }
     winding += std::atan2(cross(e0, e1), dot(e0, e1));
   }
   // All left turns but winding twice or more: a self-intersecting star, not convex.
   if (std::abs(winding - 2.0 * std::numbers::pi) > 1e-6) {
-    return "winds " + fmt(winding / (2.0 * std::numbers::pi)) +
+    return "winds " + format_number(winding / (2.0 * std::numbers::pi)) +
            " times around its interior; a convex polygon winds exactly once";
   }
   return {};

@@ -20,3 +20,11 @@ kerf_unit_test(test_contact
   contact/contact_law_test.cpp
   contact/material_test.cpp
 )
+kerf_unit_test(test_integrate
+  integrate/integrator_test.cpp
+  integrate/convergence_test.cpp
+  integrate/checkpoint_test.cpp
+)
+kerf_unit_test(test_world
+  world/flat_impact_test.cpp
+)

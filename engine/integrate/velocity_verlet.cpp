@@ -1,0 +1,90 @@
+#include "integrate/velocity_verlet.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace kerf {
+
+namespace {
+
+// Saved state: header, the last error estimate (so that a resumed run reports the same),
+// then the last accelerations.
+constexpr size_t kScalars = 2;
+
+}  // namespace
+
+VelocityVerletIntegrator::VelocityVerletIntegrator(size_t dofs)
+    : dofs_(dofs),
+      sequence_(integrator_name(IntegratorKind::kVelocityVerlet), dofs),
+      last_acceleration_(dofs, 0.0),
+      half_step_velocity_(dofs, 0.0) {}
+
+void VelocityVerletIntegrator::prime(std::span<const double> q, std::span<const double> v,
+                                     std::span<const double> a) {
+  sequence_.check_size("prime", "q", q.size());
+  sequence_.check_size("prime", "v", v.size());
+  sequence_.check_size("prime", "a", a.size());
+  std::copy(a.begin(), a.end(), last_acceleration_.begin());
+  last_error_ = {};
+  sequence_.on_prime();
+}
+
+void VelocityVerletIntegrator::predict(double dt, std::span<double> q, std::span<double> v) {
+  sequence_.check_size("predict", "q", q.size());
+  sequence_.check_size("predict", "v", v.size());
+  sequence_.check_distinct("predict", q, v);
+  sequence_.on_predict(dt);
+  const double half_dt = 0.5 * dt;
+  const double* const a_old = last_acceleration_.data();
+  double* const v_half = half_step_velocity_.data();
+  for (size_t i = 0; i < dofs_; ++i) {
+    const double kick = half_dt * a_old[i];
+    const double vh = v[i] + kick;
+    v_half[i] = vh;
+    q[i] += dt * vh;
+    v[i] = vh + kick;  // the explicit estimate of v(t + dt), see velocity_verlet.h
+  }
+}
+
+void VelocityVerletIntegrator::correct(double dt, std::span<const double> a,
+                                       std::span<double> q, std::span<double> v) {
+  sequence_.check_size("correct", "a", a.size());
+  sequence_.check_size("correct", "q", q.size());
+  sequence_.check_size("correct", "v", v.size());
+  sequence_.check_distinct("correct", q, v);
+  sequence_.check_distinct("correct", q, a);
+  sequence_.check_distinct("correct", v, a);
+  sequence_.on_correct(dt);
+  const double half_dt = 0.5 * dt;
+  const double* const v_half = half_step_velocity_.data();
+  double* const a_old = last_acceleration_.data();
+  double max_dv = 0.0;
+  for (size_t i = 0; i < dofs_; ++i) {
+    const double corrected = v_half[i] + half_dt * a[i];
+    max_dv = std::max(max_dv, std::abs(corrected - v[i]));
+    v[i] = corrected;
+    a_old[i] = a[i];
+  }
+  last_error_ = {0.0, max_dv};
+}
+
+std::vector<double> VelocityVerletIntegrator::internal_state() const {
+  sequence_.on_save();
+  std::vector<double> state(StepSequence::kHeaderSize + kScalars + dofs_);
+  sequence_.write_header(kind(), state.data());
+  auto out = state.begin() + StepSequence::kHeaderSize;
+  *out++ = last_error_.max_position_correction;
+  *out++ = last_error_.max_velocity_correction;
+  std::copy(last_acceleration_.begin(), last_acceleration_.end(), out);
+  return state;
+}
+
+void VelocityVerletIntegrator::restore_internal_state(std::span<const double> state) {
+  sequence_.on_restore(kind(), state, StepSequence::kHeaderSize + kScalars + dofs_);
+  auto in = state.begin() + StepSequence::kHeaderSize;
+  last_error_.max_position_correction = *in++;
+  last_error_.max_velocity_correction = *in++;
+  std::copy(in, state.end(), last_acceleration_.begin());
+}
+
+}  // namespace kerf

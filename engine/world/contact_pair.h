@@ -1,0 +1,32 @@
+// One entry of the pair list: two bodies that may touch, and the history of their contact.
+#pragma once
+
+#include <cstdint>
+
+#include "contact/contact_law.h"
+
+namespace kerf {
+
+struct ContactPair {
+  int32_t i = 0;  // i < j
+  int32_t j = 0;
+  PairParameters parameters;  // fixed for the pair: set when it enters the list
+  // Kept while the contact lasts, reset when it ends.
+  bool active = false;
+  ContactHistory history;     // the tangential spring
+  double stored_normal = 0.0;     // work done against the elastic normal force so far, J
+  double stored_tangential = 0.0; // 1/2 k_t s^2 after the last step, J
+  double last_area = 0.0;         // A0 at the last step, m^2
+  double last_elastic = 0.0;      // k_n A0/(a_i+a_j) at the last step, N
+  double last_chord = 0.0;        // length of the contact line at the last step, m
+  // What the last step found, for reports (world frame, relative to body i's centroid).
+  Vec2 last_point;
+  Vec2 last_normal;
+  double last_normal_force = 0.0;
+  double last_tangential_force = 0.0;
+  bool last_sliding = false;
+
+  bool operator<(const ContactPair& o) const { return i < o.i || (i == o.i && j < o.j); }
+};
+
+}  // namespace kerf

@@ -1,0 +1,326 @@
+#include "world/world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+#include <stdexcept>
+
+#include "world/broad_phase.h"
+#include "world/load_control.h"
+#include "world/time_step.h"
+#include "util/format.h"
+
+namespace kerf {
+
+struct World::Modules {
+  std::unique_ptr<LoadControl> load_control;  // only when a body is load-controlled
+};
+
+namespace {
+
+[[noreturn]] void bad_body(const BodySpec& b, int index, const std::string& what) {
+  throw std::invalid_argument("body " + std::to_string(index) + " ('" + b.name + "'): " + what);
+}
+
+void validate_body(const BodySpec& b, int index) {
+  const std::string defect = convex_polygon_defect(b.shape.vertices());
+  if (!defect.empty()) bad_body(b, index, "shape " + defect);
+  if (b.material == nullptr) bad_body(b, index, "material is missing");
+  validate_material(*b.material);
+  if (!(std::isfinite(b.depth) && b.depth > 0.0)) {
+    bad_body(b, index, "depth = " + format_number(b.depth) + " m is out of range; allowed (0, inf)");
+  }
+  if (!(std::isfinite(b.stiffness_size) && b.stiffness_size >= 0.0)) {
+    bad_body(b, index, "stiffness_size = " + format_number(b.stiffness_size) + " m is out of range; allowed [0, inf)");
+  }
+  if (b.kind == BodyKind::kFree && b.stiffness_size == 0.0) {
+    bad_body(b, index, "stiffness_size = 0 is allowed only for walls; a free body needs its size");
+  }
+  if (!(std::isfinite(b.contact_length) && b.contact_length >= 0.0)) {
+    bad_body(b, index, "contact_length = " + format_number(b.contact_length) + " m is out of range; allowed [0, inf)");
+  }
+  if (!is_finite(b.velocity) || !std::isfinite(b.angular_velocity)) {
+    bad_body(b, index, "velocity and angular_velocity must be finite");
+  }
+  if (b.kind == BodyKind::kLoadControlled &&
+      !(std::isfinite(b.load) && std::isfinite(b.load_mass) && b.load_mass >= 0.0)) {
+    bad_body(b, index, "load and load_mass must be finite, load_mass >= 0");
+  }
+}
+
+}  // namespace
+
+World::World(std::vector<BodySpec> bodies, WorldOptions options)
+    : n_(static_cast<int>(bodies.size())), specs_(std::move(bodies)), options_(options) {
+  validate_contact_rules(options_.contact);
+  if (options_.window.periodic() && !std::isfinite(options_.window.length)) {
+    throw std::invalid_argument("window.length must be finite");
+  }
+  if (!(options_.steps_per_collision >= 4)) {
+    throw std::invalid_argument("steps_per_collision = " + std::to_string(options_.steps_per_collision) +
+                                " is out of range; allowed [4, inf)");
+  }
+  if (!(std::isfinite(options_.time_step) && options_.time_step >= 0.0)) {
+    throw std::invalid_argument("time_step = " + format_number(options_.time_step) + " s is out of range; allowed [0, inf) (0: automatic)");
+  }
+  for (int i = 0; i < n_; ++i) validate_body(specs_[i], i);
+
+  const size_t dofs = 3 * static_cast<size_t>(n_);
+  q_.assign(dofs, 0.0);
+  v_.assign(dofs, 0.0);
+  a_.assign(dofs, 0.0);
+  force_.assign(dofs, 0.0);
+  inverse_mass_.assign(dofs, 0.0);
+  mass_.resize(n_);
+  inertia_.resize(n_);
+  area_.resize(n_);
+  circumradius_.resize(n_);
+  contact_length_.resize(n_);
+  local_shape_.resize(n_);
+  rotates_.resize(n_);
+  smallest_free_size_ = INFINITY;
+  double fastest = 0.0;
+  bool any_load = false;
+  for (int i = 0; i < n_; ++i) {
+    const BodySpec& b = specs_[i];
+    const PolygonProperties p = polygon_properties(b.shape.vertices());
+    local_shape_[i] = b.shape.translated(-p.centroid);
+    area_[i] = p.area;
+    mass_[i] = b.material->density * p.area * b.depth;
+    inertia_[i] = b.material->density * b.depth * p.polar_moment;
+    double r = 0.0;
+    for (Vec2 v : local_shape_[i]) r = std::max(r, norm(v));
+    circumradius_[i] = r;
+    contact_length_[i] = b.contact_length > 0.0 ? b.contact_length : p.mean_vertex_distance;
+    q_[i] = p.centroid.x;
+    q_[n_ + i] = p.centroid.y;
+    q_[2 * n_ + i] = 0.0;
+    if (options_.window.periodic()) q_[i] = options_.window.wrap(q_[i]);
+    if (b.kind != BodyKind::kFixed) {
+      v_[i] = b.velocity.x;
+      v_[n_ + i] = b.velocity.y;
+      v_[2 * n_ + i] = b.angular_velocity;
+    }
+    switch (b.kind) {
+      case BodyKind::kFree:
+        inverse_mass_[i] = inverse_mass_[n_ + i] = 1.0 / mass_[i];
+        inverse_mass_[2 * n_ + i] = 1.0 / inertia_[i];
+        smallest_free_size_ = std::min(smallest_free_size_, r);
+        rotates_[i] = 1;
+        break;
+      case BodyKind::kLoadControlled: {
+        any_load = true;
+        const double m = b.load_mass > 0.0 ? b.load_mass : mass_[i];
+        inverse_mass_[static_cast<int>(b.load_axis) * n_ + i] = 1.0 / m;
+        rotates_[i] = b.angular_velocity != 0.0;
+        break;
+      }
+      case BodyKind::kPrescribed:
+        rotates_[i] = b.angular_velocity != 0.0;
+        break;
+      case BodyKind::kFixed:
+        rotates_[i] = 0;
+        break;
+    }
+    fastest = std::max(fastest, norm(b.velocity) + std::abs(b.angular_velocity) * r);
+  }
+  if (!std::isfinite(smallest_free_size_)) smallest_free_size_ = 0.0;
+  speed_scale_ = fastest > 0.0 ? fastest : 1.0;
+  if (options_.window.periodic()) {
+    for (int i = 0; i < n_; ++i) {
+      if (specs_[i].kind == BodyKind::kFree && 2.0 * circumradius_[i] >= 0.5 * options_.window.length) {
+        bad_body(specs_[i], i, "is " + format_number(2.0 * circumradius_[i]) + " m across; the periodic window of " +
+                                   format_number(options_.window.length) + " m must be more than twice that");
+      }
+    }
+  }
+
+  modules_ = std::make_unique<Modules>();
+  if (any_load) modules_->load_control = std::make_unique<LoadControl>(specs_, n_);
+
+  skin_ = options_.skin > 0.0 ? options_.skin : 0.1 * (smallest_free_size_ > 0.0 ? smallest_free_size_ : 1.0);
+  time_step_ = choose_time_step(*this, options_.time_step, options_.steps_per_collision);
+
+  rotated_shape_ = local_shape_;
+  rotated_box_.resize(n_);
+  update_rotated_shapes();
+  integrator_ = make_integrator(options_.integrator, dofs);
+  rebuild_pair_list();
+  priming_ = true;
+  compute_forces();
+  priming_ = false;
+  integrator_->prime(q_, v_, a_);
+  ledger_ = EnergyLedger{};
+  ledger_.initial = energy().kinetic + energy().stored_normal + energy().stored_tangential;
+}
+
+World::~World() = default;
+
+ConvexPolygon World::polygon(int i) const {
+  return rotated_shape_[i].translated(position(i));
+}
+
+void World::update_rotated_shapes() {
+  for (int i = 0; i < n_; ++i) {
+    if (!rotates_[i] && steps_ > 0) continue;  // shapes that cannot turn stay as they are
+    const Rotation r = Rotation::from_angle(q_[2 * n_ + i]);
+    ConvexPolygon& out = rotated_shape_[i];
+    out = local_shape_[i].transformed({r, {0.0, 0.0}});
+    rotated_box_[i] = bounding_box(out.vertices());
+  }
+}
+
+void World::step() {
+  const double dt = time_step_.dt;
+  integrator_->predict(dt, q_, v_);
+  update_rotated_shapes();
+  if (pair_list_stale()) rebuild_pair_list();
+  compute_forces();
+  integrator_->correct(dt, a_, q_, v_);
+  if (options_.window.periodic()) {
+    for (int i = 0; i < n_; ++i) q_[i] = options_.window.wrap(q_[i]);
+  }
+  time_ += dt;
+  ++steps_;
+
+  const StepErrorEstimate e = last_step_error();
+  max_error_.max_position_correction = std::max(max_error_.max_position_correction, e.max_position_correction);
+  max_error_.max_velocity_correction = std::max(max_error_.max_velocity_correction, e.max_velocity_correction);
+  if (options_.stability.energy_check_interval > 0 &&
+      steps_ % options_.stability.energy_check_interval == 0) {
+    check_energy_growth();
+  }
+}
+
+void World::advance_to(double t_end) {
+  while (time_ < t_end) step();
+}
+
+void World::compute_forces() {
+  std::fill(force_.begin(), force_.end(), 0.0);
+  if (options_.window.periodic()) {
+    compute_contact_forces<true>();
+  } else {
+    compute_contact_forces<false>();
+  }
+  if (modules_->load_control) modules_->load_control->add_forces(q_, v_, force_, time_step_.dt, ledger_);
+  tally_prescribed_work();
+  // Accelerations, and the guard against non-finite values: one sum, checked once.
+  double sum = 0.0;
+  const size_t dofs = a_.size();
+  for (size_t k = 0; k < dofs; ++k) {
+    a_[k] = force_[k] * inverse_mass_[k];
+    sum += a_[k];
+  }
+  if (!std::isfinite(sum)) {
+    for (size_t k = 0; k < dofs; ++k) {
+      if (std::isfinite(a_[k]) && std::isfinite(q_[k]) && std::isfinite(v_[k])) continue;
+      const int body = static_cast<int>(k % n_);
+      const char* dof = k < static_cast<size_t>(n_) ? "x" : k < 2 * static_cast<size_t>(n_) ? "y" : "phi";
+      fail("non-finite state", "body " + std::to_string(body) + " ('" + specs_[body].name +
+                                   "'): " + dof + " acceleration, position or velocity is not finite",
+           0.5 * time_step_.dt);
+    }
+  }
+}
+
+void World::tally_prescribed_work() {
+  // A prescribed degree of freedom is held at its velocity by a drive that balances the
+  // forces on it: the drive does work -F v per unit time on the system.
+  const double dt = time_step_.dt;
+  double work = 0.0;
+  for (int i = 0; i < n_; ++i) {
+    if (specs_[i].kind == BodyKind::kFree || specs_[i].kind == BodyKind::kFixed) continue;
+    for (int d = 0; d < 3; ++d) {
+      const size_t k = static_cast<size_t>(d) * n_ + i;
+      if (inverse_mass_[k] == 0.0) work -= force_[k] * v_[k] * dt;
+    }
+  }
+  ledger_.work_prescribed += work;
+  ledger_.throughput += std::abs(work);
+}
+
+StepErrorEstimate World::last_step_error() const {
+  const StepErrorEstimate raw = integrator_->last_error();
+  const double length = smallest_free_size_ > 0.0 ? smallest_free_size_ : 1.0;
+  return {raw.max_position_correction / length, raw.max_velocity_correction / speed_scale_};
+}
+
+EnergyLedger World::energy() const {
+  EnergyLedger e = ledger_;
+  double kinetic = 0.0;
+  for (size_t k = 0; k < v_.size(); ++k) {
+    if (inverse_mass_[k] > 0.0) kinetic += 0.5 * v_[k] * v_[k] / inverse_mass_[k];
+  }
+  e.kinetic = kinetic;
+  e.stored_normal = 0.0;
+  e.stored_tangential = 0.0;
+  for (const ContactPair& p : pairs_) {
+    if (!p.active) continue;
+    e.stored_normal += p.stored_normal;
+    e.stored_tangential += p.stored_tangential;
+  }
+  return e;
+}
+
+void World::check_energy_growth() {
+  const EnergyLedger e = energy();
+  const double now = e.kinetic + e.stored_normal + e.stored_tangential;
+  const double allowed = options_.stability.max_energy_growth * std::max(e.energy_in(), 1e-300);
+  if (now > allowed && now > 0.0) {
+    fail("energy growth",
+         "kinetic + stored energy " + format_number(now) + " J exceeds " + format_number(options_.stability.max_energy_growth) +
+             " x the energy put in (" + format_number(e.energy_in()) + " J): the integration is unstable",
+         0.5 * time_step_.dt);
+  }
+}
+
+double World::pair_stable_dt(int i, int j) const {
+  return pair_timing(*this, i, j).contact_time / options_.steps_per_collision;
+}
+
+void World::fail(const std::string& quantity, const std::string& message, double stable_dt) const {
+  std::ostringstream s;
+  s.precision(6);
+  s << "unstable at t = " << time_ << " s (step " << steps_ << ", dt = " << time_step_.dt
+    << " s): " << message << "; a stable time step would be about " << stable_dt << " s";
+  throw SimulationError(quantity, s.str(), time_, steps_, time_step_.dt, stable_dt);
+}
+
+namespace {
+
+void hash_bytes(uint64_t& h, const void* data, size_t size) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (size_t k = 0; k < size; ++k) {
+    h ^= p[k];
+    h *= 1099511628211ull;
+  }
+}
+
+template <class T>
+void hash_value(uint64_t& h, const T& value) {
+  hash_bytes(h, &value, sizeof(value));
+}
+
+}  // namespace
+
+uint64_t World::state_digest() const {
+  uint64_t h = 1469598103934665603ull;
+  hash_value(h, time_);
+  hash_value(h, steps_);
+  hash_bytes(h, q_.data(), q_.size() * sizeof(double));
+  hash_bytes(h, v_.data(), v_.size() * sizeof(double));
+  const std::vector<double> internal = integrator_->internal_state();
+  hash_bytes(h, internal.data(), internal.size() * sizeof(double));
+  for (const ContactPair& p : pairs_) {
+    if (!p.active) continue;  // inactive entries depend on when the list was built
+    hash_value(h, p.i);
+    hash_value(h, p.j);
+    hash_value(h, p.history.tangential_displacement);
+    hash_value(h, p.stored_normal);
+  }
+  return h;
+}
+
+}  // namespace kerf

@@ -1,0 +1,166 @@
+// The world: rigid polygonal bodies, their contacts, and the step loop.
+//
+// State lives in flat arrays (q, v, a: the x of every body, then every y, then every phi), so
+// that the integrator and the force loop run over contiguous memory. The step loop is
+// assembled from what the scene uses: the periodic minimum image, load control and (later)
+// fluid and fracture are separate pieces, and a scene without one allocates none of its
+// state and runs none of its code.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "contact/contact_law.h"
+#include "contact/pair_parameters.h"
+#include "integrate/integrator.h"
+#include "world/body.h"
+#include "world/contact_pair.h"
+#include "world/energy_ledger.h"
+#include "world/periodic_window.h"
+#include "world/stability.h"
+
+namespace kerf {
+
+struct WorldOptions {
+  PeriodicWindow window;  // length 0: not periodic
+  ContactRules contact;
+  // The default follows the work-precision report (kerf-sim accuracy, README): contact onset
+  // makes both schemes first order, and Verlet is the cheaper step.
+  IntegratorKind integrator = IntegratorKind::kVelocityVerlet;
+  double time_step = 0.0;        // s; 0: chosen from the stiffest pair (see time_step.h)
+  int steps_per_collision = 50;  // automatic dt = t_c / this
+  // Verlet-list skin, m: pairs closer than this are kept in the list. 0: a tenth of the
+  // smallest free body's circumradius.
+  double skin = 0.0;
+  StabilityLimits stability;
+};
+
+// The time step in use and why it was chosen (it is part of every run's output).
+struct TimeStepChoice {
+  double dt = 0.0;
+  double contact_time = 0.0;  // t_c of the stiffest pair, s (0 if there is none)
+  std::string reason;
+};
+
+// A live contact, for tests and snapshots.
+struct ContactReport {
+  int i = 0, j = 0;
+  double area = 0.0;
+  Vec2 point;  // world frame
+  Vec2 normal;
+  double normal_force = 0.0;
+  double tangential_force = 0.0;
+  bool sliding = false;
+};
+
+struct PairListStats {
+  long long rebuilds = 0;
+  size_t pairs = 0;
+};
+
+class World {
+ public:
+  // Validates the bodies and options; throws std::invalid_argument naming the body or field.
+  World(std::vector<BodySpec> bodies, WorldOptions options);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  void step();
+  // Steps until time() >= t_end.
+  void advance_to(double t_end);
+
+  double time() const { return time_; }
+  long long steps() const { return steps_; }
+  double dt() const { return time_step_.dt; }
+  const TimeStepChoice& time_step_choice() const { return time_step_; }
+  const WorldOptions& options() const { return options_; }
+
+  int body_count() const { return n_; }
+  const BodySpec& spec(int i) const { return specs_[i]; }
+  Vec2 position(int i) const { return {q_[i], q_[n_ + i]}; }
+  double angle(int i) const { return q_[2 * n_ + i]; }
+  Vec2 velocity(int i) const { return {v_[i], v_[n_ + i]}; }
+  double angular_velocity(int i) const { return v_[2 * n_ + i]; }
+  double mass(int i) const { return mass_[i]; }
+  double moment_of_inertia(int i) const { return inertia_[i]; }
+  double area(int i) const { return area_[i]; }
+  double circumradius(int i) const { return circumradius_[i]; }  // about the centroid
+  double contact_length(int i) const { return contact_length_[i]; }  // a_i
+  // The mass that resists a contact on body i: infinite for what a drive holds in place.
+  double contact_mass(int i) const;
+  // The constants of the contact law between bodies i and j (the pair rules of the options).
+  PairParameters pair_parameters(int i, int j) const;
+  // The body's vertices in the world frame now.
+  ConvexPolygon polygon(int i) const;
+
+  // Kinetic and stored energy now, with everything accumulated since t = 0.
+  EnergyLedger energy() const;
+  // The integrator's own error estimate: the largest correction of the last step, and the
+  // largest over the run, as fractions of the smallest free body's size (positions) and of
+  // the largest speed in the scene (velocities).
+  StepErrorEstimate last_step_error() const;
+  StepErrorEstimate max_step_error() const { return max_error_; }
+
+  std::vector<ContactReport> contacts() const;
+  PairListStats pair_list_stats() const { return {rebuilds_, pairs_.size()}; }
+  // Rebuilds the pair list now (results do not depend on when it is rebuilt: tested).
+  void rebuild_pair_list();
+
+  // A 64-bit hash (FNV-1a) of the full state: time, q, v, the integrator's internal state
+  // and every contact history. Equal digests mean bit-identical states.
+  uint64_t state_digest() const;
+
+ private:
+  struct Modules;  // the optional parts of the step loop
+
+  void compute_forces();
+  void end_contact(ContactPair& p);
+  void tally_contact_energy(ContactPair& p, const Overlap& o, const ContactForce& f, double dt);
+  template <bool kPeriodic>
+  void compute_contact_forces();
+  void apply_load_control();
+  void tally_prescribed_work();
+  void update_rotated_shapes();
+  bool pair_list_stale() const;
+  void check_energy_growth();
+  [[noreturn]] void fail(const std::string& quantity, const std::string& message,
+                         double stable_dt) const;
+  double pair_stable_dt(int i, int j) const;
+
+  int n_ = 0;
+  std::vector<BodySpec> specs_;
+  WorldOptions options_;
+  TimeStepChoice time_step_;
+  double time_ = 0.0;
+  long long steps_ = 0;
+
+  // State and its derivatives: [x..., y..., phi...].
+  std::vector<double> q_, v_, a_, force_;
+  // Per-degree-of-freedom inverse mass (0: not free) and per-body constants.
+  std::vector<double> inverse_mass_;
+  std::vector<double> mass_, inertia_, area_, circumradius_, contact_length_;
+  std::vector<ConvexPolygon> local_shape_;    // vertices relative to the centroid at phi = 0
+  std::vector<ConvexPolygon> rotated_shape_;  // local shapes turned by phi (no translation)
+  std::vector<Aabb> rotated_box_;
+  std::vector<char> rotates_;  // whether phi can change (for broad-phase boxes)
+  double smallest_free_size_ = 0.0;
+  double speed_scale_ = 1.0;
+
+  std::unique_ptr<Integrator> integrator_;
+  std::unique_ptr<Modules> modules_;
+
+  // The pair list and the positions it was built at.
+  std::vector<ContactPair> pairs_;
+  std::vector<double> q_at_build_;
+  double skin_ = 0.0;
+  long long rebuilds_ = 0;
+
+  bool priming_ = false;  // the force evaluation before the first step: no history, no tallies
+  EnergyLedger ledger_;
+  StepErrorEstimate max_error_;
+};
+
+}  // namespace kerf

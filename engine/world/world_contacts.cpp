@@ -1,0 +1,150 @@
+// The contact part of the force evaluation: every pair in the list, in a frame centred on
+// the smaller body of the pair (overlaps of 1e-11 m next to coordinates of 1e-4 m).
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "contact/contact_law.h"
+#include "geometry/overlap.h"
+#include "util/format.h"
+#include "world/world.h"
+
+namespace kerf {
+
+namespace {
+
+Aabb shifted(const Aabb& b, Vec2 d) { return {b.lo + d, b.hi + d}; }
+
+// Extent of the overlap polygon along the tangent: the contact line's length when the
+// boundaries do not cross exactly twice.
+double extent_along(const OverlapPolygon& polygon, Vec2 direction) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (Vec2 p : polygon) {
+    const double s = dot(p, direction);
+    lo = std::min(lo, s);
+    hi = std::max(hi, s);
+  }
+  return hi - lo;
+}
+
+}  // namespace
+
+template <bool kPeriodic>
+void World::compute_contact_forces() {
+  const double dt = priming_ ? 0.0 : time_step_.dt;
+  const double overlap_limit = options_.stability.max_overlap_fraction;
+  const int n = n_;
+  for (ContactPair& p : pairs_) {
+    const int i = p.i, j = p.j;
+    double dx = q_[j] - q_[i];
+    if constexpr (kPeriodic) dx = options_.window.minimum_image(dx);
+    const Vec2 d{dx, q_[n + j] - q_[n + i]};
+    // Centre the frame on the smaller body, so that its coordinates keep every digit.
+    const bool i_smaller = circumradius_[i] <= circumradius_[j];
+    const Vec2 ci = i_smaller ? Vec2{} : -d;
+    const Vec2 cj = i_smaller ? d : Vec2{};
+    const Aabb box_i = shifted(rotated_box_[i], ci);
+    const Aabb box_j = shifted(rotated_box_[j], cj);
+    if (!overlaps(box_i, box_j)) {
+      if (p.active) end_contact(p);
+      continue;
+    }
+    const PlacedPolygon a{i_smaller ? rotated_shape_[i] : rotated_shape_[i].translated(ci), ci, box_i};
+    const PlacedPolygon b{i_smaller ? rotated_shape_[j].translated(cj) : rotated_shape_[j], cj, box_j};
+    const Overlap o = compute_overlap(a, b);
+    if (!o.overlapping()) {
+      if (p.active) end_contact(p);
+      continue;
+    }
+    if (o.area > overlap_limit * std::min(area_[i], area_[j])) {
+      fail("overlap",
+           "bodies " + std::to_string(i) + " ('" + specs_[i].name + "') and " + std::to_string(j) +
+               " ('" + specs_[j].name + "') overlap by " +
+               format_number(o.area / std::min(area_[i], area_[j])) + " of the smaller one's area (limit " +
+               format_number(overlap_limit) + ")",
+           pair_stable_dt(i, j));
+    }
+    const BodyMotion ma{ci, {v_[i], v_[n + i]}, v_[2 * n + i]};
+    const BodyMotion mb{cj, {v_[j], v_[n + j]}, v_[2 * n + j]};
+    const ContactForce f = evaluate_contact(o, p.parameters, ma, mb, dt, p.history);
+    if (!std::isfinite(f.force_on_b.x + f.force_on_b.y + f.torque_on_a + f.torque_on_b)) {
+      fail("non-finite contact force",
+           "the contact of bodies " + std::to_string(i) + " ('" + specs_[i].name + "') and " +
+               std::to_string(j) + " ('" + specs_[j].name + "') gives a non-finite force",
+           pair_stable_dt(i, j));
+    }
+    force_[i] -= f.force_on_b.x;
+    force_[n + i] -= f.force_on_b.y;
+    force_[2 * n + i] += f.torque_on_a;
+    force_[j] += f.force_on_b.x;
+    force_[n + j] += f.force_on_b.y;
+    force_[2 * n + j] += f.torque_on_b;
+    tally_contact_energy(p, o, f, dt);
+    p.active = true;
+    p.last_point = o.centroid - ci;
+    p.last_normal = o.normal;
+    p.last_normal_force = f.normal_force;
+    p.last_tangential_force = f.tangential_force;
+    p.last_sliding = f.sliding;
+  }
+}
+
+template void World::compute_contact_forces<true>();
+template void World::compute_contact_forces<false>();
+
+void World::tally_contact_energy(ContactPair& p, const Overlap& o, const ContactForce& f,
+                                 double dt) {
+  // Stored normal energy: the work done against the elastic force, by the trapezoid rule on
+  // the overlap area (dA = chord * d(penetration)); exact for a flat face. Position-based, so
+  // that it returns to ~0 when a conservative contact ends.
+  const double chord = o.normal_source == NormalSource::kCrossingChord ? norm(o.p2 - o.p1)
+                                                                       : extent_along(o.polygon, o.tangent);
+  if (p.active && p.last_chord + chord > 0.0) {
+    p.stored_normal += (f.normal_elastic + p.last_elastic) * (o.area - p.last_area) / (p.last_chord + chord);
+  } else if (chord > 0.0) {
+    p.stored_normal += 0.5 * f.normal_elastic * o.area / chord;
+  }
+  p.last_area = o.area;
+  p.last_elastic = f.normal_elastic;
+  p.last_chord = chord;
+  if (priming_) return;  // before the first step: the stored energy is the initial state
+
+  // Normal dashpot (and the clamp, which also removes elastic force while separating).
+  const double normal_loss = (f.normal_force - f.normal_elastic) * f.approach_speed * dt;
+  // Tangential: spring energy is a state; what the force extracts beyond it is lost, to the
+  // dashpot while sticking and to friction while sliding.
+  const double k_t = p.parameters.tangential_stiffness;
+  const double s = p.history.tangential_displacement;
+  const double spring = 0.5 * k_t * s * s;
+  double dashpot_loss = 0.0, friction_loss = 0.0;
+  if (f.sliding) {
+    friction_loss = -f.tangential_force * f.sliding_velocity * dt - (spring - p.stored_tangential);
+  } else {
+    dashpot_loss = p.parameters.tangential_damping * f.sliding_velocity * f.sliding_velocity * dt;
+  }
+  p.stored_tangential = spring;
+  ledger_.damping_normal += normal_loss;
+  ledger_.damping_tangential += dashpot_loss;
+  ledger_.friction += friction_loss;
+  ledger_.throughput += std::abs(normal_loss) + dashpot_loss + std::abs(friction_loss);
+}
+
+void World::end_contact(ContactPair& p) {
+  ledger_.released_at_contact_end += p.stored_normal + p.stored_tangential;
+  p.active = false;
+  p.history = {};
+  p.stored_normal = p.stored_tangential = 0.0;
+  p.last_area = p.last_elastic = p.last_chord = 0.0;
+}
+
+std::vector<ContactReport> World::contacts() const {
+  std::vector<ContactReport> out;
+  for (const ContactPair& p : pairs_) {
+    if (!p.active) continue;
+    out.push_back({p.i, p.j, p.last_area, position(p.i) + p.last_point, p.last_normal,
+                   p.last_normal_force, p.last_tangential_force, p.last_sliding});
+  }
+  return out;
+}
+
+}  // namespace kerf

@@ -1,0 +1,111 @@
+// The pair list of the world: built from the broad phase with a skin, rebuilt only when a
+// body has moved more than half the skin since, carrying every contact's history across.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "world/broad_phase.h"
+#include "util/format.h"
+#include "world/world.h"
+
+namespace kerf {
+
+double World::contact_mass(int i) const {
+  switch (specs_[i].kind) {
+    case BodyKind::kFree: return mass_[i];
+    case BodyKind::kLoadControlled: return specs_[i].load_mass > 0.0 ? specs_[i].load_mass : mass_[i];
+    case BodyKind::kFixed:
+    case BodyKind::kPrescribed: return std::numeric_limits<double>::infinity();
+  }
+  return mass_[i];
+}
+
+PairParameters World::pair_parameters(int i, int j) const {
+  // Walls (stiffness_size 0) take the partner grain's size (physics.md section 2).
+  const double size_i = specs_[i].stiffness_size, size_j = specs_[j].stiffness_size;
+  const ContactSide a{specs_[i].material, size_i > 0.0 ? size_i : size_j, contact_mass(i), contact_length_[i]};
+  const ContactSide b{specs_[j].material, size_j > 0.0 ? size_j : size_i, contact_mass(j), contact_length_[j]};
+  return make_pair_parameters(a, b, options_.contact);
+}
+
+void World::rebuild_pair_list() {
+  std::vector<BroadBox> boxes(n_);
+  std::vector<char> movable(n_);
+  const double margin = 0.5 * skin_;
+  for (int i = 0; i < n_; ++i) {
+    const Vec2 c = position(i);
+    if (rotates_[i]) {
+      // A circle around the centroid holds the body at any angle: turning never makes the
+      // list stale.
+      const double r = circumradius_[i] + margin;
+      boxes[i] = {c.x, c.y, r, r};
+    } else {
+      const Aabb& b = rotated_box_[i];
+      boxes[i] = {c.x + 0.5 * (b.lo.x + b.hi.x), c.y + 0.5 * (b.lo.y + b.hi.y),
+                  0.5 * b.width() + margin, 0.5 * b.height() + margin};
+    }
+    const BodySpec& s = specs_[i];
+    movable[i] = s.kind == BodyKind::kFree || s.kind == BodyKind::kLoadControlled ||
+                 (s.kind == BodyKind::kPrescribed && (norm(s.velocity) > 0.0 || s.angular_velocity != 0.0));
+  }
+  auto candidates = find_candidate_pairs(boxes, movable, options_.window);
+  // Two walls (no size of their own) have no contact stiffness in the model: they do not
+  // interact (physics.md section 2 gives a wall the stiffness of the grain it touches).
+  std::erase_if(candidates, [this](const std::pair<int, int>& c) {
+    return specs_[c.first].stiffness_size == 0.0 && specs_[c.second].stiffness_size == 0.0;
+  });
+
+  std::vector<ContactPair> next;
+  next.reserve(candidates.size());
+  size_t old = 0;
+  for (const auto& [i, j] : candidates) {
+    while (old < pairs_.size() && (pairs_[old].i < i || (pairs_[old].i == i && pairs_[old].j < j))) {
+      ++old;
+    }
+    if (old < pairs_.size() && pairs_[old].i == i && pairs_[old].j == j) {
+      next.push_back(pairs_[old]);  // keeps the history
+      continue;
+    }
+    ContactPair p;
+    p.i = i;
+    p.j = j;
+    p.parameters = pair_parameters(i, j);
+    next.push_back(p);
+  }
+  // A live contact that left the list (it cannot, with a skin, unless bodies jumped): its
+  // stored energy is accounted for, not lost.
+  for (const ContactPair& p : pairs_) {
+    if (!p.active) continue;
+    const bool kept = std::binary_search(next.begin(), next.end(), p);
+    if (!kept) ledger_.released_at_contact_end += p.stored_normal + p.stored_tangential;
+  }
+  pairs_ = std::move(next);
+  q_at_build_ = q_;
+  ++rebuilds_;
+}
+
+bool World::pair_list_stale() const {
+  const double dt = time_step_.dt;
+  double farthest2 = 0.0;
+  for (int i = 0; i < n_; ++i) {
+    const double vx = v_[i], vy = v_[n_ + i], w = v_[2 * n_ + i];
+    // Tunnelling guard: a body that moves more than the skin in one step could pass a
+    // contact between two list rebuilds.
+    const double step_motion = (std::sqrt(vx * vx + vy * vy) + std::abs(w) * circumradius_[i]) * dt;
+    if (step_motion > skin_) {
+      fail("tunnelling",
+           "body " + std::to_string(i) + " ('" + specs_[i].name + "') moves " +
+               format_number(step_motion) + " m in one step, more than the pair-list skin of " +
+               format_number(skin_) + " m",
+           dt * skin_ / step_motion);
+    }
+    double dx = q_[i] - q_at_build_[i];
+    if (options_.window.periodic()) dx = options_.window.minimum_image(dx);
+    const double dy = q_[n_ + i] - q_at_build_[n_ + i];
+    farthest2 = std::max(farthest2, dx * dx + dy * dy);
+    if (!rotates_[i] && q_[2 * n_ + i] != q_at_build_[2 * n_ + i]) return true;
+  }
+  return farthest2 > 0.25 * skin_ * skin_;
+}
+
+}  // namespace kerf
