@@ -12,6 +12,7 @@ add_library(kerf_engine STATIC
   integrate/velocity_verlet.cpp
   cases/impacts.cpp
   cases/shear_cell.cpp
+  cases/stress_cases.cpp
   world/broad_phase.cpp
   world/load_control.cpp
   world/time_step.cpp
@@ -22,7 +23,8 @@ add_library(kerf_engine STATIC
 target_include_directories(kerf_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kerf_engine PUBLIC kerf_options)
 
-add_executable(kerf-sim cli/kerf_sim.cpp cli/contact_demo.cpp cli/accuracy.cpp cli/plot.cpp)
+add_executable(kerf-sim cli/kerf_sim.cpp cli/contact_demo.cpp cli/accuracy.cpp cli/plot.cpp
+               cli/stress.cpp)
 target_link_libraries(kerf-sim PRIVATE kerf_engine)
 # Plots come from the Python package in clients/python (see cli/plot.h).
 target_compile_definitions(kerf-sim PRIVATE KERF_PYTHON_DIR="${PROJECT_SOURCE_DIR}/clients/python")

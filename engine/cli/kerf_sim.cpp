@@ -16,6 +16,8 @@ void print_usage(std::FILE* to) {
       "  contact    overlap and contact force of a few built-in polygon pairs\n"
       "  accuracy   error against run time of each integrator over a ladder of time steps\n"
       "             [--json] [--out DIR] [--quick]\n"
+      "  stress     stiff and extreme cases: each runs stably or is stopped by the guard\n"
+      "             [--json]\n"
       "  help       this text\n",
       to);
 }
@@ -31,6 +33,7 @@ int main(int argc, char** argv) {
   try {
     if (command == "contact") return kerf::cli::run_contact_demo(argc - 2, argv + 2);
     if (command == "accuracy") return kerf::cli::run_accuracy(argc - 2, argv + 2);
+    if (command == "stress") return kerf::cli::run_stress(argc - 2, argv + 2);
     if (command == "help" || command == "--help" || command == "-h") {
       print_usage(stdout);
       return 0;

@@ -14,11 +14,10 @@ struct ContactPair {
   // Kept while the contact lasts, reset when it ends.
   bool active = false;
   ContactHistory history;     // the tangential spring
-  double stored_normal = 0.0;     // work done against the elastic normal force so far, J
-  double stored_tangential = 0.0; // 1/2 k_t s^2 after the last step, J
-  double last_area = 0.0;         // A0 at the last step, m^2
-  double last_elastic = 0.0;      // k_n A0/(a_i+a_j) at the last step, N
-  double last_chord = 0.0;        // length of the contact line at the last step, m
+  double stored_normal = 0.0;       // work done against the elastic normal force so far, J
+  double stored_tangential = 0.0;   // 1/2 k_t s^2 after the last step, J
+  double last_elastic_power = 0.0;  // elastic force x approach speed at the last step, W
+  double last_area = 0.0;           // A0 at the last step, m^2
   // What the last step found, for reports (world frame, relative to body i's centroid).
   Vec2 last_point;
   Vec2 last_normal;

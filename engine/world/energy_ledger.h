@@ -20,6 +20,7 @@ struct EnergyLedger {
   double friction = 0.0;          // dissipated by Coulomb sliding
   double released_at_contact_end = 0.0;  // spring energy left in contacts that ended
   double throughput = 0.0;        // sum of |work in| and losses: the scale of the residual
+  double work_in_magnitude = 0.0; // sum of |work in| alone: what the stability guard allows
 
   // State, J (set by World::energy()).
   double initial = 0.0;           // kinetic + stored at t = 0

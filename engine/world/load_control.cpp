@@ -18,6 +18,7 @@ void LoadControl::add_forces(std::span<const double> /*q*/, std::span<const doub
     const double work = l.force * v[l.dof] * dt;
     ledger.work_loads += work;
     ledger.throughput += std::abs(work);
+    ledger.work_in_magnitude += std::abs(work);
   }
 }
 

@@ -8,6 +8,8 @@
 namespace kerf {
 
 struct StabilityLimits {
+  // Off only to measure what the guard costs (kerf-bench); every real run keeps it on.
+  bool enabled = true;
   // A contact whose overlap area exceeds this fraction of the smaller body's area means the
   // step is too long for the contact's stiffness (or a body was placed inside another).
   double max_overlap_fraction = 0.2;

@@ -187,7 +187,7 @@ void World::step() {
   const StepErrorEstimate e = last_step_error();
   max_error_.max_position_correction = std::max(max_error_.max_position_correction, e.max_position_correction);
   max_error_.max_velocity_correction = std::max(max_error_.max_velocity_correction, e.max_velocity_correction);
-  if (options_.stability.energy_check_interval > 0 &&
+  if (options_.stability.enabled && options_.stability.energy_check_interval > 0 &&
       steps_ % options_.stability.energy_check_interval == 0) {
     check_energy_growth();
   }
@@ -213,14 +213,14 @@ void World::compute_forces() {
     a_[k] = force_[k] * inverse_mass_[k];
     sum += a_[k];
   }
-  if (!std::isfinite(sum)) {
+  if (!std::isfinite(sum) && options_.stability.enabled) {
     for (size_t k = 0; k < dofs; ++k) {
       if (std::isfinite(a_[k]) && std::isfinite(q_[k]) && std::isfinite(v_[k])) continue;
       const int body = static_cast<int>(k % n_);
       const char* dof = k < static_cast<size_t>(n_) ? "x" : k < 2 * static_cast<size_t>(n_) ? "y" : "phi";
       fail("non-finite state", "body " + std::to_string(body) + " ('" + specs_[body].name +
                                    "'): " + dof + " acceleration, position or velocity is not finite",
-           0.5 * time_step_.dt);
+           suggested_dt());
     }
   }
 }
@@ -239,6 +239,7 @@ void World::tally_prescribed_work() {
   }
   ledger_.work_prescribed += work;
   ledger_.throughput += std::abs(work);
+  ledger_.work_in_magnitude += std::abs(work);
 }
 
 StepErrorEstimate World::last_step_error() const {
@@ -265,15 +266,39 @@ EnergyLedger World::energy() const {
 }
 
 void World::check_energy_growth() {
+  // Energy may not grow beyond what entered: the initial energy plus every joule that work
+  // brought in (counted in magnitude, so that a load doing work back and forth still counts).
   const EnergyLedger e = energy();
   const double now = e.kinetic + e.stored_normal + e.stored_tangential;
-  const double allowed = options_.stability.max_energy_growth * std::max(e.energy_in(), 1e-300);
-  if (now > allowed && now > 0.0) {
+  const double entered = std::max(e.initial + e.work_in_magnitude, 1e-300);
+  if (now > options_.stability.max_energy_growth * entered) {
+    // Name the body that carries the most kinetic energy: where the growth shows.
+    int hottest = 0;
+    double hottest_energy = -1.0;
+    for (int i = 0; i < n_; ++i) {
+      double k = 0.0;
+      for (int d = 0; d < 3; ++d) {
+        const size_t dof = static_cast<size_t>(d) * n_ + i;
+        if (inverse_mass_[dof] > 0.0) k += 0.5 * v_[dof] * v_[dof] / inverse_mass_[dof];
+      }
+      if (k > hottest_energy) {
+        hottest_energy = k;
+        hottest = i;
+      }
+    }
     fail("energy growth",
-         "kinetic + stored energy " + format_number(now) + " J exceeds " + format_number(options_.stability.max_energy_growth) +
-             " x the energy put in (" + format_number(e.energy_in()) + " J): the integration is unstable",
-         0.5 * time_step_.dt);
+         "kinetic + stored energy " + format_number(now) + " J exceeds " +
+             format_number(options_.stability.max_energy_growth) + " x the energy that entered (" +
+             format_number(entered) + " J), most of it in body " + std::to_string(hottest) + " ('" +
+             specs_[hottest].name + "'): the integration is unstable",
+         suggested_dt());
   }
+}
+
+double World::suggested_dt() const {
+  // The automatic choice if the step in use is longer, else half the step in use.
+  const double automatic = time_step_.contact_time / options_.steps_per_collision;
+  return automatic > 0.0 && automatic < time_step_.dt ? automatic : 0.5 * time_step_.dt;
 }
 
 double World::pair_stable_dt(int i, int j) const {
@@ -284,7 +309,12 @@ void World::fail(const std::string& quantity, const std::string& message, double
   std::ostringstream s;
   s.precision(6);
   s << "unstable at t = " << time_ << " s (step " << steps_ << ", dt = " << time_step_.dt
-    << " s): " << message << "; a stable time step would be about " << stable_dt << " s";
+    << " s): " << message;
+  if (steps_ == 0) {
+    s << "; at t = 0 this comes from the input, not the time step: fix the initial state";
+  } else {
+    s << "; a stable time step would be about " << stable_dt << " s";
+  }
   throw SimulationError(quantity, s.str(), time_, steps_, time_step_.dt, stable_dt);
 }
 

@@ -105,6 +105,8 @@ class World {
   StepErrorEstimate max_step_error() const { return max_error_; }
 
   std::vector<ContactReport> contacts() const;
+  // The largest overlap seen so far, as a fraction of the smaller body's area.
+  double max_overlap_fraction() const { return max_overlap_fraction_; }
   PairListStats pair_list_stats() const { return {rebuilds_, pairs_.size()}; }
   // Rebuilds the pair list now (results do not depend on when it is rebuilt: tested).
   void rebuild_pair_list();
@@ -129,6 +131,7 @@ class World {
   [[noreturn]] void fail(const std::string& quantity, const std::string& message,
                          double stable_dt) const;
   double pair_stable_dt(int i, int j) const;
+  double suggested_dt() const;
 
   int n_ = 0;
   std::vector<BodySpec> specs_;
@@ -161,6 +164,7 @@ class World {
   bool priming_ = false;  // the force evaluation before the first step: no history, no tallies
   EnergyLedger ledger_;
   StepErrorEstimate max_error_;
+  double max_overlap_fraction_ = 0.0;
 };
 
 }  // namespace kerf

@@ -33,6 +33,7 @@ template <bool kPeriodic>
 void World::compute_contact_forces() {
   const double dt = priming_ ? 0.0 : time_step_.dt;
   const double overlap_limit = options_.stability.max_overlap_fraction;
+  const bool guard = options_.stability.enabled;
   const int n = n_;
   for (ContactPair& p : pairs_) {
     const int i = p.i, j = p.j;
@@ -56,18 +57,19 @@ void World::compute_contact_forces() {
       if (p.active) end_contact(p);
       continue;
     }
-    if (o.area > overlap_limit * std::min(area_[i], area_[j])) {
+    const double fraction = o.area / std::min(area_[i], area_[j]);
+    max_overlap_fraction_ = std::max(max_overlap_fraction_, fraction);
+    if (fraction > overlap_limit && guard) {
       fail("overlap",
            "bodies " + std::to_string(i) + " ('" + specs_[i].name + "') and " + std::to_string(j) +
-               " ('" + specs_[j].name + "') overlap by " +
-               format_number(o.area / std::min(area_[i], area_[j])) + " of the smaller one's area (limit " +
-               format_number(overlap_limit) + ")",
+               " ('" + specs_[j].name + "') overlap by " + format_number(fraction) +
+               " of the smaller one's area (limit " + format_number(overlap_limit) + ")",
            pair_stable_dt(i, j));
     }
     const BodyMotion ma{ci, {v_[i], v_[n + i]}, v_[2 * n + i]};
     const BodyMotion mb{cj, {v_[j], v_[n + j]}, v_[2 * n + j]};
     const ContactForce f = evaluate_contact(o, p.parameters, ma, mb, dt, p.history);
-    if (!std::isfinite(f.force_on_b.x + f.force_on_b.y + f.torque_on_a + f.torque_on_b)) {
+    if (guard && !std::isfinite(f.force_on_b.x + f.force_on_b.y + f.torque_on_a + f.torque_on_b)) {
       fail("non-finite contact force",
            "the contact of bodies " + std::to_string(i) + " ('" + specs_[i].name + "') and " +
                std::to_string(j) + " ('" + specs_[j].name + "') gives a non-finite force",
@@ -81,6 +83,7 @@ void World::compute_contact_forces() {
     force_[2 * n + j] += f.torque_on_b;
     tally_contact_energy(p, o, f, dt);
     p.active = true;
+    p.last_area = o.area;
     p.last_point = o.centroid - ci;
     p.last_normal = o.normal;
     p.last_normal_force = f.normal_force;
@@ -94,20 +97,22 @@ template void World::compute_contact_forces<false>();
 
 void World::tally_contact_energy(ContactPair& p, const Overlap& o, const ContactForce& f,
                                  double dt) {
-  // Stored normal energy: the work done against the elastic force, by the trapezoid rule on
-  // the overlap area (dA = chord * d(penetration)); exact for a flat face. Position-based, so
-  // that it returns to ~0 when a conservative contact ends.
-  const double chord = o.normal_source == NormalSource::kCrossingChord ? norm(o.p2 - o.p1)
-                                                                       : extent_along(o.polygon, o.tangent);
-  if (p.active && p.last_chord + chord > 0.0) {
-    p.stored_normal += (f.normal_elastic + p.last_elastic) * (o.area - p.last_area) / (p.last_chord + chord);
-  } else if (chord > 0.0) {
-    p.stored_normal += 0.5 * f.normal_elastic * o.area / chord;
+  // Stored normal energy: the work done against the elastic force by the relative normal
+  // motion at the contact point, by the trapezoid rule in time. What is left when the contact
+  // ends (the area law is not exactly conservative when bodies turn or slide) is accounted as
+  // released, not lost; what the integrator gets wrong shows in the balance residual.
+  const double power = f.normal_elastic * f.approach_speed;
+  if (priming_) {
+    // The initial state: estimate the energy of an existing overlap as 1/2 F x (mean depth,
+    // area / chord), exact for a flat face.
+    const double chord = o.normal_source == NormalSource::kCrossingChord ? norm(o.p2 - o.p1)
+                                                                         : extent_along(o.polygon, o.tangent);
+    p.stored_normal = chord > 0.0 ? 0.5 * f.normal_elastic * o.area / chord : 0.0;
+    p.last_elastic_power = power;
+    return;
   }
-  p.last_area = o.area;
-  p.last_elastic = f.normal_elastic;
-  p.last_chord = chord;
-  if (priming_) return;  // before the first step: the stored energy is the initial state
+  p.stored_normal += 0.5 * (power + (p.active ? p.last_elastic_power : 0.0)) * dt;
+  p.last_elastic_power = power;
 
   // Normal dashpot (and the clamp, which also removes elastic force while separating).
   const double normal_loss = (f.normal_force - f.normal_elastic) * f.approach_speed * dt;
@@ -134,7 +139,7 @@ void World::end_contact(ContactPair& p) {
   p.active = false;
   p.history = {};
   p.stored_normal = p.stored_tangential = 0.0;
-  p.last_area = p.last_elastic = p.last_chord = 0.0;
+  p.last_elastic_power = 0.0;
 }
 
 std::vector<ContactReport> World::contacts() const {

@@ -92,7 +92,7 @@ bool World::pair_list_stale() const {
     // Tunnelling guard: a body that moves more than the skin in one step could pass a
     // contact between two list rebuilds.
     const double step_motion = (std::sqrt(vx * vx + vy * vy) + std::abs(w) * circumradius_[i]) * dt;
-    if (step_motion > skin_) {
+    if (step_motion > skin_ && options_.stability.enabled) {
       fail("tunnelling",
            "body " + std::to_string(i) + " ('" + specs_[i].name + "') moves " +
                format_number(step_motion) + " m in one step, more than the pair-list skin of " +

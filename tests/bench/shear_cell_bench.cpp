@@ -43,5 +43,20 @@ void BM_ShearCellModules(benchmark::State& state) {
 }
 BENCHMARK(BM_ShearCellModules)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
+// The stability guard's cost: the 400-grain cell with the guard on (as every run) and off.
+void BM_ShearCellGuard(benchmark::State& state) {
+  ShearCellSpec spec;
+  spec.grains = 400;
+  ShearCell cell = make_shear_cell(spec);
+  cell.options.stability.enabled = state.range(0) != 0;
+  state.SetLabel(state.range(0) != 0 ? "guard on" : "guard off");
+  World world(cell.bodies, cell.options);
+  for (int k = 0; k < 2000; ++k) world.step();
+  for (auto _ : state) world.step();
+  state.counters["steps_per_second"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ShearCellGuard)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 }  // namespace kerf

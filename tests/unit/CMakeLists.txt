@@ -27,4 +27,5 @@ kerf_unit_test(test_integrate
 )
 kerf_unit_test(test_world
   world/flat_impact_test.cpp
+  world/stress_test.cpp
 )
