@@ -3,6 +3,15 @@ find_package(GTest REQUIRED)
 if(KERF_BUILD_TESTS)
   add_subdirectory(unit)
 endif()
+# Command-line tests, in Python: with an interpreter that has Debian's packages (pytest,
+# matplotlib). /usr/bin/python3 by default: the python3 first on PATH may be another one.
+if(KERF_BUILD_TESTS)
+  find_program(KERF_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+  add_test(NAME cli.kerf_sim
+           COMMAND ${KERF_PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+  set_tests_properties(cli.kerf_sim PROPERTIES ENVIRONMENT "KERF_SIM=$<TARGET_FILE:kerf-sim>")
+endif()
+
 if(KERF_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

@@ -26,6 +26,7 @@ kerf_unit_test(test_integrate
   integrate/checkpoint_test.cpp
 )
 kerf_unit_test(test_world
+  world/broad_phase_test.cpp
   world/flat_impact_test.cpp
   world/stress_test.cpp
 )

@@ -1,0 +1,58 @@
+"""kerf-sim as a user runs it: its verbs, their outputs and exit codes."""
+import csv
+import json
+import math
+import struct
+
+
+def png_size(path):
+    """Width and height from a PNG's IHDR chunk (no imaging library needed)."""
+    with open(path, "rb") as f:
+        header = f.read(24)
+    assert header[:8] == b"\x89PNG\r\n\x1a\n", "not a PNG file"
+    return struct.unpack(">II", header[16:24])
+
+
+def test_unknown_command_is_a_usage_error(kerf_sim):
+    result = kerf_sim("frobnicate", check=False)
+    assert result.returncode == 2
+    assert "unknown command 'frobnicate'" in result.stderr
+
+
+def test_contact_demo_reports_the_flat_face_area(kerf_sim):
+    out = kerf_sim("contact").stdout
+    row = next(line for line in out.splitlines() if line.startswith("flat face"))
+    area_um2 = float(row.split("deep")[1].split()[0])
+    # A regular hexagon of circumradius 6.4 um sunk 0.1 um flat: the strip under its bottom
+    # edge widens by tan(30 deg) on each side per unit depth.
+    side, depth = 6.4, 0.1
+    assert math.isclose(area_um2, side * depth + depth**2 * math.tan(math.radians(30)), rel_tol=1e-5)
+
+
+def test_accuracy_converges_and_writes_csv_and_plot(kerf_sim, tmp_path):
+    rows = json.loads(kerf_sim("accuracy", "--quick", "--json", "--out", str(tmp_path)).stdout)
+    assert rows, "no runs reported"
+    for row in rows:
+        assert row["stable"], row
+        assert row["wall_s"] > 0 and row["steps_per_s"] > 0
+    # Each scheme on each case is more accurate at t_c/160 than at t_c/10.
+    for case in {r["case"] for r in rows}:
+        for scheme in ("gear5", "velocity_verlet"):
+            err = {r["steps_per_tc"]: r["error"] for r in rows if r["case"] == case and r["scheme"] == scheme}
+            assert err[160] < err[10], (case, scheme, err)
+    with open(tmp_path / "accuracy.csv", newline="") as f:
+        table = list(csv.DictReader(f))
+    assert len(table) == len(rows)
+    assert {"case", "scheme", "error_name", "dt_s", "error", "wall_s", "steps_per_s"} <= set(table[0])
+    # Two cases in the quick report: two panels of 4.2 x 3.8 inches at 110 dpi.
+    assert png_size(tmp_path / "accuracy.png") == (round(2 * 4.2 * 110), round(3.8 * 110))
+
+
+def test_stress_table_all_cases_as_expected(kerf_sim):
+    rows = json.loads(kerf_sim("stress", "--json").stdout)
+    names = {r["case"] for r in rows}
+    assert {"stiffness x1000", "deep initial overlap", "dt above the limit", "dt below the limit"} <= names
+    for row in rows:
+        assert row["as_expected"], row
+        if row["outcome"] == "stopped":
+            assert "bod" in row["message"], row
