@@ -2,7 +2,9 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 #include <numbers>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -58,6 +60,51 @@ inline BodySpec wall(std::string name, ConvexPolygon shape, double depth,
   b.shape = shape;
   b.material = material;
   b.depth = depth;
+  return b;
+}
+
+// ---- added for the corner, gas, oblique, seam and determinism tests ----------------------------
+
+// SiC with friction 0 (a gas without tangential forces); static, since bodies keep a pointer.
+inline const Material& frictionless_sic() {
+  static const Material m = [] {
+    Material f = *find_builtin_material("SiC");
+    f.name = "SiC (frictionless)";
+    f.friction = 0.0;
+    return f;
+  }();
+  return m;
+}
+
+// Random numbers that are the same on every platform: mt19937_64 is fully specified, but the
+// standard distributions are not, and a pinned digest must not depend on the library.
+class PortableRandom {
+ public:
+  explicit PortableRandom(uint64_t seed) : engine_(seed) {}
+  double uniform(double lo, double hi) {  // 53 random bits in [0, 1), then scaled
+    return lo + (hi - lo) * (static_cast<double>(engine_() >> 11) * 0x1.0p-53);
+  }
+  int integer(int lo, int hi) {  // in [lo, hi]
+    return lo + static_cast<int>(engine_() % static_cast<uint64_t>(hi - lo + 1));
+  }
+
+ private:
+  std::mt19937_64 engine_;
+};
+
+// A body pressed along y by a constant load while its x velocity is held (the wire of
+// physics.md section 1): kLoadControlled, not rotating.
+inline BodySpec pressed_wall(std::string name, ConvexPolygon shape, double depth, double load,
+                             double x_speed, const Material* material = &steel()) {
+  BodySpec b;
+  b.name = std::move(name);
+  b.kind = BodyKind::kLoadControlled;
+  b.shape = shape;
+  b.material = material;
+  b.depth = depth;
+  b.load_axis = Axis::kY;
+  b.load = load;
+  b.velocity = {x_speed, 0.0};
   return b;
 }
 
