@@ -27,6 +27,11 @@ kerf_unit_test(test_integrate
 )
 kerf_unit_test(test_world
   world/broad_phase_test.cpp
+  world/corner_impact_test.cpp
+  world/determinism_test.cpp
   world/flat_impact_test.cpp
+  world/gas_energy_test.cpp
+  world/oblique_impact_test.cpp
+  world/periodic_seam_test.cpp
   world/stress_test.cpp
 )
