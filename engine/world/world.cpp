@@ -128,6 +128,21 @@ World::World(std::vector<BodySpec> bodies, WorldOptions options)
   if (!std::isfinite(smallest_free_size_)) smallest_free_size_ = 0.0;
   speed_scale_ = fastest > 0.0 ? fastest : 1.0;
   if (options_.window.periodic()) {
+    // A wall along the window meets each grain through its nearest image only: it must reach
+    // past both ends of the window by a grain's diameter, or a grain at the seam falls off it.
+    double largest_free = 0.0;
+    for (int i = 0; i < n_; ++i) {
+      if (specs_[i].kind == BodyKind::kFree) largest_free = std::max(largest_free, 2.0 * circumradius_[i]);
+    }
+    for (int i = 0; i < n_; ++i) {
+      const Aabb box = bounding_box(local_shape_[i].vertices());
+      const double needed = options_.window.length + 2.0 * largest_free;
+      if (specs_[i].kind != BodyKind::kFree && box.width() > 0.5 * options_.window.length && box.width() < needed) {
+        bad_body(specs_[i], i, "spans " + format_number(box.width()) + " m of a periodic window of " +
+                                   format_number(options_.window.length) + " m; a wall along the window must span at least " +
+                                   format_number(needed) + " m (the window plus a grain at each end)");
+      }
+    }
     for (int i = 0; i < n_; ++i) {
       if (specs_[i].kind == BodyKind::kFree && 2.0 * circumradius_[i] >= 0.5 * options_.window.length) {
         bad_body(specs_[i], i, "is " + format_number(2.0 * circumradius_[i]) + " m across; the periodic window of " +
