@@ -31,6 +31,7 @@ if(KERF_SANITIZE)
   target_link_options(kerf_options INTERFACE -fsanitize=address,undefined)
 endif()
 
+add_subdirectory(proto)
 add_subdirectory(engine)
 
 if(KERF_BUILD_TESTS OR KERF_BUILD_BENCH)

@@ -9,6 +9,8 @@ packages=(
   ninja-build         # the generator the presets use
   libgtest-dev        # unit tests
   libbenchmark-dev    # kerf-bench
+  libprotobuf-dev     # the scene message (proto/)
+  protobuf-compiler   # protoc, run by the build
   python3-matplotlib  # plots (kerf-sim accuracy), with Debian's /usr/bin/python3
   python3-pytest      # the command-line tests
 )

@@ -19,12 +19,31 @@ add_library(kerf_engine STATIC
   world/world.cpp
   world/world_contacts.cpp
   world/world_pairs.cpp
+  scene/standard_normal.cpp
+  scene/grit.cpp
+  scene/size_sampler.cpp
+  scene/voronoi.cpp
+  scene/grain_shapes.cpp
+  physics/fluid/couette.cpp
+  physics/fluid/fluid_forces.cpp
+  physics/fluid/slurry_module.cpp
+  scene/wire_saw_scene.cpp
 )
 target_include_directories(kerf_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kerf_engine PUBLIC kerf_options)
 
+# The scene message (kerf.v1.Scene): reading, defaults, validation, canonical text. Kept out
+# of kerf_engine so that the physics core depends on no serialisation library.
+add_library(kerf_scene_spec STATIC
+  scene_spec/scene_file.cpp
+  scene_spec/scene_defaults.cpp
+  scene_spec/canonical_json.cpp
+  scene_spec/scene_to_world.cpp
+)
+target_link_libraries(kerf_scene_spec PUBLIC kerf_engine kerf_proto)
+
 add_executable(kerf-sim cli/kerf_sim.cpp cli/contact_demo.cpp cli/accuracy.cpp cli/plot.cpp
-               cli/stress.cpp)
-target_link_libraries(kerf-sim PRIVATE kerf_engine)
+               cli/stress.cpp cli/run.cpp)
+target_link_libraries(kerf-sim PRIVATE kerf_engine kerf_scene_spec)
 # Plots come from the Python package in clients/python (see cli/plot.h).
 target_compile_definitions(kerf-sim PRIVATE KERF_PYTHON_DIR="${PROJECT_SOURCE_DIR}/clients/python")

@@ -13,6 +13,7 @@ void print_usage(std::FILE* to) {
       "usage: kerf-sim <command> [options]\n"
       "\n"
       "commands:\n"
+      "  run        one scene: SCENE.json [--set key=value]... [--json]\n"
       "  contact    overlap and contact force of a few built-in polygon pairs\n"
       "  accuracy   error against run time of each integrator over a ladder of time steps\n"
       "             [--json] [--out DIR] [--quick]\n"
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
   }
   const std::string command = argv[1];
   try {
+    if (command == "run") return kerf::cli::run_scene(argc - 2, argv + 2);
     if (command == "contact") return kerf::cli::run_contact_demo(argc - 2, argv + 2);
     if (command == "accuracy") return kerf::cli::run_accuracy(argc - 2, argv + 2);
     if (command == "stress") return kerf::cli::run_stress(argc - 2, argv + 2);

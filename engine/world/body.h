@@ -20,6 +20,12 @@ enum class BodyKind {
 
 enum class Axis { kX = 0, kY = 1 };
 
+// Where a body's contact length a_i (physics.md section 2) comes from.
+enum class ContactLengthRule {
+  kOwn,      // `contact_length` if > 0, else the mean centroid-to-vertex distance (grains)
+  kPartner,  // the partner grain's a_i: for walls (wire, surface), whose own size is arbitrary
+};
+
 struct BodySpec {
   std::string name;          // for messages ("grain 12", "wire")
   BodyKind kind = BodyKind::kFree;
@@ -33,6 +39,7 @@ struct BodySpec {
   double stiffness_size = 0.0;
   // a_i of physics.md section 2; 0 means the mean centroid-to-vertex distance of the shape.
   double contact_length = 0.0;
+  ContactLengthRule contact_length_rule = ContactLengthRule::kOwn;
   Vec2 velocity;                  // initial (or prescribed) velocity of the centroid
   double angular_velocity = 0.0;  // initial (or prescribed) spin, rad/s
   // kLoadControlled: the axis the load acts along, the force (N, along +axis), and the mass

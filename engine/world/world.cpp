@@ -15,6 +15,7 @@ namespace kerf {
 
 struct World::Modules {
   std::unique_ptr<LoadControl> load_control;  // only when a body is load-controlled
+  std::vector<std::unique_ptr<ForceModule>> physics;  // what the scene asked for
 };
 
 namespace {
@@ -51,7 +52,8 @@ void validate_body(const BodySpec& b, int index) {
 
 }  // namespace
 
-World::World(std::vector<BodySpec> bodies, WorldOptions options)
+World::World(std::vector<BodySpec> bodies, WorldOptions options,
+             std::vector<std::unique_ptr<ForceModule>> modules)
     : n_(static_cast<int>(bodies.size())), specs_(std::move(bodies)), options_(options) {
   validate_contact_rules(options_.contact);
   if (options_.window.periodic() && !std::isfinite(options_.window.length)) {
@@ -153,6 +155,7 @@ World::World(std::vector<BodySpec> bodies, WorldOptions options)
 
   modules_ = std::make_unique<Modules>();
   if (any_load) modules_->load_control = std::make_unique<LoadControl>(specs_, n_);
+  modules_->physics = std::move(modules);
 
   skin_ = options_.skin > 0.0 ? options_.skin : 0.1 * (smallest_free_size_ > 0.0 ? smallest_free_size_ : 1.0);
   time_step_ = choose_time_step(*this, options_.time_step, options_.steps_per_collision);
@@ -220,6 +223,15 @@ void World::compute_forces() {
     compute_contact_forces<false>();
   }
   if (modules_->load_control) modules_->load_control->add_forces(q_, v_, force_, time_step_.dt, ledger_);
+  if (!modules_->physics.empty()) {
+    const ModuleContext context{n_, q_, v_, &specs_, &rotated_shape_, time_};
+    for (const auto& module : modules_->physics) {
+      const double work = module->add_forces(context, force_, priming_ ? 0.0 : time_step_.dt);
+      ledger_.work_fluid += work;
+      ledger_.throughput += std::abs(work);
+      ledger_.work_in_magnitude += std::abs(work);
+    }
+  }
   tally_prescribed_work();
   // Accelerations, and the guard against non-finite values: one sum, checked once.
   double sum = 0.0;

@@ -18,6 +18,7 @@
 #include "world/body.h"
 #include "world/contact_pair.h"
 #include "world/energy_ledger.h"
+#include "world/force_module.h"
 #include "world/periodic_window.h"
 #include "world/stability.h"
 
@@ -63,7 +64,9 @@ struct PairListStats {
 class World {
  public:
   // Validates the bodies and options; throws std::invalid_argument naming the body or field.
-  World(std::vector<BodySpec> bodies, WorldOptions options);
+  // `modules` are the physics modules the scene uses (the slurry, ...), in the order they run.
+  World(std::vector<BodySpec> bodies, WorldOptions options,
+        std::vector<std::unique_ptr<ForceModule>> modules = {});
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;

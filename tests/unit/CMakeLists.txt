@@ -35,3 +35,19 @@ kerf_unit_test(test_world
   world/periodic_seam_test.cpp
   world/stress_test.cpp
 )
+kerf_unit_test(test_scene_spec
+  scene_spec/scene_spec_test.cpp
+)
+target_link_libraries(test_scene_spec PRIVATE kerf_scene_spec)
+target_compile_definitions(test_scene_spec PRIVATE KERF_SCENES_DIR="${PROJECT_SOURCE_DIR}/engine/scenes")
+kerf_unit_test(test_scene
+  scene/standard_normal_test.cpp
+  scene/grit_fit_test.cpp
+  scene/size_sampler_test.cpp
+  scene/voronoi_test.cpp
+  scene/grain_shapes_test.cpp
+  scene/scene_input_errors_test.cpp
+)
+kerf_unit_test(test_fluid
+  fluid/fluid_forces_test.cpp
+)

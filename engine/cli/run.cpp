@@ -1,0 +1,170 @@
+// `kerf-sim run SCENE.json [--set key=value]... [--out run.h5] [--json]`: one scene, no server.
+// Progress goes to stderr (simulated time, steps, the removal-rate estimate, the energy
+// residual); the result goes to stdout (a summary, or one JSON object with --json). Ctrl-C
+// stops the run cleanly after the current step and reports what it has.
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "cli/commands.h"
+#include "scene_spec/canonical_json.h"
+#include "scene_spec/scene_defaults.h"
+#include "scene_spec/scene_error.h"
+#include "scene_spec/scene_file.h"
+#include "scene_spec/scene_to_world.h"
+#include "util/format.h"
+
+namespace kerf::cli {
+
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_interrupt(int) { g_interrupted = true; }
+
+std::string hex64(uint64_t x) {
+  char buffer[17];
+  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(x));
+  return buffer;
+}
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out.push_back('\\');
+    out.push_back(c);
+  }
+  return out + "\"";
+}
+
+struct Options {
+  std::string scene_path;
+  std::vector<std::string> overrides;
+  std::string out;
+  bool json = false;
+};
+
+int usage(const char* problem) {
+  std::fprintf(stderr, "kerf-sim run: %s\nusage: kerf-sim run SCENE.json [--set key=value]... [--out run.h5] [--json]\n",
+               problem);
+  return 2;
+}
+
+}  // namespace
+
+int run_scene(int argc, char** argv) {
+  Options o;
+  for (int k = 0; k < argc; ++k) {
+    const std::string a = argv[k];
+    if (a == "--json") {
+      o.json = true;
+    } else if (a == "--set" && k + 1 < argc) {
+      o.overrides.push_back(argv[++k]);
+    } else if (a.rfind("--set=", 0) == 0) {
+      o.overrides.push_back(a.substr(6));
+    } else if (a == "--out" && k + 1 < argc) {
+      o.out = argv[++k];
+    } else if (!a.empty() && a[0] != '-' && o.scene_path.empty()) {
+      o.scene_path = a;
+    } else {
+      return usage(("unknown or incomplete option '" + a + "'").c_str());
+    }
+  }
+  if (o.scene_path.empty()) return usage("no scene file given");
+  if (!o.out.empty()) {
+    std::fprintf(stderr, "kerf-sim run: --out: HDF5 output is not implemented yet\n");
+    return 2;
+  }
+
+  kerf::v1::Scene scene;
+  try {
+    kerf::v1::Scene given = load_scene_file(o.scene_path);
+    for (const std::string& set : o.overrides) apply_override(given, set);
+    scene = resolve_defaults(given);
+    validate_scene(scene);
+  } catch (const SceneError& e) {
+    std::fprintf(stderr, "kerf-sim run: %s\n", e.what());
+    return 2;
+  }
+
+  std::vector<std::string> warnings;
+  if (scene.fracture().enabled()) {
+    warnings.push_back("fracture is not implemented yet: no material is removed, the removal rate is 0");
+  }
+  for (const std::string& w : warnings) std::fprintf(stderr, "kerf-sim run: warning: %s\n", w.c_str());
+
+  WireSawScene built = build_wire_saw_scene(wire_saw_spec(scene));
+  World world(std::move(built.bodies), built.options, std::move(built.modules));
+  std::fprintf(stderr, "kerf-sim run: %d grains, %d surface blocks; %s\n", built.grain_count, built.surface_count,
+               world.time_step_choice().reason.c_str());
+
+  std::signal(SIGINT, on_interrupt);
+  const double t_end = scene.run().sim_time_s();
+  const double wall_limit = scene.run().wall_time_limit_s();
+  const double progress_every = scene.output().progress_interval_s();
+  const auto start = std::chrono::steady_clock::now();
+  auto last_progress = start;
+  std::string stop_reason = "sim_time";
+  std::string error;
+  auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  try {
+    while (world.time() < t_end) {
+      world.step();
+      if ((world.steps() & 255) != 0) continue;  // clocks and signals every 256 steps
+      if (g_interrupted) {
+        stop_reason = "interrupted";
+        break;
+      }
+      const auto now = std::chrono::steady_clock::now();
+      if (wall_limit > 0.0 && wall() >= wall_limit) {
+        stop_reason = "wall_time_limit";
+        break;
+      }
+      if (std::chrono::duration<double>(now - last_progress).count() >= progress_every) {
+        last_progress = now;
+        const EnergyLedger e = world.energy();
+        std::fprintf(stderr, "\r[%5.1f%%] t = %.4g / %.4g s  steps %lld  removal rate 0 +- 0 m/s  residual %.2g  wire y %.4g um ",
+                     100.0 * world.time() / t_end, world.time(), t_end, world.steps(), e.relative_residual(),
+                     1e6 * world.position(built.wire).y);
+      }
+    }
+  } catch (const SimulationError& e) {
+    stop_reason = "unstable";
+    error = e.what();
+  }
+  std::fprintf(stderr, "\n");
+  std::signal(SIGINT, SIG_DFL);
+
+  const EnergyLedger e = world.energy();
+  const double wall_s = wall();
+  const double rate = 0.0, rate_error = 0.0, rz = 0.0;
+  const double preston = rate / (scene.wire().pressure_pa() * scene.wire().speed_m_per_s());
+  if (o.json) {
+    std::printf("{\"removal_rate_m_per_s\": %s, \"removal_rate_stderr_m_per_s\": %s, \"rz_m\": %s, "
+                "\"preston_m2_per_n\": %s, \"sim_time_s\": %s, \"steps\": %lld, \"wall_s\": %s, "
+                "\"removal_events\": 0, \"state_digest\": \"%s\", \"dt_s\": %s, \"time_step_reason\": %s, "
+                "\"energy_relative_residual\": %s, \"max_overlap_fraction\": %s, \"stop_reason\": \"%s\", "
+                "\"error\": %s, \"warnings\": [",
+                format_number(rate).c_str(), format_number(rate_error).c_str(), format_number(rz).c_str(),
+                format_number(preston).c_str(), format_number(world.time()).c_str(), world.steps(),
+                format_number(wall_s).c_str(), hex64(world.state_digest()).c_str(), format_number(world.dt()).c_str(),
+                json_string(world.time_step_choice().reason).c_str(), format_number(e.relative_residual()).c_str(),
+                format_number(world.max_overlap_fraction()).c_str(), stop_reason.c_str(),
+                error.empty() ? "null" : json_string(error).c_str());
+    for (size_t k = 0; k < warnings.size(); ++k) std::printf("%s%s", k ? ", " : "", json_string(warnings[k]).c_str());
+    std::printf("], \"scene\": %s}\n", canonical_json(scene).c_str());
+  } else {
+    std::printf("simulated %.4g s in %lld steps (%.3g s wall, stopped: %s)\n", world.time(), world.steps(), wall_s,
+                stop_reason.c_str());
+    std::printf("removal rate %.4g +- %.2g m/s, Rz %.4g m, Preston %.4g m^2/N, removal events 0\n", rate, rate_error,
+                rz, preston);
+    std::printf("energy residual %.3g, largest overlap %.3g of a body, state %s\n", e.relative_residual(),
+                world.max_overlap_fraction(), hex64(world.state_digest()).c_str());
+    if (!error.empty()) std::printf("error: %s\n", error.c_str());
+  }
+  return stop_reason == "unstable" ? 1 : 0;
+}
+
+}  // namespace kerf::cli

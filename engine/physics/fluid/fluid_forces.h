@@ -1,0 +1,93 @@
+// The slurry's forces on one grain (physics.md section 3, Eq. 3-5): drag, Saffman lift and
+// shear torque in the Couette flow of couette.h. Pure functions: the world's step loop calls
+// them per grain per step; nothing is allocated and the vertices are read once.
+//
+// The grain is a strip model: at each height y of its projected height h_i, the vertical
+// extent from its lowest to its highest vertex [y_lo, y_hi] (physics.md), a plate of height
+// dy and depth d_i out of plane meets the slip velocity
+//
+//   v_rel(y) = u(y) - v_x                          (u from couette.h, v_x the grain's)
+//   dF_x     = 1/2 rho_f c_d d_i v_rel(y) |v_rel(y)| dy
+//
+// Only the extent enters, not the outline between it. The flow has no feedback: it is the
+// same for every grain, whatever the grains do.
+//
+// Drag:   F_drag = integral over [y_lo, y_hi] of dF_x (along x).
+// Torque: M = -integral (y - y_c) dF_x, counter-clockwise positive, about the centroid.
+//   An x-force at height y has the z-moment cross(r, F) = -(y - y_c) F_x (the same cross
+//   product the contact law uses): a push along +x above the centroid turns the grain
+//   clockwise. physics.md writes M = +integral (y - y_c) dF, which with counter-clockwise
+//   positive angles spins a grain against the shear (a grain in a flow faster above it would
+//   turn counter-clockwise, the wrong way for u increasing with y). The right-handed sign is
+//   the default; ShearTorqueSign::kAsWrittenInPhysicsMd keeps the literal reading.
+// Both integrals are closed forms: v_rel is linear in y, so v|v| is piecewise quadratic.
+//   The interval is split at the root of v_rel when it lies inside, and each piece, where
+//   v|v| = sign * v^2, is integrated exactly from its end values (no division by the shear
+//   rate, so g -> 0 is exact, and no quadrature).
+//
+// Lift (Saffman 1965): F_lift = 6.46 eta a^2 |v_rel(y_c)| sqrt(|g| / nu_f),
+//   nu_f = eta / rho_f, a = d_i / 2, v_rel at the centroid height y_c, along y.
+//   Direction: the vector form of Saffman's force, 6.46 eta a^2 sqrt(1/(nu_f |g|)) *
+//   (v_rel x omega) with the vorticity omega = -g e_z, has the y-component
+//   F_y = 6.46 eta a^2 sqrt(|g| / nu_f) * sign(g) * v_rel(y_c).
+//   For a wire moving along +x (g > 0) that is physics.md's rule, toward the wire (+y)
+//   where the fluid leads the grain (v_rel > 0), and away from it (-y, toward the surface)
+//   where the grain leads the fluid (v_rel < 0): Saffman's force changes sign with the slip
+//   velocity, a grain faster than the fluid migrates to slower streamlines. The sign(g)
+//   factor makes the rule mirror-symmetric: with the wire moving along -x (g < 0) the fluid
+//   leads the grain when v_rel < 0 and the lift again points toward the wire. So reversing
+//   wire and grain velocities flips drag and torque and leaves the lift unchanged.
+//
+// What the model leaves out (physics.md's, kept here): no drag on the grain's y-motion, no
+// drag from the grain's own rotation (the torque does not depend on omega), and u continued
+// linearly outside the gap.
+#pragma once
+
+#include <span>
+
+#include "geometry/polygon.h"
+#include "geometry/vec2.h"
+#include "physics/fluid/couette.h"
+
+namespace kerf {
+
+enum class ShearTorqueSign {
+  kRightHanded,            // M = -integral (y - y_c) dF_x: the z-moment of the strip forces
+  kAsWrittenInPhysicsMd,   // M = +integral (y - y_c) dF_x: physics.md's formula, literally
+};
+
+struct FluidModel {
+  ShearTorqueSign torque_sign = ShearTorqueSign::kRightHanded;
+};
+
+struct FluidLoad {
+  double drag_x = 0.0;   // N, along x, acting at the centroid
+  double lift_y = 0.0;   // N, along y (> 0 toward the wire)
+  double torque = 0.0;   // N m, about the centroid, counter-clockwise positive
+
+  Vec2 force() const { return {drag_x, lift_y}; }
+};
+
+// `vertices` and `centroid` in the world frame (only their y-coordinates matter), `velocity`
+// the centroid's, `depth` the grain's size d_i (m), which is both its depth out of plane
+// and, halved, Saffman's radius a. Throws std::invalid_argument naming the offending input if
+// velocity, depth (> 0), a vertex or the centroid is not finite, the vertices have no
+// vertical extent, or flow or slurry fail validate_couette_flow / validate_slurry_properties.
+FluidLoad fluid_forces(std::span<const Vec2> vertices, Vec2 centroid, Vec2 velocity,
+                       double depth, const CouetteFlow& flow, const SlurryProperties& slurry,
+                       const FluidModel& model = {});
+
+inline FluidLoad fluid_forces(const ConvexPolygon& polygon, Vec2 centroid, Vec2 velocity,
+                              double depth, const CouetteFlow& flow,
+                              const SlurryProperties& slurry, const FluidModel& model = {}) {
+  return fluid_forces(polygon.vertices(), centroid, velocity, depth, flow, slurry, model);
+}
+
+// The rate at which the fluid does work on the grain, W: drag_x v_x + lift_y v_y + M omega
+// (omega counter-clockwise, rad/s). For the energy ledger's work_fluid; negative when the
+// fluid brakes the grain.
+inline double fluid_power(const FluidLoad& load, Vec2 velocity, double angular_velocity) {
+  return load.drag_x * velocity.x + load.lift_y * velocity.y + load.torque * angular_velocity;
+}
+
+}  // namespace kerf

@@ -1,0 +1,42 @@
+#include "physics/fluid/slurry_module.h"
+
+namespace kerf {
+
+SlurryModule::SlurryModule(SlurryProperties properties, FluidModel model, int wire,
+                           double wire_bottom_offset, double surface_line)
+    : properties_(properties),
+      model_(model),
+      wire_(wire),
+      wire_bottom_offset_(wire_bottom_offset),
+      surface_line_(surface_line) {
+  validate_slurry_properties(properties_);
+}
+
+double SlurryModule::add_forces(const ModuleContext& c, std::span<double> force, double dt) {
+  const int n = c.bodies;
+  CouetteFlow flow;
+  flow.y_surface = surface_line_;
+  flow.y_wire = c.position(wire_).y - wire_bottom_offset_;
+  flow.wire_speed = c.velocity(wire_).x;
+  if (!(flow.gap() > 0.0)) return 0.0;  // the wire on the surface: no fluid layer left
+  double work = 0.0;
+  const std::vector<BodySpec>& specs = *c.specs;
+  for (int i = 0; i < n; ++i) {
+    if (specs[i].kind != BodyKind::kFree) continue;
+    const Vec2 centre = c.position(i);
+    const ConvexPolygon& shape = (*c.rotated_shapes)[i];
+    // The grain's vertices in the world frame, on the stack.
+    Vec2 vertices[kMaxPolygonVertices];
+    for (int k = 0; k < shape.size(); ++k) vertices[k] = shape[k] + centre;
+    const Vec2 velocity = c.velocity(i);
+    const FluidLoad load = fluid_forces(std::span<const Vec2>(vertices, shape.size()), centre, velocity,
+                                        specs[i].depth, flow, properties_, model_);
+    force[i] += load.drag_x;
+    force[n + i] += load.lift_y;
+    force[2 * n + i] += load.torque;
+    work += (load.drag_x * velocity.x + load.lift_y * velocity.y + load.torque * c.angular_velocity(i)) * dt;
+  }
+  return work;
+}
+
+}  // namespace kerf

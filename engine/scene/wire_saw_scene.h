@@ -1,0 +1,51 @@
+// The wire-sawing scene of physics.md section 1, built from its parameters: a row of static
+// silicon blocks along the bottom of a window periodic in x, grains (Voronoi cells scaled to
+// sizes drawn from the grit's lognormal) placed without overlap above it, and the wire on top:
+// a load-controlled steel strip pressed down by p0 L D and dragged along x at v_wire.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "physics/fluid/couette.h"
+#include "scene/grit.h"
+#include "world/world.h"
+
+namespace kerf {
+
+struct WireSawSpec {
+  uint64_t seed = 1;
+  double window_length = 500e-6;  // L, m
+  int grain_count = 40;
+  LognormalSize grain_sizes;      // ln(d / 1 um) ~ N(mu, sigma^2)
+  int lloyd_iterations = 2;
+  const Material* grain_material = nullptr;
+  double wire_speed = 10.0;       // m/s
+  double pressure = 1e5;          // Pa
+  double slice_depth = 0.0;       // D, m; 0: the median grain size exp(mu) um (physics.md)
+  double wire_thickness = 120e-6; // m: the wire's y-inertia is a steel strip L x D x this
+  const Material* wire_material = nullptr;
+  double block_length = 25e-6;    // m, surface blocks
+  double block_height = 25e-6;
+  const Material* surface_material = nullptr;
+  bool slurry = true;
+  SlurryProperties slurry_properties;
+  WorldOptions world;             // contact rules, integrator, time step (window is set here)
+};
+
+struct WireSawScene {
+  std::vector<BodySpec> bodies;
+  WorldOptions options;
+  std::vector<std::unique_ptr<ForceModule>> modules;
+  int wire = 0;
+  int first_surface = 0, surface_count = 0;
+  int first_grain = 0, grain_count = 0;
+  double slice_depth = 0.0;     // D in use, m
+  double load = 0.0;            // p0 L D, N
+  double surface_top = 0.0;     // y of the surface's top at t = 0, m
+};
+
+WireSawScene build_wire_saw_scene(const WireSawSpec& spec);
+
+}  // namespace kerf

@@ -1,0 +1,76 @@
+#include "scene_spec/canonical_json.h"
+
+#include <algorithm>
+#include <vector>
+
+#include "util/format.h"
+
+namespace kerf {
+
+namespace pb = google::protobuf;
+
+namespace {
+
+std::string number(double x) { return format_number(x == 0.0 ? 0.0 : x); }  // -0 -> 0
+
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') {
+      out.push_back('\\');
+      out.push_back(c);
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      static const char* hex = "0123456789abcdef";
+      out += "\\u00";
+      out.push_back(hex[(c >> 4) & 0xf]);
+      out.push_back(hex[c & 0xf]);
+    } else {
+      out.push_back(c);
+    }
+  }
+  return out + "\"";
+}
+
+void write(const pb::Message& m, bool skip_output, std::string& out) {
+  const pb::Descriptor* d = m.GetDescriptor();
+  const pb::Reflection* r = m.GetReflection();
+  std::vector<const pb::FieldDescriptor*> fields;
+  for (int k = 0; k < d->field_count(); ++k) {
+    const pb::FieldDescriptor* f = d->field(k);
+    if (skip_output && f->message_type() == kerf::v1::Output::descriptor()) continue;
+    if (f->has_presence() && !r->HasField(m, f)) continue;
+    fields.push_back(f);
+  }
+  std::sort(fields.begin(), fields.end(),
+            [](const pb::FieldDescriptor* a, const pb::FieldDescriptor* b) { return a->name() < b->name(); });
+  out.push_back('{');
+  for (size_t k = 0; k < fields.size(); ++k) {
+    const pb::FieldDescriptor* f = fields[k];
+    if (k) out.push_back(',');
+    out += quoted(f->name());
+    out.push_back(':');
+    switch (f->cpp_type()) {
+      case pb::FieldDescriptor::CPPTYPE_DOUBLE: out += number(r->GetDouble(m, f)); break;
+      case pb::FieldDescriptor::CPPTYPE_FLOAT: out += number(r->GetFloat(m, f)); break;
+      case pb::FieldDescriptor::CPPTYPE_UINT32: out += std::to_string(r->GetUInt32(m, f)); break;
+      case pb::FieldDescriptor::CPPTYPE_UINT64: out += std::to_string(r->GetUInt64(m, f)); break;
+      case pb::FieldDescriptor::CPPTYPE_INT32: out += std::to_string(r->GetInt32(m, f)); break;
+      case pb::FieldDescriptor::CPPTYPE_INT64: out += std::to_string(r->GetInt64(m, f)); break;
+      case pb::FieldDescriptor::CPPTYPE_BOOL: out += r->GetBool(m, f) ? "true" : "false"; break;
+      case pb::FieldDescriptor::CPPTYPE_STRING: out += quoted(r->GetString(m, f)); break;
+      case pb::FieldDescriptor::CPPTYPE_ENUM: out += quoted(r->GetEnum(m, f)->name()); break;
+      case pb::FieldDescriptor::CPPTYPE_MESSAGE: write(r->GetMessage(m, f), false, out); break;
+    }
+  }
+  out.push_back('}');
+}
+
+}  // namespace
+
+std::string canonical_json(const kerf::v1::Scene& resolved, CanonicalPart part) {
+  std::string out;
+  write(resolved, part == CanonicalPart::kPhysicsOnly, out);
+  return out;
+}
+
+}  // namespace kerf

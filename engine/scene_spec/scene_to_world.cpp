@@ -1,0 +1,58 @@
+#include "scene_spec/scene_to_world.h"
+
+#include "contact/material.h"
+#include "scene_spec/scene_error.h"
+
+namespace kerf {
+
+namespace {
+
+const Material* builtin(const std::string& name, const char* path) {
+  // The built-in materials live as long as the program: one copy each.
+  static const std::vector<Material> materials = builtin_materials();
+  for (const Material& m : materials) {
+    if (m.name == name) return &m;
+  }
+  throw SceneError(path, std::string(path) + " = '" + name + "' is not a built-in material");
+}
+
+}  // namespace
+
+WireSawSpec wire_saw_spec(const kerf::v1::Scene& s) {
+  WireSawSpec w;
+  w.seed = s.seed();
+  w.window_length = s.window().length_um() * 1e-6;
+  w.grain_count = static_cast<int>(s.grains().count());
+  w.grain_sizes = s.grains().has_lognormal_mu()
+                      ? lognormal_size(s.grains().lognormal_mu(), s.grains().lognormal_sigma())
+                      : fit_lognormal(require_grit(s.grains().grit()).sizes);
+  w.lloyd_iterations = static_cast<int>(s.grains().lloyd_iterations());
+  w.grain_material = builtin(s.grains().material(), "grains.material");
+  w.wire_speed = s.wire().speed_m_per_s();
+  w.pressure = s.wire().pressure_pa();
+  w.slice_depth = s.wire().slice_depth_um() * 1e-6;
+  w.wire_thickness = s.wire().thickness_um() * 1e-6;
+  w.wire_material = builtin(s.wire().material(), "wire.material");
+  w.block_length = s.surface().block_length_um() * 1e-6;
+  w.block_height = s.surface().block_height_um() * 1e-6;
+  w.surface_material = builtin(s.surface().material(), "surface.material");
+  w.slurry = s.slurry().enabled();
+  w.slurry_properties.viscosity = s.slurry().viscosity_pa_s();
+  w.slurry_properties.density = s.slurry().density_kg_per_m3();
+  w.slurry_properties.drag_coefficient = s.slurry().drag_coefficient();
+
+  ContactRules& c = w.world.contact;
+  c.normal_restitution = s.contact().normal_restitution();
+  c.stiffness_size_fraction = s.contact().stiffness_size_fraction();
+  c.stiffness_rule = s.contact().stiffness_rule() == "arithmetic_mean" ? PairStiffnessRule::kArithmeticMean
+                                                                       : PairStiffnessRule::kSeries;
+  c.friction_rule = s.contact().friction_rule() == "arithmetic_mean" ? PairFrictionRule::kArithmeticMean
+                                                                     : PairFrictionRule::kMinimum;
+  c.clamp_tensile_normal_force = s.contact().clamp_tensile_normal_force();
+  w.world.integrator = s.numerics().integrator() == "gear5" ? IntegratorKind::kGear5 : IntegratorKind::kVelocityVerlet;
+  w.world.time_step = s.numerics().time_step_s();
+  w.world.steps_per_collision = static_cast<int>(s.numerics().steps_per_collision());
+  return w;
+}
+
+}  // namespace kerf

@@ -1,0 +1,38 @@
+// A physics module of the step loop: something that adds forces to bodies every step (the
+// slurry now; others later). A scene that does not use a module does not create it, so it
+// costs nothing; one that does pays only for its own loop.
+#pragma once
+
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "geometry/polygon.h"
+#include "world/body.h"
+
+namespace kerf {
+
+// What a module may read of the world at the point where forces are evaluated.
+struct ModuleContext {
+  int bodies = 0;
+  std::span<const double> q;  // [x..., y..., phi...]
+  std::span<const double> v;
+  const std::vector<BodySpec>* specs = nullptr;
+  const std::vector<ConvexPolygon>* rotated_shapes = nullptr;  // vertices about each centroid
+  double time = 0.0;
+
+  Vec2 position(int i) const { return {q[i], q[bodies + i]}; }
+  Vec2 velocity(int i) const { return {v[i], v[bodies + i]}; }
+  double angular_velocity(int i) const { return v[2 * bodies + i]; }
+};
+
+class ForceModule {
+ public:
+  virtual ~ForceModule() = default;
+  virtual std::string_view name() const = 0;
+  // Adds forces and torques to `force` ([fx..., fy..., torque...]) and returns the work they
+  // do on the bodies over the step dt, for the energy ledger.
+  virtual double add_forces(const ModuleContext& context, std::span<double> force, double dt) = 0;
+};
+
+}  // namespace kerf

@@ -1,0 +1,88 @@
+// Sizes drawn from the fitted lognormal: their distribution, and their determinism.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+#include "scene/grit.h"
+#include "scene/size_sampler.h"
+#include "scene/unit_uniform.h"
+
+namespace kerf {
+namespace {
+
+constexpr int kSamples = 100000;
+constexpr std::uint64_t kSeed = 20130101;
+
+TEST(SizeSampler, KolmogorovSmirnovAgainstTheFittedLognormal) {
+  // One seed per grit: the KS statistic is invariant under the monotone map from u to d, so
+  // with a shared seed all four grits would repeat one test of the same uniforms.
+  std::uint64_t seed = kSeed;
+  for (const Grit& grit : fepa_grits()) {
+    const LognormalSize fit = fit_lognormal(grit.sizes);
+    std::mt19937_64 rng(seed++);
+    std::vector<double> d_um = draw_sizes_m(fit, kSamples, rng);
+    for (double& d : d_um) d *= 1e6;
+    std::sort(d_um.begin(), d_um.end());
+    // Two-sided KS statistic: the largest gap between the empirical CDF (a step from i/n to
+    // (i+1)/n at the i-th sorted sample) and the lognormal CDF.
+    double ks = 0.0;
+    const double n = kSamples;
+    for (int i = 0; i < kSamples; ++i) {
+      const double f = lognormal_cdf(fit, d_um[i]);
+      ks = std::max({ks, f - i / n, (i + 1) / n - f});
+    }
+    const double critical = 1.63 / std::sqrt(n);  // 1 % level
+    std::printf("[ measured ] %s: KS statistic %.5f (1 %% critical value %.5f), n = %d\n",
+                std::string(grit.name).c_str(), ks, critical, kSamples);
+    EXPECT_LT(ks, critical) << grit.name;
+  }
+}
+
+TEST(SizeSampler, MeanAndVarianceOfLogSizeMatchMuAndSigma) {
+  const LognormalSize fit = fit_lognormal(require_grit("F500").sizes);
+  std::mt19937_64 rng(kSeed + 1);
+  const std::vector<double> d_m = draw_sizes_m(fit, kSamples, rng);
+  double sum = 0.0;
+  for (double d : d_m) sum += std::log(d * 1e6);
+  const double mean = sum / kSamples;
+  double ss = 0.0;
+  for (double d : d_m) ss += (std::log(d * 1e6) - mean) * (std::log(d * 1e6) - mean);
+  const double variance = ss / (kSamples - 1);
+  // Standard errors of a normal sample's mean and variance.
+  const double se_mean = fit.sigma / std::sqrt(double(kSamples));
+  const double se_variance = fit.sigma * fit.sigma * std::sqrt(2.0 / (kSamples - 1));
+  std::printf("[ measured ] F500 ln d: mean %.5f (mu %.5f, %.2f SE), variance %.5f (sigma^2 %.5f, %.2f SE)\n",
+              mean, fit.mu, (mean - fit.mu) / se_mean, variance, fit.sigma * fit.sigma,
+              (variance - fit.sigma * fit.sigma) / se_variance);
+  EXPECT_NEAR(mean, fit.mu, 4.0 * se_mean);
+  EXPECT_NEAR(variance, fit.sigma * fit.sigma, 4.0 * se_variance);
+}
+
+TEST(SizeSampler, SameSeedSameSizesDifferentSeedDifferentSizes) {
+  const LognormalSize fit = fit_lognormal(require_grit("F800").sizes);
+  std::mt19937_64 a(7), b(7), c(8);
+  const std::vector<double> sa = draw_sizes_m(fit, 1000, a);
+  const std::vector<double> sb = draw_sizes_m(fit, 1000, b);
+  const std::vector<double> sc = draw_sizes_m(fit, 1000, c);
+  EXPECT_EQ(sa, sb);
+  EXPECT_NE(sa, sc);
+  for (double d : sa) EXPECT_TRUE(std::isfinite(d) && d > 0.0);
+}
+
+TEST(UnitUniform, IsBuiltFromTheStandardisedEngineOutputs) {
+  // mt19937_64's outputs are fixed by the standard (its first for the default seed is
+  // 14514284786278117030), so these doubles are the same with every standard library.
+  std::mt19937_64 rng;  // default seed 5489
+  const double u = uniform_open01(rng);
+  EXPECT_EQ(u, (double(14514284786278117030ULL >> 12) + 0.5) * 0x1.0p-52);
+  // The extremes stay strictly inside (0, 1).
+  EXPECT_GT((0.0 + 0.5) * 0x1.0p-52, 0.0);
+  EXPECT_LT((double((~0ULL) >> 12) + 0.5) * 0x1.0p-52, 1.0);
+}
+
+}  // namespace
+}  // namespace kerf
