@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -14,12 +13,14 @@ namespace kerf {
 namespace {
 
 // Vertices closer than this (relative to the cell's extent) are one vertex: they come from a
-// bisector passing within rounding of an existing vertex. Far above rounding (1e-16), far
-// below any real Voronoi edge, and above convex_polygon_defect's 1e-12 so the result passes it.
+// bisector passing within rounding of an existing vertex (four sites on one circle, as in a
+// grid). Far above rounding (1e-16), far below any real Voronoi edge of random sites, and above
+// convex_polygon_defect's 1e-12 so that the result passes it.
 constexpr double kMergeRelative = 1e-10;
 // A vertex whose turn has |sin| below this is on a straight edge and is dropped; stricter than
 // convex_polygon_defect's 1e-10 so that what is kept passes it. Dropping it moves the edge by
-// at most ~1e-9 of its length: far below the 1e-9 area tolerance of a tiling.
+// at most ~1e-9 of its length: far below the 1e-9 area tolerance of a tiling (though the
+// neighbour then no longer shares that edge bit for bit; random sites make this ~1e-9 rare).
 constexpr double kCollinearSin = 1e-9;
 // Redraws of the sites before giving up (a failed draw has never been observed).
 constexpr int kMaxDraws = 16;

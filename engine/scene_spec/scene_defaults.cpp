@@ -64,7 +64,7 @@ v1::Scene resolve_defaults(v1::Scene s) {
   if (!n->has_steps_per_collision()) n->set_steps_per_collision(50);
 
   v1::Run* r = s.mutable_run();
-  if (!r->has_sim_time_s()) r->set_sim_time_s(2e-6);
+  if (!r->has_sim_time_s()) r->set_sim_time_s(1e-4);
   if (!r->has_wall_time_limit_s()) r->set_wall_time_limit_s(0.0);
   if (!r->has_target_rel_error()) r->set_target_rel_error(0.0);
 

@@ -2,6 +2,7 @@
 import csv
 import json
 import math
+import pathlib
 import struct
 
 
@@ -56,3 +57,38 @@ def test_stress_table_all_cases_as_expected(kerf_sim):
         assert row["as_expected"], row
         if row["outcome"] == "stopped":
             assert "bod" in row["message"], row
+
+
+SCENES = pathlib.Path(__file__).resolve().parents[2] / "engine" / "scenes"
+CONTRACT_KEYS = {"removal_rate_m_per_s", "removal_rate_stderr_m_per_s", "rz_m", "preston_m2_per_n",
+                 "sim_time_s", "steps", "wall_s", "removal_events", "state_digest"}
+
+
+def run_json(kerf_sim, scene, *sets):
+    args = ["run", str(SCENES / scene), "--json"]
+    for s in sets:
+        args += ["--set", s]
+    return json.loads(kerf_sim(*args).stdout)
+
+
+def test_run_reports_the_contract_and_is_deterministic(kerf_sim):
+    first = run_json(kerf_sim, "fluid_only.json", "run.sim_time_s=2e-7")
+    assert CONTRACT_KEYS <= set(first)
+    assert math.isclose(first["sim_time_s"], 2e-7, rel_tol=1e-3)
+    assert first["steps"] > 0 and first["stop_reason"] == "sim_time"
+    # The same scene and seed give the same final state, bit for bit.
+    assert run_json(kerf_sim, "fluid_only.json", "run.sim_time_s=2e-7")["state_digest"] == first["state_digest"]
+    # Another seed gives another state; the resolved scene records the override.
+    other = run_json(kerf_sim, "fluid_only.json", "run.sim_time_s=2e-7", "seed=6")
+    assert other["state_digest"] != first["state_digest"]
+    assert other["scene"]["seed"] == 6
+
+
+def test_run_refuses_bad_input_with_one_clear_line(kerf_sim, tmp_path):
+    bad = kerf_sim("run", str(SCENES / "reference.json"), "--set", "wire.speed_m_per_s=-3", check=False)
+    assert bad.returncode == 2
+    assert "wire.speed_m_per_s = -3 is out of range" in bad.stderr
+    typo = tmp_path / "typo.json"
+    typo.write_text('{"wire": {"speeed_m_per_s": 3}}')
+    result = kerf_sim("run", str(typo), check=False)
+    assert result.returncode == 2 and "speeed_m_per_s" in result.stderr
