@@ -19,6 +19,11 @@ add_library(kerf_engine STATIC
   world/world.cpp
   world/world_contacts.cpp
   world/world_pairs.cpp
+  physics/fracture/indentation.cpp
+  physics/fracture/event_rule.cpp
+  physics/fracture/fragment.cpp
+  physics/fracture/surface_cut.cpp
+  physics/fracture/fracture_module.cpp
   scene/standard_normal.cpp
   scene/grit.cpp
   scene/size_sampler.cpp
@@ -28,6 +33,9 @@ add_library(kerf_engine STATIC
   physics/fluid/fluid_forces.cpp
   physics/fluid/slurry_module.cpp
   scene/wire_saw_scene.cpp
+  measure/removal_rate.cpp
+  measure/roughness.cpp
+  measure/depth_statistics.cpp
 )
 target_include_directories(kerf_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kerf_engine PUBLIC kerf_options)

@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "measure/removal_rate.h"
+#include "measure/roughness.h"
 #include "scene_spec/canonical_json.h"
 #include "scene_spec/scene_defaults.h"
 #include "scene_spec/scene_error.h"
@@ -90,13 +92,15 @@ int run_scene(int argc, char** argv) {
   }
 
   std::vector<std::string> warnings;
-  if (scene.fracture().enabled()) {
-    warnings.push_back("fracture is not implemented yet: no material is removed, the removal rate is 0");
-  }
-  for (const std::string& w : warnings) std::fprintf(stderr, "kerf-sim run: warning: %s\n", w.c_str());
-
   WireSawScene built = build_wire_saw_scene(wire_saw_spec(scene));
-  World world(std::move(built.bodies), built.options, std::move(built.modules));
+  const FractureModule* fracture = built.fracture;
+  World world(std::move(built.bodies), built.options, std::move(built.modules), std::move(built.observers));
+  const double length = scene.window().length_um() * 1e-6;
+  // The mean surface position: where the blocks' tops were, lowered by what fracture removed
+  // (exactly the area cut out, spread over the window).
+  auto surface_position = [&] { return built.surface_top - (fracture ? fracture->removed_area() / length : 0.0); };
+  RemovalRateEstimator rate_estimator;
+  const long long sample_every = 16;
   std::fprintf(stderr, "kerf-sim run: %d grains, %d surface blocks; %s\n", built.grain_count, built.surface_count,
                world.time_step_choice().reason.c_str());
 
@@ -112,6 +116,7 @@ int run_scene(int argc, char** argv) {
   try {
     while (world.time() < t_end) {
       world.step();
+      if (world.steps() % sample_every == 0) rate_estimator.add(world.time(), surface_position());
       if ((world.steps() & 255) != 0) continue;  // clocks and signals every 256 steps
       if (g_interrupted) {
         stop_reason = "interrupted";
@@ -125,9 +130,16 @@ int run_scene(int argc, char** argv) {
       if (std::chrono::duration<double>(now - last_progress).count() >= progress_every) {
         last_progress = now;
         const EnergyLedger e = world.energy();
-        std::fprintf(stderr, "\r[%5.1f%%] t = %.4g / %.4g s  steps %lld  removal rate 0 +- 0 m/s  residual %.2g  wire y %.4g um ",
-                     100.0 * world.time() / t_end, world.time(), t_end, world.steps(), e.relative_residual(),
-                     1e6 * world.position(built.wire).y);
+        const RemovalRateEstimate r = rate_estimator.batch_means();
+        std::fprintf(stderr, "\r[%5.1f%%] t = %.4g / %.4g s  steps %lld  events %zu  removal rate %.3g +- %.2g m/s  residual %.2g ",
+                     100.0 * world.time() / t_end, world.time(), t_end, world.steps(),
+                     fracture ? fracture->events().size() : size_t{0}, r.rate_m_per_s,
+                     r.has_error() ? r.standard_error_m_per_s : 0.0, e.relative_residual());
+        const double target = scene.run().target_rel_error();
+        if (target > 0.0 && r.has_error() && r.rate_m_per_s > 0.0 && r.relative_error <= target) {
+          stop_reason = "target_rel_error";
+          break;
+        }
       }
     }
   } catch (const SimulationError& e) {
@@ -139,27 +151,48 @@ int run_scene(int argc, char** argv) {
 
   const EnergyLedger e = world.energy();
   const double wall_s = wall();
-  const double rate = 0.0, rate_error = 0.0, rz = 0.0;
+  const RemovalRateEstimate estimate = rate_estimator.batch_means();
+  const double rate = estimate.rate_m_per_s;
+  const double rate_error = estimate.has_error() ? estimate.standard_error_m_per_s : 0.0;
+  std::vector<ConvexPolygon> surface;
+  for (int s = built.first_surface; s < built.first_surface + built.surface_count; ++s) {
+    if (world.active(s)) surface.push_back(world.polygon(s));
+  }
+  const double rz = roughness_rz(surface_profile(surface, built.options.window, built.surface_top - built.block_height));
   const double preston = rate / (scene.wire().pressure_pa() * scene.wire().speed_m_per_s());
+  const size_t events = fracture ? fracture->events().size() : 0;
+  double deepest_median_crack = 0.0, mean_median_crack = 0.0;
+  if (fracture) {
+    for (const RemovalEvent& ev : fracture->events()) {
+      deepest_median_crack = std::max(deepest_median_crack, ev.median_depth);
+      mean_median_crack += ev.median_depth / static_cast<double>(events);
+    }
+  }
   if (o.json) {
     std::printf("{\"removal_rate_m_per_s\": %s, \"removal_rate_stderr_m_per_s\": %s, \"rz_m\": %s, "
                 "\"preston_m2_per_n\": %s, \"sim_time_s\": %s, \"steps\": %lld, \"wall_s\": %s, "
-                "\"removal_events\": 0, \"state_digest\": \"%s\", \"dt_s\": %s, \"time_step_reason\": %s, "
+                "\"removal_events\": %zu, \"state_digest\": \"%s\", \"dt_s\": %s, \"time_step_reason\": %s, "
                 "\"energy_relative_residual\": %s, \"max_overlap_fraction\": %s, \"stop_reason\": \"%s\", "
                 "\"error\": %s, \"warnings\": [",
                 format_number(rate).c_str(), format_number(rate_error).c_str(), format_number(rz).c_str(),
                 format_number(preston).c_str(), format_number(world.time()).c_str(), world.steps(),
-                format_number(wall_s).c_str(), hex64(world.state_digest()).c_str(), format_number(world.dt()).c_str(),
+                format_number(wall_s).c_str(), events, hex64(world.state_digest()).c_str(), format_number(world.dt()).c_str(),
                 json_string(world.time_step_choice().reason).c_str(), format_number(e.relative_residual()).c_str(),
                 format_number(world.max_overlap_fraction()).c_str(), stop_reason.c_str(),
                 error.empty() ? "null" : json_string(error).c_str());
     for (size_t k = 0; k < warnings.size(); ++k) std::printf("%s%s", k ? ", " : "", json_string(warnings[k]).c_str());
-    std::printf("], \"scene\": %s}\n", canonical_json(scene).c_str());
+    std::printf("], \"removal_rate_relative_error\": %s, \"removal_rate_batches\": %d, "
+                "\"median_crack_depth_mean_m\": %s, \"median_crack_depth_max_m\": %s, \"scene\": %s}\n",
+                estimate.has_error() && rate > 0.0 ? format_number(estimate.relative_error).c_str() : "null",
+                estimate.effective_batches, format_number(mean_median_crack).c_str(),
+                format_number(deepest_median_crack).c_str(), canonical_json(scene).c_str());
   } else {
     std::printf("simulated %.4g s in %lld steps (%.3g s wall, stopped: %s)\n", world.time(), world.steps(), wall_s,
                 stop_reason.c_str());
-    std::printf("removal rate %.4g +- %.2g m/s, Rz %.4g m, Preston %.4g m^2/N, removal events 0\n", rate, rate_error,
-                rz, preston);
+    std::printf("removal rate %.4g +- %.2g m/s, Rz %.4g m, Preston %.4g m^2/N, removal events %zu\n", rate,
+                rate_error, rz, preston, events);
+    std::printf("median crack depth (subsurface damage): mean %.3g m, deepest %.3g m\n", mean_median_crack,
+                deepest_median_crack);
     std::printf("energy residual %.3g, largest overlap %.3g of a body, state %s\n", e.relative_residual(),
                 world.max_overlap_fraction(), hex64(world.state_digest()).c_str());
     if (!error.empty()) std::printf("error: %s\n", error.c_str());

@@ -51,7 +51,17 @@ WireSawScene build_wire_saw_scene(const WireSawSpec& spec) {
     b.contact_length_rule = ContactLengthRule::kPartner;  // a wall: the grain's a_i
     scene.bodies.push_back(b);
   }
-  scene.surface_count = blocks;
+  scene.surface_blocks = blocks;
+  scene.block_height = spec.block_height;
+  // Spare slots for the pieces fracture will cut: inactive until used.
+  const int slots = spec.fracture ? std::max(blocks, spec.surface_capacity) : blocks;
+  for (int k = blocks; k < slots; ++k) {
+    BodySpec spare = scene.bodies[scene.first_surface];
+    spare.name = "surface piece " + std::to_string(k);
+    spare.active = false;
+    scene.bodies.push_back(spare);
+  }
+  scene.surface_count = slots;
   scene.surface_top = 0.0;
 
   // Grains: shapes of the drawn sizes, turned at random, placed above the surface so that their
@@ -119,6 +129,12 @@ WireSawScene build_wire_saw_scene(const WireSawSpec& spec) {
   scene.wire = static_cast<int>(scene.bodies.size());
   scene.bodies.push_back(wire);
 
+  if (spec.fracture) {
+    auto module = std::make_unique<FractureModule>(spec.fracture_settings, scene.first_surface, scene.surface_count,
+                                                   scene.options.window);
+    scene.fracture = module.get();
+    scene.observers.push_back(std::move(module));
+  }
   if (spec.slurry) {
     scene.modules.push_back(std::make_unique<SlurryModule>(spec.slurry_properties, FluidModel{}, scene.wire,
                                                            0.5 * spec.wire_thickness, scene.surface_top));

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "physics/fluid/couette.h"
+#include "physics/fracture/fracture_module.h"
 #include "scene/grit.h"
 #include "world/world.h"
 
@@ -31,6 +32,10 @@ struct WireSawSpec {
   const Material* surface_material = nullptr;
   bool slurry = true;
   SlurryProperties slurry_properties;
+  bool fracture = true;
+  FractureSettings fracture_settings;
+  // Slots for surface pieces: fracture cuts blocks into more pieces than there were.
+  int surface_capacity = 4096;
   WorldOptions world;             // contact rules, integrator, time step (window is set here)
 };
 
@@ -38,8 +43,12 @@ struct WireSawScene {
   std::vector<BodySpec> bodies;
   WorldOptions options;
   std::vector<std::unique_ptr<ForceModule>> modules;
+  std::vector<std::unique_ptr<StepObserver>> observers;
+  FractureModule* fracture = nullptr;  // owned by observers (then by the world), or none
   int wire = 0;
-  int first_surface = 0, surface_count = 0;
+  int first_surface = 0, surface_count = 0;  // slots; the first `surface_blocks` active
+  int surface_blocks = 0;
+  double block_height = 0.0;
   int first_grain = 0, grain_count = 0;
   double slice_depth = 0.0;     // D in use, m
   double load = 0.0;            // p0 L D, N

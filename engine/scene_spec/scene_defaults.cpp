@@ -1,5 +1,6 @@
 #include "scene_spec/scene_defaults.h"
 
+#include <algorithm>
 #include <cmath>
 #include <initializer_list>
 #include <string>
@@ -34,6 +35,10 @@ v1::Scene resolve_defaults(v1::Scene s) {
   if (!surface->has_block_length_um()) surface->set_block_length_um(25.0);
   if (!surface->has_block_height_um()) surface->set_block_height_um(25.0);
   if (!surface->has_material()) surface->set_material("Si");
+  if (!surface->has_piece_capacity()) {
+    const double blocks = std::max(1.0, std::round(w->length_um() / surface->block_length_um()));
+    surface->set_piece_capacity(static_cast<uint32_t>(16 * blocks));
+  }
 
   v1::Slurry* slurry = s.mutable_slurry();
   if (!slurry->has_enabled()) slurry->set_enabled(true);
@@ -158,6 +163,7 @@ void validate_scene(const v1::Scene& s) {
   check("surface.block_length_um", surface.block_length_um(), {1.0, s.window().length_um(), false, false, "um"});
   check("surface.block_height_um", surface.block_height_um(), {1.0, 1000.0, false, false, "um"});
   check_material("surface.material", surface.material());
+  check("surface.piece_capacity", surface.piece_capacity(), {1.0, 1e5, false, false, ""});
 
   const v1::Slurry& slurry = s.slurry();
   check("slurry.viscosity_pa_s", slurry.viscosity_pa_s(), {0.0, 10.0, true, false, "Pa s"});

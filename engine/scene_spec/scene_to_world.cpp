@@ -36,10 +36,23 @@ WireSawSpec wire_saw_spec(const kerf::v1::Scene& s) {
   w.block_length = s.surface().block_length_um() * 1e-6;
   w.block_height = s.surface().block_height_um() * 1e-6;
   w.surface_material = builtin(s.surface().material(), "surface.material");
+  w.surface_capacity = static_cast<int>(s.surface().piece_capacity());
   w.slurry = s.slurry().enabled();
   w.slurry_properties.viscosity = s.slurry().viscosity_pa_s();
   w.slurry_properties.density = s.slurry().density_kg_per_m3();
   w.slurry_properties.drag_coefficient = s.slurry().drag_coefficient();
+
+  w.fracture = s.fracture().enabled();
+  IndentationParameters& ind = w.fracture_settings.indentation;
+  ind = indentation_parameters_for(*w.surface_material);
+  ind.critical_force = s.fracture().critical_force_n();
+  ind.beta_n_um = s.fracture().crack_length_coefficient_um();
+  ind.n_n = s.fracture().crack_length_exponent();
+  ind.beta_si = s.fracture().plastic_zone_factor();
+  ind.psi_deg = s.fracture().indenter_half_angle_deg();
+  ind.alpha = s.fracture().vickers_factor();
+  ind.eps = s.fracture().median_crack_factor();
+  w.fracture_settings.events = event_rule_parameters_for(ind);
 
   ContactRules& c = w.world.contact;
   c.normal_restitution = s.contact().normal_restitution();

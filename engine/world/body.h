@@ -47,6 +47,9 @@ struct BodySpec {
   Axis load_axis = Axis::kY;
   double load = 0.0;
   double load_mass = 0.0;
+  // An inactive body takes no part in the run (a spare slot for surface pieces that fracture
+  // will create; only fixed bodies may be inactive).
+  bool active = true;
 };
 
 }  // namespace kerf

@@ -35,4 +35,15 @@ class ForceModule {
   virtual double add_forces(const ModuleContext& context, std::span<double> force, double dt) = 0;
 };
 
+class World;
+
+// Something that acts between steps and may change the world's fixed bodies (fracture, which
+// cuts the surface). Runs after every step, in the order given.
+class StepObserver {
+ public:
+  virtual ~StepObserver() = default;
+  virtual std::string_view name() const = 0;
+  virtual void after_step(World& world) = 0;
+};
+
 }  // namespace kerf

@@ -37,6 +37,7 @@ TimeStepChoice choose_time_step(const World& world, double given_dt, int steps_p
   std::vector<int> walls;
   for (int b = 0; b < n; ++b) {
     const BodySpec& s = world.spec(b);
+    if (!s.active) continue;
     if (s.kind != BodyKind::kFree) {
       walls.push_back(b);
       continue;

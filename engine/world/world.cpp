@@ -16,6 +16,7 @@ namespace kerf {
 struct World::Modules {
   std::unique_ptr<LoadControl> load_control;  // only when a body is load-controlled
   std::vector<std::unique_ptr<ForceModule>> physics;  // what the scene asked for
+  std::vector<std::unique_ptr<StepObserver>> observers;
 };
 
 namespace {
@@ -44,6 +45,7 @@ void validate_body(const BodySpec& b, int index) {
   if (!is_finite(b.velocity) || !std::isfinite(b.angular_velocity)) {
     bad_body(b, index, "velocity and angular_velocity must be finite");
   }
+  if (!b.active && b.kind != BodyKind::kFixed) bad_body(b, index, "only a fixed body may be inactive");
   if (b.kind == BodyKind::kLoadControlled &&
       !(std::isfinite(b.load) && std::isfinite(b.load_mass) && b.load_mass >= 0.0)) {
     bad_body(b, index, "load and load_mass must be finite, load_mass >= 0");
@@ -53,7 +55,8 @@ void validate_body(const BodySpec& b, int index) {
 }  // namespace
 
 World::World(std::vector<BodySpec> bodies, WorldOptions options,
-             std::vector<std::unique_ptr<ForceModule>> modules)
+             std::vector<std::unique_ptr<ForceModule>> modules,
+             std::vector<std::unique_ptr<StepObserver>> observers)
     : n_(static_cast<int>(bodies.size())), specs_(std::move(bodies)), options_(options) {
   validate_contact_rules(options_.contact);
   if (options_.window.periodic() && !std::isfinite(options_.window.length)) {
@@ -128,6 +131,9 @@ World::World(std::vector<BodySpec> bodies, WorldOptions options,
     fastest = std::max(fastest, norm(b.velocity) + std::abs(b.angular_velocity) * r);
   }
   if (!std::isfinite(smallest_free_size_)) smallest_free_size_ = 0.0;
+  for (int i = 0; i < n_; ++i) {
+    if (specs_[i].kind != BodyKind::kFixed) movers_.push_back(i);
+  }
   speed_scale_ = fastest > 0.0 ? fastest : 1.0;
   if (options_.window.periodic()) {
     // A wall along the window meets each grain through its nearest image only: it must reach
@@ -156,6 +162,7 @@ World::World(std::vector<BodySpec> bodies, WorldOptions options,
   modules_ = std::make_unique<Modules>();
   if (any_load) modules_->load_control = std::make_unique<LoadControl>(specs_, n_);
   modules_->physics = std::move(modules);
+  modules_->observers = std::move(observers);
 
   skin_ = options_.skin > 0.0 ? options_.skin : 0.1 * (smallest_free_size_ > 0.0 ? smallest_free_size_ : 1.0);
   time_step_ = choose_time_step(*this, options_.time_step, options_.steps_per_collision);
@@ -181,7 +188,7 @@ ConvexPolygon World::polygon(int i) const {
 
 void World::update_rotated_shapes() {
   for (int i = 0; i < n_; ++i) {
-    if (!rotates_[i] && steps_ > 0) continue;  // shapes that cannot turn stay as they are
+    if (!rotates_[i] && (steps_ > 0 || !specs_[i].active)) continue;  // shapes that cannot turn stay
     const Rotation r = Rotation::from_angle(q_[2 * n_ + i]);
     ConvexPolygon& out = rotated_shape_[i];
     out = local_shape_[i].transformed({r, {0.0, 0.0}});
@@ -209,6 +216,35 @@ void World::step() {
       steps_ % options_.stability.energy_check_interval == 0) {
     check_energy_growth();
   }
+  for (const auto& observer : modules_->observers) observer->after_step(*this);
+}
+
+void World::require_fixed(int i, const char* what) const {
+  if (i < 0 || i >= n_ || specs_[i].kind != BodyKind::kFixed) {
+    throw std::invalid_argument(std::string(what) + ": body " + std::to_string(i) + " is not a fixed body");
+  }
+}
+
+void World::reshape_fixed_body(int i, const ConvexPolygon& world_shape) {
+  require_fixed(i, "reshape_fixed_body");
+  const PolygonProperties p = polygon_properties(world_shape.vertices());
+  specs_[i].shape = world_shape;
+  local_shape_[i] = world_shape.translated(-p.centroid);
+  rotated_shape_[i] = local_shape_[i];
+  rotated_box_[i] = bounding_box(local_shape_[i].vertices());
+  area_[i] = p.area;
+  double r = 0.0;
+  for (Vec2 v : local_shape_[i]) r = std::max(r, norm(v));
+  circumradius_[i] = r;
+  if (specs_[i].contact_length <= 0.0) contact_length_[i] = p.mean_vertex_distance;
+  q_[i] = options_.window.periodic() ? options_.window.wrap(p.centroid.x) : p.centroid.x;
+  q_[n_ + i] = p.centroid.y;
+  q_[2 * n_ + i] = 0.0;
+}
+
+void World::set_fixed_body_active(int i, bool on) {
+  require_fixed(i, "set_fixed_body_active");
+  specs_[i].active = on;
 }
 
 void World::advance_to(double t_end) {
@@ -368,8 +404,14 @@ uint64_t World::state_digest() const {
   hash_value(h, steps_);
   hash_bytes(h, q_.data(), q_.size() * sizeof(double));
   hash_bytes(h, v_.data(), v_.size() * sizeof(double));
-  const std::vector<double> internal = integrator_->internal_state();
-  hash_bytes(h, internal.data(), internal.size() * sizeof(double));
+  // A run stopped by the guard ends between predict and correct, where the integrator has no
+  // consistent internal state to give: the digest is then of q, v and the contacts only.
+  try {
+    const std::vector<double> internal = integrator_->internal_state();
+    hash_bytes(h, internal.data(), internal.size() * sizeof(double));
+  } catch (const std::logic_error&) {
+    hash_value(h, steps_);
+  }
   for (const ContactPair& p : pairs_) {
     if (!p.active) continue;  // inactive entries depend on when the list was built
     hash_value(h, p.i);

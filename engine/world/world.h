@@ -66,7 +66,8 @@ class World {
   // Validates the bodies and options; throws std::invalid_argument naming the body or field.
   // `modules` are the physics modules the scene uses (the slurry, ...), in the order they run.
   World(std::vector<BodySpec> bodies, WorldOptions options,
-        std::vector<std::unique_ptr<ForceModule>> modules = {});
+        std::vector<std::unique_ptr<ForceModule>> modules = {},
+        std::vector<std::unique_ptr<StepObserver>> observers = {});
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
@@ -108,6 +109,20 @@ class World {
   StepErrorEstimate max_step_error() const { return max_error_; }
 
   std::vector<ContactReport> contacts() const;
+  // Calls f(i, j, normal_force, point, normal) for every live contact (point and normal in the
+  // world frame, the normal from i to j), without allocating.
+  template <class F>
+  void for_each_contact(F&& f) const {
+    for (const ContactPair& p : pairs_) {
+      if (p.active) f(p.i, p.j, p.last_normal_force, position(p.i) + p.last_point, p.last_normal);
+    }
+  }
+
+  // Fixed bodies may change shape, or be switched on and off, between steps (fracture cutting
+  // the surface). Call rebuild_pair_list() after a batch of changes.
+  void reshape_fixed_body(int i, const ConvexPolygon& world_shape);
+  void set_fixed_body_active(int i, bool active);
+  bool active(int i) const { return specs_[i].active; }
   // The largest overlap seen so far, as a fraction of the smaller body's area.
   double max_overlap_fraction() const { return max_overlap_fraction_; }
   PairListStats pair_list_stats() const { return {rebuilds_, pairs_.size()}; }
@@ -120,6 +135,7 @@ class World {
 
  private:
   struct Modules;  // the optional parts of the step loop
+  void require_fixed(int i, const char* what) const;
 
   void compute_forces();
   void end_contact(ContactPair& p);
@@ -152,6 +168,7 @@ class World {
   std::vector<ConvexPolygon> rotated_shape_;  // local shapes turned by phi (no translation)
   std::vector<Aabb> rotated_box_;
   std::vector<char> rotates_;  // whether phi can change (for broad-phase boxes)
+  std::vector<int> movers_;    // bodies that can move at all: the only ones the skin watches
   double smallest_free_size_ = 0.0;
   double speed_scale_ = 1.0;
 

@@ -57,14 +57,18 @@ void World::compute_contact_forces() {
       if (p.active) end_contact(p);
       continue;
     }
-    const double fraction = o.area / std::min(area_[i], area_[j]);
+    // Relative to the smaller body that moves: a grain may press deep into a small fixed piece
+    // of the surface (its neighbours carry it), but not into another grain.
+    const bool i_moves = specs_[i].kind != BodyKind::kFixed, j_moves = specs_[j].kind != BodyKind::kFixed;
+    const double reference_area = i_moves == j_moves ? std::min(area_[i], area_[j]) : (i_moves ? area_[i] : area_[j]);
+    const double fraction = o.area / reference_area;
     max_overlap_fraction_ = std::max(max_overlap_fraction_, fraction);
     if (fraction > overlap_limit && guard) {
       fail("overlap",
            "bodies " + std::to_string(i) + " ('" + specs_[i].name + "') and " + std::to_string(j) +
                " ('" + specs_[j].name + "') overlap by " + format_number(fraction) +
-               " of the smaller one's area (limit " + format_number(overlap_limit) + ")",
-           pair_stable_dt(i, j));
+               " of the smaller moving one's area (limit " + format_number(overlap_limit) + ")",
+           std::min(pair_stable_dt(i, j), suggested_dt()));
     }
     const BodyMotion ma{ci, {v_[i], v_[n + i]}, v_[2 * n + i]};
     const BodyMotion mb{cj, {v_[j], v_[n + j]}, v_[2 * n + j]};

@@ -57,7 +57,9 @@ void World::rebuild_pair_list() {
   // Two walls (no size of their own) have no contact stiffness in the model: they do not
   // interact (physics.md section 2 gives a wall the stiffness of the grain it touches).
   std::erase_if(candidates, [this](const std::pair<int, int>& c) {
-    return specs_[c.first].stiffness_size == 0.0 && specs_[c.second].stiffness_size == 0.0;
+    const BodySpec& a = specs_[c.first];
+    const BodySpec& b = specs_[c.second];
+    return !a.active || !b.active || (a.stiffness_size == 0.0 && b.stiffness_size == 0.0);
   });
 
   std::vector<ContactPair> next;
@@ -92,7 +94,7 @@ void World::rebuild_pair_list() {
 bool World::pair_list_stale() const {
   const double dt = time_step_.dt;
   double farthest2 = 0.0;
-  for (int i = 0; i < n_; ++i) {
+  for (const int i : movers_) {
     const double vx = v_[i], vy = v_[n_ + i], w = v_[2 * n_ + i];
     // Tunnelling guard: a body that moves more than the skin in one step could pass a
     // contact between two list rebuilds.

@@ -30,6 +30,7 @@ kerf_unit_test(test_world
   world/corner_impact_test.cpp
   world/determinism_test.cpp
   world/flat_impact_test.cpp
+  world/fracture_run_test.cpp
   world/gas_energy_test.cpp
   world/oblique_impact_test.cpp
   world/periodic_seam_test.cpp
@@ -50,4 +51,19 @@ kerf_unit_test(test_scene
 )
 kerf_unit_test(test_fluid
   fluid/fluid_forces_test.cpp
+)
+kerf_unit_test(test_fracture
+  fracture/indentation_test.cpp
+  fracture/event_rule_test.cpp
+  fracture/fragment_test.cpp
+  fracture/surface_cut_test.cpp
+  fracture/surface_cut_random_test.cpp
+)
+kerf_unit_test(test_measure
+  measure/removal_rate_test.cpp
+  measure/removal_rate_coverage_test.cpp
+  measure/roughness_test.cpp
+  measure/preston_test.cpp
+  measure/depth_statistics_test.cpp
+  measure/surface_after_cut_test.cpp
 )

@@ -1,0 +1,132 @@
+#include "physics/fracture/fracture_module.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "world/world.h"
+
+namespace kerf {
+
+namespace {
+
+bool same_polygon(const ConvexPolygon& a, const ConvexPolygon& b) {
+  if (a.size() != b.size()) return false;
+  for (int v = 0; v < a.size(); ++v) {
+    if (!(a[v] == b[v])) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+FractureModule::FractureModule(FractureSettings settings, int first_slot, int slots, PeriodicWindow window)
+    : settings_(settings), first_slot_(first_slot), slots_(slots), window_(window) {
+  validate_indentation_parameters(settings_.indentation);
+  validate_event_rule_parameters(settings_.events);
+}
+
+void FractureModule::after_step(World& world) {
+  const int64_t step = world.steps();
+  pending_.clear();
+  world.for_each_contact([&](int i, int j, double force, Vec2 point, Vec2 normal) {
+    // Surface slots come before the grains, so i is the surface and the normal points from
+    // the surface into the grain: out of the surface.
+    if (!is_slot(i) || world.spec(j).kind != BodyKind::kFree) return;
+    auto [it, fresh] = episodes_.try_emplace({i, j}, Episode{FractureEventRule(settings_.events), {}, {}, step});
+    Episode& e = it->second;
+    e.seen_at = step;
+    const std::optional<FractureEvent> fired = e.rule.update(force);
+    if (e.rule.peak_updated()) {
+      e.peak_point = point;
+      e.peak_normal = normal;
+    }
+    if (fired) pending_.push_back({j, fired->peak_force, e.peak_point, e.peak_normal});
+  });
+  // Contacts that ended this step: a pending armed peak still fires.
+  for (auto it = episodes_.begin(); it != episodes_.end();) {
+    if (it->second.seen_at == step) {
+      ++it;
+      continue;
+    }
+    if (const std::optional<FractureEvent> fired = it->second.rule.end_contact()) {
+      pending_.push_back({it->first.second, fired->peak_force, it->second.peak_point, it->second.peak_normal});
+    }
+    it = episodes_.erase(it);
+  }
+  if (pending_.empty()) return;
+  for (const Pending& p : pending_) remove_fragment(world, p);
+  world.rebuild_pair_list();
+}
+
+void FractureModule::remove_fragment(World& world, const Pending& p) {
+  const IndentationCracks cracks = indentation_cracks(p.force, settings_.indentation);
+  if (!cracks.above_critical) return;
+  const Fragment fragment = indentation_fragment(p.point, p.normal, p.force, settings_.indentation, settings_.fragment);
+  const Aabb fragment_box = bounding_box(fragment.world_polygon().vertices());
+
+  // The pieces the fragment may cut, grouped by the periodic image of the fragment they meet.
+  RemovalEvent event{world.time(), p.point.x, p.force, cracks.lateral_length, cracks.lateral_depth,
+                     cracks.median_depth, 0.0, p.grain};
+  for (int shift = -1; shift <= 1; ++shift) {
+    if (shift != 0 && !window_.periodic()) continue;
+    const Vec2 offset{shift * window_.length, 0.0};
+    const Aabb box{fragment_box.lo + offset, fragment_box.hi + offset};
+    std::vector<int> slots;
+    std::vector<ConvexPolygon> pieces;
+    for (int s = first_slot_; s < first_slot_ + slots_; ++s) {
+      if (!world.active(s)) continue;
+      const ConvexPolygon piece = world.polygon(s);
+      if (!overlaps(bounding_box(piece.vertices()), box)) continue;
+      slots.push_back(s);
+      pieces.push_back(piece);
+    }
+    if (pieces.empty()) continue;
+    Fragment shifted = fragment;
+    shifted.origin += offset;
+    const SurfaceCut cut = cut_surface(pieces, shifted, settings_.cut);
+    if (cut.cut_polygons == 0) continue;
+    // The first piece of each cut polygon keeps its slot (untouched polygons stay as they are);
+    // further pieces take free slots; a polygon the fragment covered frees its slot.
+    std::vector<char> slot_used(slots.size(), 0);
+    std::vector<int> changed;
+    int next_free = first_slot_;
+    for (size_t k = 0; k < cut.surface.size(); ++k) {
+      const int parent = cut.parent[k];
+      int slot;
+      if (!slot_used[parent]) {
+        slot_used[parent] = 1;
+        slot = slots[parent];
+        if (cut.cut_polygons > 0 && same_polygon(world.spec(slot).shape, cut.surface[k])) continue;  // untouched
+      } else {
+        while (next_free < first_slot_ + slots_ && world.active(next_free)) ++next_free;
+        if (next_free == first_slot_ + slots_) {
+          throw std::runtime_error("fracture: the surface has more pieces than its " + std::to_string(slots_) +
+                                   " slots; raise surface.piece_capacity");
+        }
+        slot = next_free;
+      }
+      world.reshape_fixed_body(slot, cut.surface[k]);
+      world.set_fixed_body_active(slot, true);
+      changed.push_back(slot);
+    }
+    for (size_t k = 0; k < slots.size(); ++k) {
+      if (!slot_used[k]) {
+        world.set_fixed_body_active(slots[k], false);
+        changed.push_back(slots[k]);
+      }
+    }
+    event.removed_area += cut.removed_area;
+    // Contacts with reshaped pieces begin anew.
+    for (auto it = episodes_.begin(); it != episodes_.end();) {
+      bool touched = false;
+      for (int c : changed) touched = touched || it->first.first == c;
+      it = touched ? episodes_.erase(it) : std::next(it);
+    }
+  }
+  if (event.removed_area > 0.0) {
+    removed_area_ += event.removed_area;
+    events_.push_back(event);
+  }
+}
+
+}  // namespace kerf

@@ -1,0 +1,89 @@
+// Fracture in a running wire-saw scene: removals keep the books and the surface valid, and a
+// grain in contact when material goes does not explode.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "scene/wire_saw_scene.h"
+
+namespace kerf {
+namespace {
+
+// A small, harsh kerf: 12 F500 grains in a 200 um window under a fast, heavily loaded wire,
+// so that contact peaks pass F_crit within a few microseconds.
+struct HarshKerf {
+  WireSawScene scene;
+  std::unique_ptr<World> world;
+
+  HarshKerf() {
+    static const Material sic = *find_builtin_material("SiC");
+    static const Material steel = *find_builtin_material("steel");
+    static const Material si = *find_builtin_material("Si");
+    WireSawSpec spec;
+    spec.seed = 11;
+    spec.window_length = 200e-6;
+    spec.grain_count = 12;
+    spec.grain_sizes = fit_lognormal(require_grit("F500").sizes);
+    spec.grain_material = &sic;
+    spec.wire_material = &steel;
+    spec.surface_material = &si;
+    spec.wire_speed = 50.0;
+    spec.pressure = 2e6;
+    spec.surface_capacity = 400;
+    spec.fracture_settings.indentation = indentation_parameters_for(si);
+    spec.fracture_settings.events = event_rule_parameters_for(spec.fracture_settings.indentation);
+    scene = build_wire_saw_scene(spec);
+    world = std::make_unique<World>(scene.bodies, scene.options, std::move(scene.modules),
+                                    std::move(scene.observers));
+  }
+
+  double surface_area() const {
+    double a = 0.0;
+    for (int s = scene.first_surface; s < scene.first_surface + scene.surface_count; ++s) {
+      if (world->active(s)) a += world->area(s);
+    }
+    return a;
+  }
+};
+
+TEST(FractureRun, RemovedAreaIsWhatTheSurfaceLostAndThePiecesStayValid) {
+  HarshKerf k;
+  const double initial = k.surface_area();
+  size_t seen = 0;
+  double logged = 0.0;
+  while (k.world->time() < 2e-5 && k.scene.fracture->events().size() < 40) {
+    k.world->step();
+    const auto& events = k.scene.fracture->events();
+    for (; seen < events.size(); ++seen) {
+      logged += events[seen].removed_area;
+      // Every event: the log and the surface agree to 1e-9 of what has been removed.
+      ASSERT_NEAR(initial - k.surface_area(), logged, 1e-9 * logged) << "event " << seen;
+      EXPECT_GT(events[seen].normal_force, 0.03);  // only peaks above F_crit remove
+      EXPECT_GT(events[seen].median_depth, 0.0);
+    }
+  }
+  ASSERT_GE(seen, 5u) << "the harsh kerf should fracture within 20 us";
+  for (int s = k.scene.first_surface; s < k.scene.first_surface + k.scene.surface_count; ++s) {
+    if (!k.world->active(s)) continue;
+    EXPECT_EQ(convex_polygon_defect(k.world->polygon(s).vertices()), "") << "piece " << s;
+  }
+}
+
+TEST(FractureRun, AGrainInContactWhenMaterialGoesDoesNotExplode) {
+  HarshKerf k;
+  const double wire_speed = 50.0;
+  size_t seen = 0;
+  while (k.world->time() < 2e-5 && seen < 20) {
+    k.world->step();
+    seen = k.scene.fracture->events().size();
+    // No grain ever moves much faster than the wire drives it, and energy stays accounted for.
+    for (int g = k.scene.first_grain; g < k.scene.first_grain + k.scene.grain_count; ++g) {
+      ASSERT_LT(norm(k.world->velocity(g)), 10 * wire_speed) << "grain " << g << " at t = " << k.world->time();
+    }
+  }
+  ASSERT_GE(seen, 5u);
+  EXPECT_LT(std::abs(k.world->energy().relative_residual()), 1e-2);
+}
+
+}  // namespace
+}  // namespace kerf
