@@ -1,6 +1,7 @@
 #include "world/world.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -196,18 +197,49 @@ void World::update_rotated_shapes() {
   }
 }
 
+namespace {
+
+// Adds the time since the last mark to `sink`, when profiling.
+class PhaseClock {
+ public:
+  explicit PhaseClock(bool on) : on_(on) {
+    if (on_) last_ = std::chrono::steady_clock::now();
+  }
+  void mark(double& sink) {
+    if (!on_) return;
+    const auto now = std::chrono::steady_clock::now();
+    sink += std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+  }
+
+ private:
+  bool on_;
+  std::chrono::steady_clock::time_point last_;
+};
+
+}  // namespace
+
 void World::step() {
   const double dt = time_step_.dt;
+  PhaseClock clock(options_.profile);
   integrator_->predict(dt, q_, v_);
   update_rotated_shapes();
+  clock.mark(profile_.integrate);
   if (pair_list_stale()) rebuild_pair_list();
+  clock.mark(profile_.pair_list);
+  // compute_forces times its own parts; what is left of it is load control and the guard.
+  const double inside_before = profile_inside_forces();
+  double forces = 0.0;
   compute_forces();
+  clock.mark(forces);
+  profile_.other_forces += forces - (profile_inside_forces() - inside_before);
   integrator_->correct(dt, a_, q_, v_);
   if (options_.window.periodic()) {
     for (int i = 0; i < n_; ++i) q_[i] = options_.window.wrap(q_[i]);
   }
   time_ += dt;
   ++steps_;
+  clock.mark(profile_.integrate);
 
   const StepErrorEstimate e = last_step_error();
   max_error_.max_position_correction = std::max(max_error_.max_position_correction, e.max_position_correction);
@@ -216,7 +248,20 @@ void World::step() {
       steps_ % options_.stability.energy_check_interval == 0) {
     check_energy_growth();
   }
-  for (const auto& observer : modules_->observers) observer->after_step(*this);
+  clock.mark(profile_.other_forces);
+  for (size_t k = 0; k < modules_->observers.size(); ++k) {
+    modules_->observers[k]->after_step(*this);
+    if (options_.profile) {
+      if (profile_.observers.size() <= k) profile_.observers.emplace_back(std::string(modules_->observers[k]->name()), 0.0);
+      clock.mark(profile_.observers[k].second);
+    }
+  }
+}
+
+double World::profile_inside_forces() const {
+  double t = profile_.contacts;
+  for (const auto& m : profile_.modules) t += m.second;
+  return t;
 }
 
 void World::require_fixed(int i, const char* what) const {
@@ -253,16 +298,23 @@ void World::advance_to(double t_end) {
 
 void World::compute_forces() {
   std::fill(force_.begin(), force_.end(), 0.0);
+  PhaseClock clock(options_.profile && !priming_);
   if (options_.window.periodic()) {
     compute_contact_forces<true>();
   } else {
     compute_contact_forces<false>();
   }
+  clock.mark(profile_.contacts);
   if (modules_->load_control) modules_->load_control->add_forces(q_, v_, force_, time_step_.dt, ledger_);
   if (!modules_->physics.empty()) {
     const ModuleContext context{n_, q_, v_, &specs_, &rotated_shape_, time_};
-    for (const auto& module : modules_->physics) {
+    for (size_t k = 0; k < modules_->physics.size(); ++k) {
+      const auto& module = modules_->physics[k];
       const double work = module->add_forces(context, force_, priming_ ? 0.0 : time_step_.dt);
+      if (options_.profile && !priming_) {
+        if (profile_.modules.size() <= k) profile_.modules.emplace_back(std::string(module->name()), 0.0);
+        clock.mark(profile_.modules[k].second);
+      }
       ledger_.work_fluid += work;
       ledger_.throughput += std::abs(work);
       ledger_.work_in_magnitude += std::abs(work);

@@ -36,6 +36,18 @@ struct WorldOptions {
   // smallest free body's circumradius.
   double skin = 0.0;
   StabilityLimits stability;
+  // Time each part of the step (a few clock reads per step: for benchmarks, not for runs).
+  bool profile = false;
+};
+
+// Where the time of the steps went, in seconds, when WorldOptions::profile is on.
+struct StepProfile {
+  double integrate = 0.0;   // predict and correct
+  double pair_list = 0.0;   // staleness check and rebuilds
+  double contacts = 0.0;    // overlaps and contact forces
+  double other_forces = 0.0;  // load control and the guard's checks
+  std::vector<std::pair<std::string, double>> modules;    // each force module, by name
+  std::vector<std::pair<std::string, double>> observers;  // each observer (fracture), by name
 };
 
 // The time step in use and why it was chosen (it is part of every run's output).
@@ -107,6 +119,7 @@ class World {
   // the largest speed in the scene (velocities).
   StepErrorEstimate last_step_error() const;
   StepErrorEstimate max_step_error() const { return max_error_; }
+  const StepProfile& profile() const { return profile_; }
 
   std::vector<ContactReport> contacts() const;
   // Calls f(i, j, normal_force, point, normal) for every live contact (point and normal in the
@@ -136,6 +149,7 @@ class World {
  private:
   struct Modules;  // the optional parts of the step loop
   void require_fixed(int i, const char* what) const;
+  double profile_inside_forces() const;
 
   void compute_forces();
   void end_contact(ContactPair& p);
@@ -185,6 +199,7 @@ class World {
   EnergyLedger ledger_;
   StepErrorEstimate max_error_;
   double max_overlap_fraction_ = 0.0;
+  StepProfile profile_;
 };
 
 }  // namespace kerf
