@@ -182,17 +182,19 @@ int run_scene(int argc, char** argv) {
                 error.empty() ? "null" : json_string(error).c_str());
     for (size_t k = 0; k < warnings.size(); ++k) std::printf("%s%s", k ? ", " : "", json_string(warnings[k]).c_str());
     std::printf("], \"removal_rate_relative_error\": %s, \"removal_rate_batches\": %d, "
-                "\"median_crack_depth_mean_m\": %s, \"median_crack_depth_max_m\": %s, \"scene\": %s}\n",
+                "\"median_crack_depth_mean_m\": %s, \"median_crack_depth_max_m\": %s, "
+                "\"peak_surface_force_n\": %s, \"scene\": %s}\n",
                 estimate.has_error() && rate > 0.0 ? format_number(estimate.relative_error).c_str() : "null",
                 estimate.effective_batches, format_number(mean_median_crack).c_str(),
-                format_number(deepest_median_crack).c_str(), canonical_json(scene).c_str());
+                format_number(deepest_median_crack).c_str(),
+                format_number(fracture ? fracture->peak_normal_force() : 0.0).c_str(), canonical_json(scene).c_str());
   } else {
     std::printf("simulated %.4g s in %lld steps (%.3g s wall, stopped: %s)\n", world.time(), world.steps(), wall_s,
                 stop_reason.c_str());
     std::printf("removal rate %.4g +- %.2g m/s, Rz %.4g m, Preston %.4g m^2/N, removal events %zu\n", rate,
                 rate_error, rz, preston, events);
-    std::printf("median crack depth (subsurface damage): mean %.3g m, deepest %.3g m\n", mean_median_crack,
-                deepest_median_crack);
+    std::printf("median crack depth (subsurface damage): mean %.3g m, deepest %.3g m; peak surface force %.3g N\n",
+                mean_median_crack, deepest_median_crack, fracture ? fracture->peak_normal_force() : 0.0);
     std::printf("energy residual %.3g, largest overlap %.3g of a body, state %s\n", e.relative_residual(),
                 world.max_overlap_fraction(), hex64(world.state_digest()).c_str());
     if (!error.empty()) std::printf("error: %s\n", error.c_str());

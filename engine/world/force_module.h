@@ -44,6 +44,9 @@ class StepObserver {
   virtual ~StepObserver() = default;
   virtual std::string_view name() const = 0;
   virtual void after_step(World& world) = 0;
+  // What it remembers between steps, as numbers, for checkpoints (none by default).
+  virtual std::vector<double> save_state() const { return {}; }
+  virtual void restore_state(std::span<const double> /*state*/) {}
 };
 
 }  // namespace kerf

@@ -68,6 +68,24 @@ struct ContactReport {
   bool sliding = false;
 };
 
+// Everything a run needs to go on exactly as if it had not stopped (not the scene itself: a
+// checkpoint is restored into a world built from the same scene).
+struct WorldCheckpoint {
+  double time = 0.0;
+  long long steps = 0;
+  std::vector<double> q, v, a;
+  std::vector<double> integrator_state;
+  std::vector<ContactPair> pairs;
+  std::vector<double> q_at_build;
+  long long rebuilds = 0;
+  EnergyLedger ledger;
+  StepErrorEstimate max_error;
+  double max_overlap_fraction = 0.0;
+  std::vector<ConvexPolygon> fixed_shapes;  // every body's shape (only fixed ones change)
+  std::vector<char> active;
+  std::vector<std::vector<double>> observer_states;
+};
+
 struct PairListStats {
   long long rebuilds = 0;
   size_t pairs = 0;
@@ -141,6 +159,11 @@ class World {
   PairListStats pair_list_stats() const { return {rebuilds_, pairs_.size()}; }
   // Rebuilds the pair list now (results do not depend on when it is rebuilt: tested).
   void rebuild_pair_list();
+
+  // A checkpoint of the state after the last step, and its restoration into a world built
+  // from the same scene; the resumed run is bit-identical to the uninterrupted one (tested).
+  WorldCheckpoint checkpoint() const;
+  void restore(const WorldCheckpoint& c);
 
   // A 64-bit hash (FNV-1a) of the full state: time, q, v, the integrator's internal state
   // and every contact history. Equal digests mean bit-identical states.

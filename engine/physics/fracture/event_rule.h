@@ -70,6 +70,27 @@ class FractureEventRule {
   int events() const { return events_; }             // in the current episode
   const EventRuleParameters& parameters() const { return parameters_; }
 
+  // Everything the rule remembers of its episode, for checkpoints.
+  struct Memory {
+    bool in_contact = false;
+    bool peak_updated = false;
+    int64_t step = 0;
+    double peak = 0.0;
+    int64_t peak_step = 0;
+    double fired_peak = 0.0;
+    int events = 0;
+  };
+  Memory memory() const { return {in_contact_, peak_updated_, step_, peak_, peak_step_, fired_peak_, events_}; }
+  void restore(const Memory& m) {
+    in_contact_ = m.in_contact;
+    peak_updated_ = m.peak_updated;
+    step_ = m.step;
+    peak_ = m.peak;
+    peak_step_ = m.peak_step;
+    fired_peak_ = m.fired_peak;
+    events_ = m.events;
+  }
+
  private:
   FractureEvent fire(bool at_end);
 

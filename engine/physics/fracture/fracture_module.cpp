@@ -1,5 +1,6 @@
 #include "physics/fracture/fracture_module.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -35,6 +36,7 @@ void FractureModule::after_step(World& world) {
     auto [it, fresh] = episodes_.try_emplace({i, j}, Episode{FractureEventRule(settings_.events), {}, {}, step});
     Episode& e = it->second;
     e.seen_at = step;
+    peak_normal_force_ = std::max(peak_normal_force_, force);
     const std::optional<FractureEvent> fired = e.rule.update(force);
     if (e.rule.peak_updated()) {
       e.peak_point = point;
@@ -56,6 +58,67 @@ void FractureModule::after_step(World& world) {
   if (pending_.empty()) return;
   for (const Pending& p : pending_) remove_fragment(world, p);
   world.rebuild_pair_list();
+}
+
+// The state as numbers: removed area, peak force, the event log, then every episode. Integers
+// travel as doubles (exact below 2^53).
+std::vector<double> FractureModule::save_state() const {
+  std::vector<double> s = {removed_area_, peak_normal_force_, static_cast<double>(events_.size())};
+  for (const RemovalEvent& e : events_) {
+    s.insert(s.end(), {e.time, e.x, e.normal_force, e.lateral_length, e.lateral_depth, e.median_depth,
+                       e.removed_area, static_cast<double>(e.grain)});
+  }
+  s.push_back(static_cast<double>(episodes_.size()));
+  for (const auto& [key, e] : episodes_) {
+    const FractureEventRule::Memory m = e.rule.memory();
+    s.insert(s.end(), {static_cast<double>(key.first), static_cast<double>(key.second), e.peak_point.x,
+                       e.peak_point.y, e.peak_normal.x, e.peak_normal.y, static_cast<double>(e.seen_at),
+                       m.in_contact ? 1.0 : 0.0, m.peak_updated ? 1.0 : 0.0, static_cast<double>(m.step), m.peak,
+                       static_cast<double>(m.peak_step), m.fired_peak, static_cast<double>(m.events)});
+  }
+  return s;
+}
+
+void FractureModule::restore_state(std::span<const double> s) {
+  size_t k = 0;
+  auto next = [&] {
+    if (k >= s.size()) throw std::invalid_argument("fracture checkpoint: truncated state");
+    return s[k++];
+  };
+  removed_area_ = next();
+  peak_normal_force_ = next();
+  events_.clear();
+  for (auto n = static_cast<size_t>(next()); n > 0; --n) {
+    RemovalEvent e;
+    e.time = next();
+    e.x = next();
+    e.normal_force = next();
+    e.lateral_length = next();
+    e.lateral_depth = next();
+    e.median_depth = next();
+    e.removed_area = next();
+    e.grain = static_cast<int>(next());
+    events_.push_back(e);
+  }
+  episodes_.clear();
+  for (auto n = static_cast<size_t>(next()); n > 0; --n) {
+    const int slot = static_cast<int>(next());
+    const int grain = static_cast<int>(next());
+    Episode e{FractureEventRule(settings_.events), {}, {}, 0};
+    e.peak_point = {next(), next()};
+    e.peak_normal = {next(), next()};
+    e.seen_at = static_cast<int64_t>(next());
+    FractureEventRule::Memory m;
+    m.in_contact = next() != 0.0;
+    m.peak_updated = next() != 0.0;
+    m.step = static_cast<int64_t>(next());
+    m.peak = next();
+    m.peak_step = static_cast<int64_t>(next());
+    m.fired_peak = next();
+    m.events = static_cast<int>(next());
+    e.rule.restore(m);
+    episodes_.emplace(std::make_pair(slot, grain), e);
+  }
 }
 
 void FractureModule::remove_fragment(World& world, const Pending& p) {

@@ -44,9 +44,14 @@ class FractureModule : public StepObserver {
 
   std::string_view name() const override { return "fracture"; }
   void after_step(World& world) override;
+  std::vector<double> save_state() const override;
+  void restore_state(std::span<const double> state) override;
 
   const std::vector<RemovalEvent>& events() const { return events_; }
   double removed_area() const { return removed_area_; }
+  // The largest normal force any grain-surface contact has reached: how far below F_crit a
+  // run that removes nothing stays.
+  double peak_normal_force() const { return peak_normal_force_; }
 
  private:
   struct Episode {
@@ -72,6 +77,7 @@ class FractureModule : public StepObserver {
   std::vector<Pending> pending_;
   std::vector<RemovalEvent> events_;
   double removed_area_ = 0.0;
+  double peak_normal_force_ = 0.0;
 };
 
 }  // namespace kerf
