@@ -13,6 +13,8 @@ packages=(
   protobuf-compiler   # protoc, run by the build
   python3-matplotlib  # plots (kerf-sim accuracy), with Debian's /usr/bin/python3
   python3-pytest      # the command-line tests
+  libhdf5-dev         # run records (engine/io, HDF5 C++ API)
+  python3-h5py        # the test that h5py reads a run record
 )
 
 missing=()

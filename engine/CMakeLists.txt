@@ -50,8 +50,19 @@ add_library(kerf_scene_spec STATIC
 )
 target_link_libraries(kerf_scene_spec PUBLIC kerf_engine kerf_proto)
 
+# Run records: one HDF5 file per run (io/run_record.h). Kept out of kerf_engine so that the
+# physics core depends on no file format library. HDF5::HDF5 is FindHDF5's imported target
+# (CMake >= 3.19; Debian's serial build: C and C++ libraries, includes in
+# /usr/include/hdf5/serial); as an imported target its headers are SYSTEM includes, so their
+# warnings stay out of -Werror. run_record.h does not include HDF5, hence PRIVATE.
+find_package(HDF5 REQUIRED COMPONENTS C CXX)
+add_library(kerf_io STATIC
+  io/run_record.cpp
+)
+target_link_libraries(kerf_io PUBLIC kerf_engine PRIVATE HDF5::HDF5)
+
 add_executable(kerf-sim cli/kerf_sim.cpp cli/contact_demo.cpp cli/accuracy.cpp cli/plot.cpp
                cli/stress.cpp cli/run.cpp)
-target_link_libraries(kerf-sim PRIVATE kerf_engine kerf_scene_spec)
+target_link_libraries(kerf-sim PRIVATE kerf_engine kerf_scene_spec kerf_io)
 # Plots come from the Python package in clients/python (see cli/plot.h).
 target_compile_definitions(kerf-sim PRIVATE KERF_PYTHON_DIR="${PROJECT_SOURCE_DIR}/clients/python")

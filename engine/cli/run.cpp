@@ -5,11 +5,13 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <memory>
 #include <cstdio>
 #include <string>
 #include <vector>
 
 #include "cli/commands.h"
+#include "io/run_record.h"
 #include "measure/removal_rate.h"
 #include "measure/roughness.h"
 #include "scene_spec/canonical_json.h"
@@ -75,10 +77,6 @@ int run_scene(int argc, char** argv) {
     }
   }
   if (o.scene_path.empty()) return usage("no scene file given");
-  if (!o.out.empty()) {
-    std::fprintf(stderr, "kerf-sim run: --out: HDF5 output is not implemented yet\n");
-    return 2;
-  }
 
   kerf::v1::Scene scene;
   try {
@@ -101,6 +99,54 @@ int run_scene(int argc, char** argv) {
   auto surface_position = [&] { return built.surface_top - (fracture ? fracture->removed_area() / length : 0.0); };
   RemovalRateEstimator rate_estimator;
   const long long sample_every = 16;
+
+  // The run record (--out): the scene, a time series and snapshots at the snapshot interval,
+  // every removal event, the result.
+  std::unique_ptr<RunRecorder> record;
+  if (!o.out.empty()) {
+    try {
+      record = std::make_unique<RunRecorder>(o.out);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "kerf-sim run: --out: %s\n", e.what());
+      return 2;
+    }
+    record->set_scene(canonical_json(scene));
+  }
+  const double snapshot_every = scene.output().snapshot_interval_s();
+  double next_snapshot = 0.0;
+  double last_sample = -1.0;
+  size_t recorded_events = 0;
+  auto surface_polygons = [&] {
+    std::vector<ConvexPolygon> pieces;
+    for (int s = built.first_surface; s < built.first_surface + built.surface_count; ++s) {
+      if (world.active(s)) pieces.push_back(world.polygon(s));
+    }
+    return pieces;
+  };
+  auto write_record = [&] {
+    if (!record) return;
+    if (fracture) {
+      for (; recorded_events < fracture->events().size(); ++recorded_events) {
+        const RemovalEvent& ev = fracture->events()[recorded_events];
+        record->add_event({ev.time, ev.x, ev.normal_force, ev.lateral_length, ev.lateral_depth, ev.median_depth,
+                           ev.removed_area, ev.grain});
+      }
+    }
+    if (snapshot_every <= 0.0 || world.time() < next_snapshot || world.time() <= last_sample) return;
+    next_snapshot += snapshot_every;
+    last_sample = world.time();
+    const RemovalRateEstimate r = rate_estimator.batch_means();
+    const EnergyLedger e = world.energy();
+    record->add_sample({world.time(), world.steps(), surface_position(), r.rate_m_per_s,
+                        r.has_error() ? r.standard_error_m_per_s : 0.0, e.kinetic, e.relative_residual(),
+                        world.position(built.wire).y,
+                        static_cast<std::int64_t>(fracture ? fracture->events().size() : 0)});
+    std::vector<ConvexPolygon> grains;
+    for (int g = built.first_grain; g < built.first_grain + built.grain_count; ++g) grains.push_back(world.polygon(g));
+    const std::vector<ConvexPolygon> surface = surface_polygons();
+    record->add_snapshot(world.time(), rings_of(surface), rings_of(grains), ring_of(world.polygon(built.wire)));
+  };
+  write_record();
   std::fprintf(stderr, "kerf-sim run: %d grains, %d surface blocks; %s\n", built.grain_count, built.surface_count,
                world.time_step_choice().reason.c_str());
 
@@ -117,6 +163,7 @@ int run_scene(int argc, char** argv) {
     while (world.time() < t_end) {
       world.step();
       if (world.steps() % sample_every == 0) rate_estimator.add(world.time(), surface_position());
+      if (record && world.time() >= next_snapshot) write_record();
       if ((world.steps() & 255) != 0) continue;  // clocks and signals every 256 steps
       if (g_interrupted) {
         stop_reason = "interrupted";
@@ -154,10 +201,7 @@ int run_scene(int argc, char** argv) {
   const RemovalRateEstimate estimate = rate_estimator.batch_means();
   const double rate = estimate.rate_m_per_s;
   const double rate_error = estimate.has_error() ? estimate.standard_error_m_per_s : 0.0;
-  std::vector<ConvexPolygon> surface;
-  for (int s = built.first_surface; s < built.first_surface + built.surface_count; ++s) {
-    if (world.active(s)) surface.push_back(world.polygon(s));
-  }
+  const std::vector<ConvexPolygon> surface = surface_polygons();
   const double rz = roughness_rz(surface_profile(surface, built.options.window, built.surface_top - built.block_height));
   const double preston = rate / (scene.wire().pressure_pa() * scene.wire().speed_m_per_s());
   const size_t events = fracture ? fracture->events().size() : 0;
@@ -166,6 +210,27 @@ int run_scene(int argc, char** argv) {
     for (const RemovalEvent& ev : fracture->events()) {
       deepest_median_crack = std::max(deepest_median_crack, ev.median_depth);
       mean_median_crack += ev.median_depth / static_cast<double>(events);
+    }
+  }
+  if (record) {
+    try {
+      next_snapshot = world.time();  // a last sample and snapshot of the final state
+      write_record();
+      record->set_result("removal_rate_m_per_s", rate);
+      record->set_result("removal_rate_stderr_m_per_s", rate_error);
+      record->set_result("rz_m", rz);
+      record->set_result("preston_m2_per_n", preston);
+      record->set_result("sim_time_s", world.time());
+      record->set_result("steps", static_cast<std::int64_t>(world.steps()));
+      record->set_result("wall_s", wall_s);
+      record->set_result("removal_events", static_cast<std::int64_t>(events));
+      record->set_result("state_digest", hex64(world.state_digest()));
+      record->set_result("stop_reason", stop_reason);
+      record->set_result("energy_relative_residual", e.relative_residual());
+      record->close();
+    } catch (const std::exception& x) {
+      std::fprintf(stderr, "kerf-sim run: --out: %s\n", x.what());
+      return 2;
     }
   }
   if (o.json) {

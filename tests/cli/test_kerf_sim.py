@@ -92,3 +92,28 @@ def test_run_refuses_bad_input_with_one_clear_line(kerf_sim, tmp_path):
     typo.write_text('{"wire": {"speeed_m_per_s": 3}}')
     result = kerf_sim("run", str(typo), check=False)
     assert result.returncode == 2 and "speeed_m_per_s" in result.stderr
+
+
+def test_run_writes_an_hdf5_record_h5py_can_read(kerf_sim, tmp_path):
+    h5py = __import__("pytest").importorskip("h5py")
+    out = tmp_path / "run.h5"
+    result = run_json(kerf_sim, "fluid_only.json", "run.sim_time_s=3e-7", "output.snapshot_interval_s=1e-7")
+    kerf_sim("run", str(SCENES / "fluid_only.json"), "--set", "run.sim_time_s=3e-7",
+             "--set", "output.snapshot_interval_s=1e-7", "--out", str(out))
+    with h5py.File(out, "r") as f:
+        # The record holds the resolved scene, a sample and a snapshot per 1e-7 s (and the
+        # final state), and the same result as --json.
+        assert json.loads(f["scene"].asstr()[()])["grains"]["count"] == 8
+        times = f["time_series/t"][()]
+        assert len(times) >= 4 and all(b > a for a, b in zip(times, times[1:]))
+        assert len(f["snapshots"]) == len(times)
+        snap = f["snapshots/0"]
+        assert snap["grain_offsets"][-1] == len(snap["grain_vertices"])
+        assert len(snap["grain_offsets"]) == 8 + 1
+        assert f["result"].attrs["state_digest"] == result["state_digest"]
+        assert f["result"].attrs["steps"] == result["steps"]
+
+
+def test_run_refuses_an_unwritable_record(kerf_sim):
+    result = kerf_sim("run", str(SCENES / "fluid_only.json"), "--out", "/nonexistent-dir/run.h5", check=False)
+    assert result.returncode == 2 and "/nonexistent-dir/run.h5" in result.stderr

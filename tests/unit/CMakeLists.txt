@@ -68,3 +68,28 @@ kerf_unit_test(test_measure
   measure/depth_statistics_test.cpp
   measure/surface_after_cut_test.cpp
 )
+# Run records (engine/io): the test reads its file back with HDF5's C++ API, and, when Debian's
+# /usr/bin/python3 has h5py (python3-h5py), a second test reads one with h5py: the fixture
+# runs the C++ test once more, keeping its file for the Python one.
+kerf_unit_test(test_io
+  io/run_record_test.cpp
+)
+find_package(HDF5 REQUIRED COMPONENTS C CXX)
+target_link_libraries(test_io PRIVATE kerf_io HDF5::HDF5)
+find_program(KERF_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(KERF_PYTHON3)
+  execute_process(COMMAND ${KERF_PYTHON3} -c "import h5py" RESULT_VARIABLE kerf_h5py_status
+                  OUTPUT_QUIET ERROR_QUIET)
+endif()
+if(KERF_PYTHON3 AND kerf_h5py_status EQUAL 0)
+  set(kerf_io_record ${CMAKE_CURRENT_BINARY_DIR}/run_record_for_h5py.h5)
+  add_test(NAME io.write_record_for_h5py
+           COMMAND test_io --gtest_filter=RunRecord.KnownRecordReadsBackExactly)
+  set_tests_properties(io.write_record_for_h5py PROPERTIES
+                       ENVIRONMENT KERF_RUN_RECORD_OUT=${kerf_io_record} FIXTURES_SETUP kerf_io_record)
+  add_test(NAME io.h5py_reads_record
+           COMMAND ${KERF_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/io/read_run_record.py ${kerf_io_record})
+  set_tests_properties(io.h5py_reads_record PROPERTIES FIXTURES_REQUIRED kerf_io_record)
+else()
+  message(STATUS "kerf: no h5py for /usr/bin/python3, the h5py run-record test is left out")
+endif()
