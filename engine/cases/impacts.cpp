@@ -5,35 +5,17 @@
 
 namespace kerf {
 
-namespace {
-
-const Material& sic() {
-  static const Material m = *find_builtin_material("SiC");
-  return m;
-}
-const Material& steel() {
-  static const Material m = *find_builtin_material("steel");
-  return m;
-}
-
-ConvexPolygon box(Vec2 lo, Vec2 hi) {
-  const Vec2 v[] = {lo, {hi.x, lo.y}, hi, {lo.x, hi.y}};
-  return ConvexPolygon::trusted(v);
-}
-
-}  // namespace
-
 ImpactCase make_impact(const ImpactSpec& spec) {
   const double d = spec.size;
   ImpactCase c;
   BodySpec square;
   square.name = spec.corner_first ? "square (corner first)" : "square (flat)";
   square.kind = BodyKind::kFree;
-  square.material = &sic();
+  square.material = &builtin_material("SiC");
   square.depth = d;
   square.stiffness_size = d;
   square.velocity = {0.0, -spec.speed};
-  const ConvexPolygon s = box({-d / 2, -d / 2}, {d / 2, d / 2});
+  const ConvexPolygon s = rectangle({-d / 2, -d / 2}, {d / 2, d / 2});
   const double gap = spec.initial_gap;
   if (spec.corner_first) {
     const ConvexPolygon turned = s.transformed(RigidTransform::from(std::numbers::pi / 4, {0.0, 0.0}));
@@ -44,9 +26,9 @@ ImpactCase make_impact(const ImpactSpec& spec) {
   BodySpec wall;
   wall.name = "wall";
   wall.kind = BodyKind::kFixed;
-  wall.material = &steel();
+  wall.material = &builtin_material("steel");
   wall.depth = d;
-  wall.shape = box({-5 * d, -2 * d}, {5 * d, 0.0});
+  wall.shape = rectangle({-5 * d, -2 * d}, {5 * d, 0.0});
   wall.contact_length = d / std::sqrt(2.0);  // the square's a_i: a_i + a_j = 2 a
   c.bodies = {square, wall};
   c.options.integrator = spec.integrator;

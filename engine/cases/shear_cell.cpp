@@ -8,23 +8,12 @@ namespace kerf {
 
 namespace {
 
-const Material& builtin(const char* name) {
-  static const Material sic = *find_builtin_material("SiC");
-  static const Material steel = *find_builtin_material("steel");
-  return std::string_view(name) == "SiC" ? sic : steel;
-}
-
-ConvexPolygon box(Vec2 lo, Vec2 hi) {
-  const Vec2 v[] = {lo, {hi.x, lo.y}, hi, {lo.x, hi.y}};
-  return ConvexPolygon::trusted(v);
-}
-
 BodySpec wall(const char* name, BodyKind kind, ConvexPolygon shape, double depth) {
   BodySpec b;
   b.name = name;
   b.kind = kind;
   b.shape = shape;
-  b.material = &builtin("steel");
+  b.material = &builtin_material("steel");
   b.depth = depth;
   return b;
 }
@@ -54,12 +43,12 @@ ShearCell make_shear_cell(const ShearCellSpec& spec) {
   // Walls longer than the window, so that the nearest image of a wall covers every grain.
   const double margin = 4 * spacing;
   cell.bodies.push_back(wall("floor", BodyKind::kFixed,
-                             box({-margin, -spacing}, {length + margin, 0.0}), depth));
+                             rectangle({-margin, -spacing}, {length + margin, 0.0}), depth));
   // Without periodicity the top wall fits between the side walls and does not slide.
   const double top_lo = spec.periodic ? -margin : 0.05 * r_max;
   const double top_hi = spec.periodic ? length + margin : length + 0.5 * spacing;
   BodySpec top = wall("top wall", spec.load_controlled ? BodyKind::kLoadControlled : BodyKind::kPrescribed,
-                      box({top_lo, height + 1e-3 * spacing}, {top_hi, height + spacing}), depth);
+                      rectangle({top_lo, height + 1e-3 * spacing}, {top_hi, height + spacing}), depth);
   top.velocity = {spec.periodic ? spec.wall_speed : 0.0, 0.0};
   top.load_axis = Axis::kY;
   top.load = -spec.pressure * length * depth;
@@ -67,10 +56,10 @@ ShearCell make_shear_cell(const ShearCellSpec& spec) {
   top.load_mass = 7880.0 * length * spacing * depth;
   cell.bodies.push_back(top);
   if (!spec.periodic) {
-    cell.bodies.push_back(wall("left wall", BodyKind::kFixed, box({-spacing - 0.05 * r_max, 0.0}, {-0.05 * r_max, 2 * height}), depth));
+    cell.bodies.push_back(wall("left wall", BodyKind::kFixed, rectangle({-spacing - 0.05 * r_max, 0.0}, {-0.05 * r_max, 2 * height}), depth));
     // Odd rows are offset by half a spacing, so the right wall stands half a spacing further.
     const double right = length + 0.5 * spacing + 0.05 * r_max;
-    cell.bodies.push_back(wall("right wall", BodyKind::kFixed, box({right, 0.0}, {right + spacing, 2 * height}), depth));
+    cell.bodies.push_back(wall("right wall", BodyKind::kFixed, rectangle({right, 0.0}, {right + spacing, 2 * height}), depth));
   }
   cell.first_grain = static_cast<int>(cell.bodies.size());
   for (int k = 0; k < spec.grains; ++k) {
@@ -89,7 +78,7 @@ ShearCell make_shear_cell(const ShearCellSpec& spec) {
     g.name = "grain " + std::to_string(k);
     g.kind = BodyKind::kFree;
     g.shape = ConvexPolygon::trusted(v);
-    g.material = &builtin("SiC");
+    g.material = &builtin_material("SiC");
     g.depth = 2 * r;
     g.stiffness_size = 2 * r;
     g.velocity = {u(rng) - 0.5, u(rng) - 0.5};

@@ -24,32 +24,12 @@ const Material* stiffer(const Material& base, double factor) {
   return kept.back().get();
 }
 
-const Material& builtin(const char* name) {
-  static const Material sic = *find_builtin_material("SiC");
-  static const Material steel = *find_builtin_material("steel");
-  return std::string_view(name) == "SiC" ? sic : steel;
-}
-
-ConvexPolygon box(Vec2 lo, Vec2 hi) {
-  const Vec2 v[] = {lo, {hi.x, lo.y}, hi, {lo.x, hi.y}};
-  return ConvexPolygon::trusted(v);
-}
-
-ConvexPolygon regular(int sides, double r, Vec2 c, double turn) {
-  std::vector<Vec2> v;
-  for (int k = 0; k < sides; ++k) {
-    const double a = turn + 2 * std::numbers::pi * k / sides;
-    v.push_back(c + Vec2{r * std::cos(a), r * std::sin(a)});
-  }
-  return ConvexPolygon::trusted(v);
-}
-
 BodySpec free_body(std::string name, ConvexPolygon shape, double size, Vec2 velocity, double spin) {
   BodySpec b;
   b.name = std::move(name);
   b.kind = BodyKind::kFree;
   b.shape = shape;
-  b.material = &builtin("SiC");
+  b.material = &builtin_material("SiC");
   b.depth = size;
   b.stiffness_size = size;
   b.velocity = velocity;
@@ -62,7 +42,7 @@ BodySpec fixed_wall(std::string name, ConvexPolygon shape, double depth) {
   b.name = std::move(name);
   b.kind = BodyKind::kFixed;
   b.shape = shape;
-  b.material = &builtin("steel");
+  b.material = &builtin_material("steel");
   b.depth = depth;
   return b;
 }
@@ -70,8 +50,8 @@ BodySpec fixed_wall(std::string name, ConvexPolygon shape, double depth) {
 // A box periodic in x with a floor and a ceiling, for free bodies to fly about in.
 void add_floor_and_ceiling(StressCase& c, double length, double height, double depth) {
   c.options.window = {0.0, length};
-  c.bodies.push_back(fixed_wall("floor", box({-length, -depth}, {2 * length, 0.0}), depth));
-  c.bodies.push_back(fixed_wall("ceiling", box({-length, height}, {2 * length, height + depth}), depth));
+  c.bodies.push_back(fixed_wall("floor", rectangle({-length, -depth}, {2 * length, 0.0}), depth));
+  c.bodies.push_back(fixed_wall("ceiling", rectangle({-length, height}, {2 * length, height + depth}), depth));
 }
 
 StressCase stiff_shear_cell() {
@@ -80,8 +60,8 @@ StressCase stiff_shear_cell() {
   const ShearCell cell = make_shear_cell(spec);
   StressCase c{"stiffness x1000", "40-grain shear cell, every Young's modulus x1000",
                cell.bodies, cell.options, 3000, false};
-  const Material* sic = stiffer(builtin("SiC"), 1000);
-  const Material* steel = stiffer(builtin("steel"), 1000);
+  const Material* sic = stiffer(builtin_material("SiC"), 1000);
+  const Material* steel = stiffer(builtin_material("steel"), 1000);
   for (BodySpec& b : c.bodies) b.material = b.kind == BodyKind::kFree ? sic : steel;
   return c;
 }
@@ -99,9 +79,9 @@ StressCase tiny_among_large() {
     // A large square just above the floor, a small grain just above it, both closing.
     const double x = (k + 0.5) * length / 6;
     const double top = kGap + big;
-    c.bodies.push_back(free_body("large " + std::to_string(k), box({x - big / 2, kGap}, {x + big / 2, top}), big,
+    c.bodies.push_back(free_body("large " + std::to_string(k), rectangle({x - big / 2, kGap}, {x + big / 2, top}), big,
                                  {0.0, -0.5}, 0.0));
-    const ConvexPolygon grain = regular(5, 0.5 * small, {x + 0.1 * big * (k - 2.5), 0.0}, 0.1 * k);
+    const ConvexPolygon grain = regular_polygon(5, 0.5 * small, {x + 0.1 * big * (k - 2.5), 0.0}, 0.1 * k);
     double lowest = 1e300;
     for (Vec2 v : grain) lowest = std::min(lowest, v.y);
     c.bodies.push_back(free_body("small " + std::to_string(k), grain.translated({0.0, top + kGap - lowest}), small,
@@ -126,8 +106,8 @@ StressCase slender_rods() {
   for (int k = 0; k < 5; ++k) {
     // Pairs of crossed rods whose tips are kGap apart, spinning and closing.
     const double x = (k + 0.5) * length / 5;
-    const ConvexPolygon flat = box({x - rod / 2, height / 2 - width}, {x + rod / 2, height / 2});
-    const ConvexPolygon upright = box({x - width / 2, height / 2 + kGap}, {x + width / 2, height / 2 + kGap + rod});
+    const ConvexPolygon flat = rectangle({x - rod / 2, height / 2 - width}, {x + rod / 2, height / 2});
+    const ConvexPolygon upright = rectangle({x - width / 2, height / 2 + kGap}, {x + width / 2, height / 2 + kGap + rod});
     c.bodies.push_back(free_body("rod " + std::to_string(2 * k), flat, width, {0.0, 0.5}, 1e4 * (k - 2)));
     c.bodies.push_back(free_body("rod " + std::to_string(2 * k + 1), upright, width, {0.0, -0.5}, -2e4 * (k - 2)));
   }
@@ -137,8 +117,8 @@ StressCase slender_rods() {
 StressCase deep_initial_overlap() {
   const double d = 12.8e-6;
   StressCase c{"deep initial overlap", "two grains placed half inside each other", {}, {}, 100, true};
-  c.bodies.push_back(free_body("grain A", regular(6, d / 2, {0.0, 0.0}, 0.0), d, {}, 0.0));
-  c.bodies.push_back(free_body("grain B", regular(6, d / 2, {0.4 * d, 0.0}, 0.3), d, {}, 0.0));
+  c.bodies.push_back(free_body("grain A", regular_polygon(6, d / 2, {0.0, 0.0}, 0.0), d, {}, 0.0));
+  c.bodies.push_back(free_body("grain B", regular_polygon(6, d / 2, {0.4 * d, 0.0}, 0.3), d, {}, 0.0));
   return c;
 }
 
@@ -151,7 +131,7 @@ StressCase crowd_at_the_seam() {
   for (int k = 0; k < 12; ++k) {
     // Squares alternately just left and just right of the seam (x = 0), kGap apart.
     const double x = (k % 2 == 0 ? -0.3 : 0.3) * d;
-    c.bodies.push_back(free_body("seam grain " + std::to_string(k), box({x - d / 2, y}, {x + d / 2, y + d}), d,
+    c.bodies.push_back(free_body("seam grain " + std::to_string(k), rectangle({x - d / 2, y}, {x + d / 2, y + d}), d,
                                  {0.0, -1.0 - 0.1 * k}, 0.0));
     y += d + kGap;
   }

@@ -15,15 +15,6 @@ namespace kerf::cli {
 
 namespace {
 
-ConvexPolygon regular_polygon(int sides, double circumradius, double rotation) {
-  std::vector<Vec2> v;
-  for (int k = 0; k < sides; ++k) {
-    const double a = rotation + 2.0 * std::numbers::pi * k / sides;
-    v.push_back({circumradius * std::cos(a), circumradius * std::sin(a)});
-  }
-  return ConvexPolygon::trusted(v);
-}
-
 ConvexPolygon box(double half_width, double half_height) {
   const Vec2 v[] = {{-half_width, -half_height}, {half_width, -half_height},
                     {half_width, half_height}, {-half_width, half_height}};
@@ -49,10 +40,10 @@ int run_contact_demo(int /*argc*/, char** /*argv*/) {
 
   std::vector<DemoPair> pairs;
   // A hexagon resting with its flat bottom face 0.1 um into the block.
-  pairs.push_back({"flat face, 0.1 um deep", regular_polygon(6, r, 0.0),
+  pairs.push_back({"flat face, 0.1 um deep", regular_polygon(6, r),
                    box(25e-6, 10e-6), {0.0, -apothem - 10e-6 + 0.1e-6}, {0.0, -1.0}});
   // The same hexagon turned to press a corner in, sliding at 10 m/s.
-  pairs.push_back({"corner, 0.1 um deep, sliding", regular_polygon(6, r, std::numbers::pi / 2),
+  pairs.push_back({"corner, 0.1 um deep, sliding", regular_polygon(6, r, {}, std::numbers::pi / 2),
                    box(25e-6, 10e-6), {0.0, -r - 10e-6 + 0.1e-6}, {10.0, 0.0}});
 
   ContactRules rules;

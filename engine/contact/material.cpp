@@ -25,6 +25,15 @@ std::optional<Material> find_builtin_material(std::string_view name) {
   return std::nullopt;
 }
 
+const Material& builtin_material(std::string_view name) {
+  std::string known;
+  for (const Material& m : builtin_materials()) {
+    if (m.name == name) return m;
+    known += (known.empty() ? "" : ", ") + m.name;
+  }
+  throw std::invalid_argument("material '" + std::string(name) + "' is not built in; built-in: " + known);
+}
+
 namespace {
 
 void require(const Material& m, const char* field, double value, double lo, double hi,

@@ -23,6 +23,9 @@ struct Material {
 // The paper's materials: "SiC" (grains), "steel" (wire), "Si" (surface).
 const std::vector<Material>& builtin_materials();
 std::optional<Material> find_builtin_material(std::string_view name);
+// The built-in material itself (it lives as long as the program); throws
+// std::invalid_argument naming the unknown material and the known ones.
+const Material& builtin_material(std::string_view name);
 
 // Throws std::invalid_argument naming the material, the field, its value and the allowed
 // range when a (user-defined) material is out of range.

@@ -33,6 +33,20 @@ ConvexPolygon ConvexPolygon::translated(Vec2 offset) const {
   return p;
 }
 
+ConvexPolygon rectangle(Vec2 lo, Vec2 hi) {
+  const Vec2 v[] = {lo, {hi.x, lo.y}, hi, {lo.x, hi.y}};
+  return ConvexPolygon::trusted(v);
+}
+
+ConvexPolygon regular_polygon(int sides, double circumradius, Vec2 center, double rotation) {
+  Vec2 v[kMaxPolygonVertices];
+  for (int k = 0; k < sides; ++k) {
+    const double a = rotation + 2.0 * std::numbers::pi * k / sides;
+    v[k] = center + Vec2{circumradius * std::cos(a), circumradius * std::sin(a)};
+  }
+  return ConvexPolygon::trusted(std::span<const Vec2>(v, sides));
+}
+
 std::string convex_polygon_defect(std::span<const Vec2> v) {
   const int n = static_cast<int>(v.size());
   if (n < kMinPolygonVertices || n > kMaxPolygonVertices) {

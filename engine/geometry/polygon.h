@@ -85,6 +85,12 @@ class ConvexPolygon {
   VertexList<kMaxPolygonVertices> v_;
 };
 
+// The axis-aligned rectangle [lo.x, hi.x] x [lo.y, hi.y] (lo < hi).
+ConvexPolygon rectangle(Vec2 lo, Vec2 hi);
+// A regular polygon of `sides` vertices on a circle of `circumradius` about `center`, the
+// first at angle `rotation` (rad).
+ConvexPolygon regular_polygon(int sides, double circumradius, Vec2 center = {}, double rotation = 0.0);
+
 // Why these vertices are not a valid convex CCW polygon, or an empty string if they are.
 // Checks, in order: vertex count, finite coordinates, repeated vertices, orientation,
 // collinear vertices, convexity (every turn to the left, winding once).

@@ -13,11 +13,6 @@ namespace kerf {
 
 namespace {
 
-ConvexPolygon box(Vec2 lo, Vec2 hi) {
-  const Vec2 v[] = {lo, {hi.x, lo.y}, hi, {lo.x, hi.y}};
-  return ConvexPolygon::trusted(v);
-}
-
 double circumradius(const ConvexPolygon& p) {
   double r = 0.0;
   for (Vec2 v : p) r = std::max(r, norm(v));
@@ -45,7 +40,7 @@ WireSawScene build_wire_saw_scene(const WireSawSpec& spec) {
     BodySpec b;
     b.name = "surface " + std::to_string(k);
     b.kind = BodyKind::kFixed;
-    b.shape = box({k * block, -spec.block_height}, {(k + 1) * block, 0.0});
+    b.shape = rectangle({k * block, -spec.block_height}, {(k + 1) * block, 0.0});
     b.material = spec.surface_material;
     b.depth = depth;
     b.contact_length_rule = ContactLengthRule::kPartner;  // a wall: the grain's a_i
@@ -117,7 +112,7 @@ WireSawScene build_wire_saw_scene(const WireSawSpec& spec) {
   wire.kind = BodyKind::kLoadControlled;
   const double margin = 1.5 * largest;
   const double bottom = top + gap;
-  wire.shape = box({-margin, bottom}, {length + margin, bottom + spec.wire_thickness});
+  wire.shape = rectangle({-margin, bottom}, {length + margin, bottom + spec.wire_thickness});
   wire.material = spec.wire_material;
   wire.depth = depth;
   wire.contact_length_rule = ContactLengthRule::kPartner;

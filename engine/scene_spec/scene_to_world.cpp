@@ -8,12 +8,11 @@ namespace kerf {
 namespace {
 
 const Material* builtin(const std::string& name, const char* path) {
-  // The built-in materials live as long as the program: one copy each.
-  static const std::vector<Material> materials = builtin_materials();
-  for (const Material& m : materials) {
-    if (m.name == name) return &m;
+  try {
+    return &builtin_material(name);
+  } catch (const std::invalid_argument& e) {
+    throw SceneError(path, std::string(path) + ": " + e.what());
   }
-  throw SceneError(path, std::string(path) + " = '" + name + "' is not a built-in material");
 }
 
 }  // namespace

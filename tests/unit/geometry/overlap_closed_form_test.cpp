@@ -85,7 +85,7 @@ TEST(OverlapClosedForm, TriangleCuttingASquareCorner) {
 TEST(OverlapClosedForm, SmallPolygonWhollyInsideALargeOne) {
   // A 1 um hexagon inside a 500 um block: the overlap is the hexagon itself.
   const ConvexPolygon block = square({0, 0}, 500e-6);
-  const ConvexPolygon hex = testing::regular_polygon(6, 0.5e-6, {30e-6, -20e-6}, 0.2);
+  const ConvexPolygon hex = regular_polygon(6, 0.5e-6, {30e-6, -20e-6}, 0.2);
   for (const bool swap : {false, true}) {
     const Overlap o = swap ? overlap_of(hex, block) : overlap_of(block, hex);
     const PolygonProperties p = polygon_properties(hex.vertices());
@@ -114,7 +114,7 @@ TEST(OverlapClosedForm, FlatFaceOverlapIsEdgeTimesPenetration) {
   // physical regime (physics.md section 9), computed in the grain's local frame.
   const double side = 12.8e-6, depth = 4e-11;
   const ConvexPolygon grain = square({0, 0}, side);
-  const ConvexPolygon block = testing::rectangle({-250e-6, -side / 2 - 20e-6},
+  const ConvexPolygon block = rectangle({-250e-6, -side / 2 - 20e-6},
                                                  {250e-6, -side / 2 + depth});
   const Overlap o = overlap_of(grain, block);
   ASSERT_TRUE(o.overlapping());

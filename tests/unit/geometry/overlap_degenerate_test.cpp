@@ -11,7 +11,6 @@ namespace {
 
 using testing::overlap_of;
 using testing::poly;
-using testing::rectangle;
 using testing::square;
 
 void expect_finite(const Overlap& o) {
@@ -50,7 +49,7 @@ TEST(OverlapDegenerate, CollinearEdgesOnTheSameSide) {
 }
 
 TEST(OverlapDegenerate, IdenticalPolygons) {
-  const ConvexPolygon h = testing::regular_polygon(6, 1.0, {0.2, 0.1}, 0.3);
+  const ConvexPolygon h = regular_polygon(6, 1.0, {0.2, 0.1}, 0.3);
   const Overlap o = overlap_of(h, h);
   expect_finite(o);
   ASSERT_TRUE(o.overlapping());

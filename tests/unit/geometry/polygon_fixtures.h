@@ -16,23 +16,9 @@ inline ConvexPolygon poly(std::initializer_list<Vec2> v) {
   return ConvexPolygon::trusted(std::vector<Vec2>(v));
 }
 
-inline ConvexPolygon rectangle(Vec2 lo, Vec2 hi) {
-  return poly({lo, {hi.x, lo.y}, hi, {lo.x, hi.y}});
-}
-
 inline ConvexPolygon square(Vec2 center, double side) {
   const Vec2 h{0.5 * side, 0.5 * side};
   return rectangle(center - h, center + h);
-}
-
-inline ConvexPolygon regular_polygon(int sides, double circumradius, Vec2 center = {},
-                                     double rotation = 0.0) {
-  std::vector<Vec2> v;
-  for (int k = 0; k < sides; ++k) {
-    const double a = rotation + 2.0 * std::numbers::pi * k / sides;
-    v.push_back(center + Vec2{circumradius * std::cos(a), circumradius * std::sin(a)});
-  }
-  return ConvexPolygon::trusted(v);
 }
 
 inline Overlap overlap_of(const ConvexPolygon& a, const ConvexPolygon& b) {

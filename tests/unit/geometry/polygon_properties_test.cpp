@@ -11,8 +11,6 @@
 namespace kerf {
 namespace {
 
-using testing::rectangle;
-using testing::regular_polygon;
 
 TEST(PolygonProperties, RectangleMatchesClosedForms) {
   const double w = 3.0, h = 2.0;

@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "cases/shear_cell.h"
-#include "scene/wire_saw_scene.h"
+#include "harsh_kerf.h"
 
 namespace kerf {
 namespace {
@@ -35,22 +35,7 @@ TEST(Checkpoint, ShearCellResumesBitIdenticallyWithEitherIntegrator) {
 }
 
 TEST(Checkpoint, FracturingKerfResumesWithItsSurfaceAndEventRules) {
-  static const Material sic = *find_builtin_material("SiC");
-  static const Material steel = *find_builtin_material("steel");
-  static const Material si = *find_builtin_material("Si");
-  WireSawSpec spec;
-  spec.seed = 11;
-  spec.window_length = 200e-6;
-  spec.grain_count = 12;
-  spec.grain_sizes = fit_lognormal(require_grit("F500").sizes);
-  spec.grain_material = &sic;
-  spec.wire_material = &steel;
-  spec.surface_material = &si;
-  spec.wire_speed = 50.0;
-  spec.pressure = 2e6;
-  spec.surface_capacity = 400;
-  spec.fracture_settings.indentation = indentation_parameters_for(si);
-  spec.fracture_settings.events = event_rule_parameters_for(spec.fracture_settings.indentation);
+  const WireSawSpec spec = testing::harsh_kerf_spec();
   const FractureModule* fracture = nullptr;
   auto make = [&] {
     WireSawScene scene = build_wire_saw_scene(spec);

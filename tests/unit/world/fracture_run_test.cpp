@@ -4,38 +4,15 @@
 
 #include <cmath>
 
-#include "scene/wire_saw_scene.h"
+#include "harsh_kerf.h"
 
 namespace kerf {
 namespace {
 
-// A small, harsh kerf: 12 F500 grains in a 200 um window under a fast, heavily loaded wire,
-// so that contact peaks pass F_crit within a few microseconds.
 struct HarshKerf {
-  WireSawScene scene;
-  std::unique_ptr<World> world;
-
-  HarshKerf() {
-    static const Material sic = *find_builtin_material("SiC");
-    static const Material steel = *find_builtin_material("steel");
-    static const Material si = *find_builtin_material("Si");
-    WireSawSpec spec;
-    spec.seed = 11;
-    spec.window_length = 200e-6;
-    spec.grain_count = 12;
-    spec.grain_sizes = fit_lognormal(require_grit("F500").sizes);
-    spec.grain_material = &sic;
-    spec.wire_material = &steel;
-    spec.surface_material = &si;
-    spec.wire_speed = 50.0;
-    spec.pressure = 2e6;
-    spec.surface_capacity = 400;
-    spec.fracture_settings.indentation = indentation_parameters_for(si);
-    spec.fracture_settings.events = event_rule_parameters_for(spec.fracture_settings.indentation);
-    scene = build_wire_saw_scene(spec);
-    world = std::make_unique<World>(scene.bodies, scene.options, std::move(scene.modules),
-                                    std::move(scene.observers));
-  }
+  testing::BuiltKerf built = testing::build_kerf(testing::harsh_kerf_spec());
+  WireSawScene& scene = built.scene;
+  World* world = built.world.get();
 
   double surface_area() const {
     double a = 0.0;
@@ -51,9 +28,9 @@ TEST(FractureRun, RemovedAreaIsWhatTheSurfaceLostAndThePiecesStayValid) {
   const double initial = k.surface_area();
   size_t seen = 0;
   double logged = 0.0;
-  while (k.world->time() < 2e-5 && k.scene.fracture->events().size() < 40) {
+  while (k.world->time() < 2e-5 && k.built.fracture->events().size() < 40) {
     k.world->step();
-    const auto& events = k.scene.fracture->events();
+    const auto& events = k.built.fracture->events();
     for (; seen < events.size(); ++seen) {
       logged += events[seen].removed_area;
       // Every event: the log and the surface agree to 1e-9 of what has been removed.
@@ -75,7 +52,7 @@ TEST(FractureRun, AGrainInContactWhenMaterialGoesDoesNotExplode) {
   size_t seen = 0;
   while (k.world->time() < 2e-5 && seen < 20) {
     k.world->step();
-    seen = k.scene.fracture->events().size();
+    seen = k.built.fracture->events().size();
     // No grain ever moves much faster than the wire drives it, and energy stays accounted for.
     for (int g = k.scene.first_grain; g < k.scene.first_grain + k.scene.grain_count; ++g) {
       ASSERT_LT(norm(k.world->velocity(g)), 10 * wire_speed) << "grain " << g << " at t = " << k.world->time();

@@ -22,18 +22,10 @@ inline const Material& steel() {
   return m;
 }
 
-inline ConvexPolygon rect(Vec2 lo, Vec2 hi) {
-  const Vec2 v[] = {lo, {hi.x, lo.y}, hi, {lo.x, hi.y}};
-  return ConvexPolygon::trusted(v);
-}
+inline ConvexPolygon rect(Vec2 lo, Vec2 hi) { return rectangle(lo, hi); }
 
 inline ConvexPolygon regular(int sides, double circumradius, Vec2 center, double rotation) {
-  std::vector<Vec2> v;
-  for (int k = 0; k < sides; ++k) {
-    const double a = rotation + 2.0 * std::numbers::pi * k / sides;
-    v.push_back(center + Vec2{circumradius * std::cos(a), circumradius * std::sin(a)});
-  }
-  return ConvexPolygon::trusted(v);
+  return regular_polygon(sides, circumradius, center, rotation);
 }
 
 // A free grain of size d (depth d, stiffness size d), as physics.md section 1 describes.
