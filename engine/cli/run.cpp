@@ -248,11 +248,14 @@ int run_scene(int argc, char** argv) {
     for (size_t k = 0; k < warnings.size(); ++k) std::printf("%s%s", k ? ", " : "", json_string(warnings[k]).c_str());
     std::printf("], \"removal_rate_relative_error\": %s, \"removal_rate_batches\": %d, "
                 "\"median_crack_depth_mean_m\": %s, \"median_crack_depth_max_m\": %s, "
-                "\"peak_surface_force_n\": %s, \"scene\": %s}\n",
+                "\"peak_surface_force_n\": %s, \"integrator_max_position_correction\": %s, "
+                "\"integrator_max_velocity_correction\": %s, \"scene\": %s}\n",
                 estimate.has_error() && rate > 0.0 ? format_number(estimate.relative_error).c_str() : "null",
                 estimate.effective_batches, format_number(mean_median_crack).c_str(),
                 format_number(deepest_median_crack).c_str(),
-                format_number(fracture ? fracture->peak_normal_force() : 0.0).c_str(), canonical_json(scene).c_str());
+                format_number(fracture ? fracture->peak_normal_force() : 0.0).c_str(),
+                format_number(world.max_step_error().max_position_correction).c_str(),
+                format_number(world.max_step_error().max_velocity_correction).c_str(), canonical_json(scene).c_str());
   } else {
     std::printf("simulated %.4g s in %lld steps (%.3g s wall, stopped: %s)\n", world.time(), world.steps(), wall_s,
                 stop_reason.c_str());
