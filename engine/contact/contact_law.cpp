@@ -26,11 +26,11 @@ ContactForce evaluate_contact(const Overlap& overlap, const PairParameters& pair
   const double cap = pair.friction * std::abs(f.normal_force);
   if (std::abs(ft) > cap) {
     ft = std::copysign(cap, ft);
-    // Keep the spring consistent with the capped force, so that it does not store more than
-    // friction can hold; with k_t = 0 there is no spring to reset.
-    if (pair.tangential_stiffness > 0.0) {
-      s = -(ft + pair.tangential_damping * f.sliding_velocity) / pair.tangential_stiffness;
-    }
+    // The spring alone holds what friction holds (Cundall-Strack). LAMMPS' granular styles
+    // leave room for the dashpot instead (k s + b v = cap); but when the dashpot alone exceeds
+    // the cap, as in fast sliding, that turns the spring against the motion and stores energy
+    // no contact has (found by the energy guard at 50 m/s). With k_t = 0 there is no spring.
+    if (pair.tangential_stiffness > 0.0) s = -ft / pair.tangential_stiffness;
     f.sliding = true;
   }
   f.tangential_force = ft;

@@ -5,8 +5,8 @@
 //
 // s_t is the tangential displacement accumulated over the contact's life (its history, kept
 // by the caller from step to step and dropped when the contact ends). When the cap binds, s_t
-// is reset so that spring and dashpot together give exactly the cap (Cundall-Strack, with the
-// rescaling LAMMPS' granular styles use). Both forces act at the overlap centroid c_O, so they
+// is reset so that the spring alone gives the cap (Cundall-Strack): its energy never exceeds
+// (mu Fn)^2 / (2 k_t), however fast the sliding. Both forces act at the overlap centroid c_O, so they
 // also turn both bodies.
 #pragma once
 

@@ -227,10 +227,8 @@ TEST(Tangential, CoulombCapBindsAndResetsTheSpring) {
   EXPECT_TRUE(f.sliding);
   expect_relative(std::abs(f.tangential_force), cap, 1e-12);
   EXPECT_LT(f.tangential_force, 0.0);  // against the stored displacement (s > 0)
-  // Cundall-Strack: the spring now holds exactly what friction holds.
-  expect_relative(p.tangential_stiffness * history.tangential_displacement +
-                      p.tangential_damping * f.sliding_velocity,
-                  -f.tangential_force, 1e-12);
+  // Cundall-Strack: the spring alone now holds exactly what friction holds.
+  expect_relative(p.tangential_stiffness * history.tangential_displacement, -f.tangential_force, 1e-12);
   // The normal force is unaffected, and |Ft| / Fn is the friction coefficient.
   expect_relative(f.normal_force, fn, 1e-12);
   expect_relative(std::abs(f.force_on_b.x) / f.force_on_b.y, p.friction, 1e-12);

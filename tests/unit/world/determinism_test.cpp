@@ -153,15 +153,15 @@ TEST_P(DeterminismTest, ExtraRebuildsDoNotChangeTheDigest) {
 // The pinned digests of this scene after kSteps steps: the one sanctioned number taken from the
 // program's own output. They change whenever the physics, the integrators, the time-step rule,
 // the digest's layout or the scene change: update them deliberately, in the same commit as the
-// change, and say why in its message. Pinned at engine commit 265d8d0 (plus the working tree of
-// 2026-12-12), built with -ffp-contract=off (the project's rule, so that every build type rounds
+// change, and say why in its message. Re-pinned when the Coulomb cap's spring reset changed
+// (the spring alone now holds the cap), built with -ffp-contract=off (the project's rule, so that every build type rounds
 // the same); libm's sin/cos enter through the scene's vertices, so a different libm may differ.
 TEST(DeterminismPinned, Gear5Digest) {
-  EXPECT_EQ(run(IntegratorKind::kGear5, 0.0).digest, 0x1e4dde64a943958aull);
+  EXPECT_EQ(run(IntegratorKind::kGear5, 0.0).digest, 0x760488475e6978a7ull);
 }
 
 TEST(DeterminismPinned, VelocityVerletDigest) {
-  EXPECT_EQ(run(IntegratorKind::kVelocityVerlet, 0.0).digest, 0xc06aae62fdd8bfacull);
+  EXPECT_EQ(run(IntegratorKind::kVelocityVerlet, 0.0).digest, 0xe0e2d82e757c6c87ull);
 }
 
 INSTANTIATE_TEST_SUITE_P(BothIntegrators, DeterminismTest,

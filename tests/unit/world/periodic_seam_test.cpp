@@ -307,6 +307,10 @@ TEST_P(SeamTest, TangentialHistoryIsDroppedWhenAContactEnds) {
   o.integrator = GetParam();
   o.window = window;
   o.skin = 5e-6;
+  // Unclamped, the dashpot still pulls while the grain leaves, so friction still holds the
+  // spring when the contact ends: there is history to drop (with the clamp the spring relaxes
+  // to nothing with the normal force).
+  o.contact.clamp_tensile_normal_force = false;
   World w({g, f, c}, o);
   const PairParameters pp = w.pair_parameters(0, 1);
 
