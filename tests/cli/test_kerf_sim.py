@@ -117,3 +117,31 @@ def test_run_writes_an_hdf5_record_h5py_can_read(kerf_sim, tmp_path):
 def test_run_refuses_an_unwritable_record(kerf_sim):
     result = kerf_sim("run", str(SCENES / "fluid_only.json"), "--out", "/nonexistent-dir/run.h5", check=False)
     assert result.returncode == 2 and "/nonexistent-dir/run.h5" in result.stderr
+
+
+def test_study_quick_writes_its_tables_and_figures(kerf_sim, tmp_path):
+    """The paper's study in miniature (kerf.study --quick): every table and figure is written,
+    and no run removes material without a contact force above F_crit."""
+    import os
+    import subprocess
+    import sys
+
+    pytest = __import__("pytest")
+    pytest.importorskip("matplotlib")
+    pytest.importorskip("h5py")
+    env = dict(os.environ, PYTHONPATH=str(SCENES.parents[1] / "clients" / "python"))
+    subprocess.run([sys.executable, "-m", "kerf.study", "--kerf-sim", os.environ["KERF_SIM"], "--out", str(tmp_path),
+                    "--quick", "--replicas", "2", "--sim-time", "2e-7"], check=True, env=env, capture_output=True)
+    with open(tmp_path / "study.csv", newline="") as f:
+        table = list(csv.DictReader(f))
+    assert [(r["series"], r["x"]) for r in table] == [("speed", "10"), ("speed", "50"), ("pressure", "50000.0"),
+                                                      ("pressure", "200000.0"), ("grit", "F500")]
+    with open(tmp_path / "runs.csv", newline="") as f:
+        runs = list(csv.DictReader(f))
+    assert len(runs) == 2 * len(table)
+    for run in runs:
+        assert int(run["removal_events"]) == 0 or float(run["peak_surface_force_n"]) > 0.03, run
+    assert "preston_m2_per_n" in json.loads((tmp_path / "preston.json").read_text())
+    for png in ("fig8_surface_position", "fig9_removal_rate_vs_speed", "fig10_removal_rate_vs_pressure",
+                "fig11_rz_vs_speed", "fig12_removal_rate_vs_grit"):
+        assert png_size(tmp_path / f"{png}.png") == (450, 350), png
