@@ -14,6 +14,7 @@ add_library(kerf_engine STATIC
   cases/shear_cell.cpp
   cases/stress_cases.cpp
   world/broad_phase.cpp
+  world/checkpoint_codec.cpp
   world/load_control.cpp
   world/time_step.cpp
   world/world.cpp

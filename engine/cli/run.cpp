@@ -5,6 +5,8 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <cstring>
+#include <type_traits>
 #include <memory>
 #include <cstdio>
 #include <string>
@@ -12,6 +14,7 @@
 
 #include "cli/commands.h"
 #include "io/run_record.h"
+#include "world/checkpoint_codec.h"
 #include "measure/removal_rate.h"
 #include "measure/roughness.h"
 #include "scene_spec/canonical_json.h"
@@ -45,13 +48,41 @@ std::string json_string(const std::string& s) {
 
 struct Options {
   std::string scene_path;
+  std::string resume;  // a run record to go on from
   std::vector<std::string> overrides;
   std::string out;
   bool json = false;
 };
 
+// What a run's record keeps to resume it: the world's checkpoint and the removal-rate
+// estimator (so that the resumed run's rate equals the uninterrupted run's).
+std::vector<uint8_t> run_checkpoint(const World& world, const RemovalRateEstimator& rate) {
+  static_assert(std::is_trivially_copyable_v<RemovalRateEstimator>);
+  const std::vector<uint8_t> state = encode_checkpoint(world.checkpoint());
+  const uint64_t world_size = state.size();
+  // [size of the world's bytes][the world's bytes][the estimator], by memcpy into one buffer.
+  std::vector<uint8_t> out(sizeof world_size + state.size() + sizeof rate);
+  std::memcpy(out.data(), &world_size, sizeof world_size);
+  std::memcpy(out.data() + sizeof world_size, state.data(), state.size());
+  std::memcpy(out.data() + sizeof world_size + state.size(), static_cast<const void*>(&rate), sizeof rate);
+  return out;
+}
+
+void restore_run(std::span<const uint8_t> bytes, World& world, RemovalRateEstimator& rate) {
+  uint64_t world_size = 0;
+  if (bytes.size() < sizeof world_size) throw std::invalid_argument("checkpoint: truncated");
+  std::memcpy(&world_size, bytes.data(), sizeof world_size);
+  if (bytes.size() != sizeof world_size + world_size + sizeof rate) {
+    throw std::invalid_argument("checkpoint: not written by this build of kerf-sim");
+  }
+  world.restore(decode_checkpoint(bytes.subspan(sizeof world_size, world_size)));
+  std::memcpy(static_cast<void*>(&rate), bytes.data() + sizeof world_size + world_size, sizeof rate);
+}
+
 int usage(const char* problem) {
-  std::fprintf(stderr, "kerf-sim run: %s\nusage: kerf-sim run SCENE.json [--set key=value]... [--out run.h5] [--json]\n",
+  std::fprintf(stderr,
+               "kerf-sim run: %s\nusage: kerf-sim run SCENE.json [--set key=value]... [--out run.h5] [--json]\n"
+               "       kerf-sim run --resume RECORD.h5 [--set run.*=...] [--out next.h5] [--json]\n",
                problem);
   return 2;
 }
@@ -70,22 +101,40 @@ int run_scene(int argc, char** argv) {
       o.overrides.push_back(a.substr(6));
     } else if (a == "--out" && k + 1 < argc) {
       o.out = argv[++k];
+    } else if (a == "--resume" && k + 1 < argc) {
+      o.resume = argv[++k];
     } else if (!a.empty() && a[0] != '-' && o.scene_path.empty()) {
       o.scene_path = a;
     } else {
       return usage(("unknown or incomplete option '" + a + "'").c_str());
     }
   }
-  if (o.scene_path.empty()) return usage("no scene file given");
+  if (o.scene_path.empty() == o.resume.empty()) return usage("give a scene file or --resume RECORD.h5, not both");
 
   kerf::v1::Scene scene;
+  RecordedCheckpoint resumed;
   try {
-    kerf::v1::Scene given = load_scene_file(o.scene_path);
+    kerf::v1::Scene given;
+    if (o.resume.empty()) {
+      given = load_scene_file(o.scene_path);
+    } else {
+      // The physics comes from the record; only when to stop and what to write may change.
+      resumed = read_recorded_checkpoint(o.resume);
+      given = parse_scene_json(resumed.scene, o.resume);
+      for (const std::string& set : o.overrides) {
+        if (set.rfind("run.", 0) != 0 && set.rfind("output.", 0) != 0) {
+          throw SceneError(set, "--resume: only run.* and output.* may change, not '" + set + "'");
+        }
+      }
+    }
     for (const std::string& set : o.overrides) apply_override(given, set);
     scene = resolve_defaults(given);
     validate_scene(scene);
   } catch (const SceneError& e) {
     std::fprintf(stderr, "kerf-sim run: %s\n", e.what());
+    return 2;
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "kerf-sim run: --resume: %s\n", e.what());
     return 2;
   }
 
@@ -99,6 +148,14 @@ int run_scene(int argc, char** argv) {
   auto surface_position = [&] { return built.surface_top - (fracture ? fracture->removed_area() / length : 0.0); };
   RemovalRateEstimator rate_estimator;
   const long long sample_every = 16;
+  if (!o.resume.empty()) {
+    try {
+      restore_run(resumed.bytes, world, rate_estimator);
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "kerf-sim run: --resume %s: %s\n", o.resume.c_str(), e.what());
+      return 2;
+    }
+  }
 
   // The run record (--out): the scene, a time series and snapshots at the snapshot interval,
   // every removal event, the result.
@@ -147,7 +204,7 @@ int run_scene(int argc, char** argv) {
     record->add_snapshot(world.time(), rings_of(surface), rings_of(grains), ring_of(world.polygon(built.wire)));
   };
   write_record();
-  std::fprintf(stderr, "kerf-sim run: %d grains, %d surface blocks; %s\n", built.grain_count, built.surface_count,
+  std::fprintf(stderr, "kerf-sim run: %d grains, %d surface blocks; %s\n", built.grain_count, built.surface_blocks,
                world.time_step_choice().reason.c_str());
 
   std::signal(SIGINT, on_interrupt);
@@ -227,6 +284,7 @@ int run_scene(int argc, char** argv) {
       record->set_result("state_digest", hex64(world.state_digest()));
       record->set_result("stop_reason", stop_reason);
       record->set_result("energy_relative_residual", e.relative_residual());
+      if (stop_reason != "unstable") record->set_checkpoint(run_checkpoint(world, rate_estimator), world.time());
       record->close();
     } catch (const std::exception& x) {
       std::fprintf(stderr, "kerf-sim run: --out: %s\n", x.what());

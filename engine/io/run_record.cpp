@@ -313,6 +313,41 @@ void RunRecorder::set_scene(std::string_view canonical_json) {
   });
 }
 
+void RunRecorder::set_checkpoint(std::span<const std::uint8_t> bytes, double t) {
+  Impl& impl = open_impl("set_checkpoint");
+  guarded(path_, "set_checkpoint", [&] {
+    if (impl.file.nameExists("checkpoint")) impl.file.unlink("checkpoint");
+    const hsize_t size = bytes.size();
+    H5::DataSet dataset = impl.file.createDataSet("checkpoint", H5::PredType::NATIVE_UINT8, H5::DataSpace(1, &size));
+    if (size > 0) dataset.write(bytes.data(), H5::PredType::NATIVE_UINT8);
+    H5::Attribute at = dataset.createAttribute("t", H5::PredType::NATIVE_DOUBLE, H5::DataSpace(H5S_SCALAR));
+    at.write(H5::PredType::NATIVE_DOUBLE, &t);
+  });
+}
+
+RecordedCheckpoint read_recorded_checkpoint(const std::string& path) {
+  RecordedCheckpoint out;
+  guarded(path, "read_recorded_checkpoint", [&] {
+    H5::H5File file(path, H5F_ACC_RDONLY);
+    if (!file.nameExists("scene") || !file.nameExists("checkpoint")) {
+      throw std::runtime_error("run record '" + path + "' has no scene or no checkpoint to resume from");
+    }
+    H5::DataSet scene = file.openDataSet("scene");
+    const H5::StrType type = utf8_string_type();
+    char* text = nullptr;
+    scene.read(&text, type);
+    out.scene = text != nullptr ? text : "";
+    H5::DataSet::vlenReclaim(&text, type, H5::DataSpace(H5S_SCALAR));
+    H5::DataSet checkpoint = file.openDataSet("checkpoint");
+    hsize_t size = 0;
+    checkpoint.getSpace().getSimpleExtentDims(&size);
+    out.bytes.resize(size);
+    if (size > 0) checkpoint.read(out.bytes.data(), H5::PredType::NATIVE_UINT8);
+    checkpoint.openAttribute("t").read(H5::PredType::NATIVE_DOUBLE, &out.t);
+  });
+  return out;
+}
+
 void RunRecorder::add_sample(const TimeSample& sample) {
   Impl& impl = open_impl("add_sample");
   guarded(path_, "add_sample", [&] { impl.time_series.add(sample); });

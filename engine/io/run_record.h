@@ -94,6 +94,15 @@ struct EventRow {
   std::int64_t grain = -1;
 };
 
+// What a record holds to resume a run: its scene and its last checkpoint. Throws
+// std::runtime_error naming the file if either is missing.
+struct RecordedCheckpoint {
+  std::string scene;                // canonical JSON
+  std::vector<std::uint8_t> bytes;  // as given to set_checkpoint
+  double t = 0.0;
+};
+RecordedCheckpoint read_recorded_checkpoint(const std::string& path);
+
 class RunRecorder {
  public:
   // Rows buffered per table before they are written (and the chunk size of the datasets).
@@ -111,6 +120,8 @@ class RunRecorder {
 
   // /scene; a second call replaces the first.
   void set_scene(std::string_view canonical_json);
+  // /checkpoint: the state to resume from (opaque bytes of this build), replaced if set again.
+  void set_checkpoint(std::span<const std::uint8_t> bytes, double t);
   void add_sample(const TimeSample& sample);
   void add_event(const EventRow& event);
   // /snapshots/<k>, k = 0, 1, ... in call order.

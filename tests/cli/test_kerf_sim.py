@@ -145,3 +145,22 @@ def test_study_quick_writes_its_tables_and_figures(kerf_sim, tmp_path):
     for png in ("fig8_surface_position", "fig9_removal_rate_vs_speed", "fig10_removal_rate_vs_pressure",
                 "fig11_rz_vs_speed", "fig12_removal_rate_vs_grit"):
         assert png_size(tmp_path / f"{png}.png") == (450, 350), png
+
+
+def test_resume_from_a_record_is_bit_identical(kerf_sim, tmp_path):
+    """A run stopped at 4 us and resumed from its record to 10 us ends in the same state, with
+    the same removals and the same removal rate, as the run that went straight to 10 us."""
+    sets = ["wire.speed_m_per_s=20", "wire.pressure_pa=2e6"]
+    straight = run_json(kerf_sim, "fracture_only.json", *sets, "run.sim_time_s=1e-5")
+    part = tmp_path / "part.h5"
+    args = ["run", str(SCENES / "fracture_only.json"), "--out", str(part), "--set", "run.sim_time_s=4e-6"]
+    for s in sets:
+        args += ["--set", s]
+    kerf_sim(*args)
+    resumed = json.loads(kerf_sim("run", "--resume", str(part), "--set", "run.sim_time_s=1e-5", "--json").stdout)
+    assert straight["removal_events"] > 0, "the test needs removals across the checkpoint"
+    for key in ("state_digest", "steps", "removal_events", "removal_rate_m_per_s", "rz_m"):
+        assert resumed[key] == straight[key], key
+    # The physics of a resumed run is the record's: changing it is refused.
+    refused = kerf_sim("run", "--resume", str(part), "--set", "wire.speed_m_per_s=30", check=False)
+    assert refused.returncode == 2 and "only run.* and output.*" in refused.stderr

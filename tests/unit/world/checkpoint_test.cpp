@@ -3,6 +3,7 @@
 
 #include "cases/shear_cell.h"
 #include "harsh_kerf.h"
+#include "world/checkpoint_codec.h"
 
 namespace kerf {
 namespace {
@@ -63,6 +64,32 @@ TEST(Checkpoint, FracturingKerfResumesWithItsSurfaceAndEventRules) {
   ASSERT_EQ(fa->events().size(), fb->events().size());
   EXPECT_EQ(fa->removed_area(), fb->removed_area());
   for (size_t k = 0; k < fa->events().size(); ++k) EXPECT_EQ(fa->events()[k].time, fb->events()[k].time);
+}
+
+TEST(CheckpointCodec, BytesRoundTripToTheSameResumedState) {
+  ShearCellSpec spec;
+  spec.grains = 20;
+  const ShearCell cell = make_shear_cell(spec);
+  World a(cell.bodies, cell.options);
+  for (int k = 0; k < 1000; ++k) a.step();
+  const std::vector<uint8_t> bytes = encode_checkpoint(a.checkpoint());
+  for (int k = 0; k < 1000; ++k) a.step();
+  World b(cell.bodies, cell.options);
+  b.restore(decode_checkpoint(bytes));
+  for (int k = 0; k < 1000; ++k) b.step();
+  EXPECT_EQ(a.state_digest(), b.state_digest());
+}
+
+TEST(CheckpointCodec, RefusesWhatIsNotACheckpoint) {
+  const std::vector<uint8_t> junk(64, 7);
+  EXPECT_THROW(decode_checkpoint(junk), std::invalid_argument);
+  ShearCellSpec spec;
+  spec.grains = 16;
+  const ShearCell cell = make_shear_cell(spec);
+  World w(cell.bodies, cell.options);
+  std::vector<uint8_t> truncated = encode_checkpoint(w.checkpoint());
+  truncated.resize(truncated.size() / 2);
+  EXPECT_THROW(decode_checkpoint(truncated), std::invalid_argument);
 }
 
 }  // namespace
