@@ -74,9 +74,7 @@ Gear5Integrator::Gear5Integrator(size_t dofs)
 
 void Gear5Integrator::prime(std::span<const double> q, std::span<const double> v,
                             std::span<const double> a) {
-  sequence_.check_size("prime", "q", q.size());
-  sequence_.check_size("prime", "v", v.size());
-  sequence_.check_size("prime", "a", a.size());
+  sequence_.check_state_sizes("prime", q.size(), v.size(), a.size());
   std::copy(a.begin(), a.end(), r2_.begin());
   std::fill(r3_.begin(), r3_.end(), 0.0);
   std::fill(r4_.begin(), r4_.end(), 0.0);
@@ -140,9 +138,7 @@ void Gear5Integrator::predict(double dt, std::span<double> q, std::span<double> 
 
 void Gear5Integrator::correct(double dt, std::span<const double> a, std::span<double> q,
                               std::span<double> v) {
-  sequence_.check_size("correct", "a", a.size());
-  sequence_.check_size("correct", "q", q.size());
-  sequence_.check_size("correct", "v", v.size());
+  sequence_.check_state_sizes("correct", q.size(), v.size(), a.size());
   sequence_.check_distinct("correct", q, v);
   sequence_.check_distinct("correct", q, a);
   sequence_.check_distinct("correct", v, a);

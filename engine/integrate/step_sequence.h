@@ -28,6 +28,13 @@ class StepSequence {
     throw std::invalid_argument(s.str());
   }
 
+  // q, v and a of a call all sized for this integrator.
+  void check_state_sizes(std::string_view call, size_t q, size_t v, size_t a) const {
+    check_size(call, "q", q);
+    check_size(call, "v", v);
+    check_size(call, "a", a);
+  }
+
   // The step loops promise the compiler (__restrict) that q, v and a do not overlap.
   void check_distinct(std::string_view call, std::span<const double> x,
                       std::span<const double> y) const {

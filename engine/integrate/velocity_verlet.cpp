@@ -21,9 +21,7 @@ VelocityVerletIntegrator::VelocityVerletIntegrator(size_t dofs)
 
 void VelocityVerletIntegrator::prime(std::span<const double> q, std::span<const double> v,
                                      std::span<const double> a) {
-  sequence_.check_size("prime", "q", q.size());
-  sequence_.check_size("prime", "v", v.size());
-  sequence_.check_size("prime", "a", a.size());
+  sequence_.check_state_sizes("prime", q.size(), v.size(), a.size());
   std::copy(a.begin(), a.end(), last_acceleration_.begin());
   last_error_ = {};
   sequence_.on_prime();
@@ -48,9 +46,7 @@ void VelocityVerletIntegrator::predict(double dt, std::span<double> q, std::span
 
 void VelocityVerletIntegrator::correct(double dt, std::span<const double> a,
                                        std::span<double> q, std::span<double> v) {
-  sequence_.check_size("correct", "a", a.size());
-  sequence_.check_size("correct", "q", q.size());
-  sequence_.check_size("correct", "v", v.size());
+  sequence_.check_state_sizes("correct", q.size(), v.size(), a.size());
   sequence_.check_distinct("correct", q, v);
   sequence_.check_distinct("correct", q, a);
   sequence_.check_distinct("correct", v, a);

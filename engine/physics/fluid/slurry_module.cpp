@@ -34,7 +34,7 @@ double SlurryModule::add_forces(const ModuleContext& c, std::span<double> force,
     force[i] += load.drag_x;
     force[n + i] += load.lift_y;
     force[2 * n + i] += load.torque;
-    work += (load.drag_x * velocity.x + load.lift_y * velocity.y + load.torque * c.angular_velocity(i)) * dt;
+    work += fluid_power(load, velocity, c.angular_velocity(i)) * dt;
   }
   return work;
 }
