@@ -33,6 +33,8 @@ endif()
 
 add_subdirectory(proto)
 add_subdirectory(engine)
+add_subdirectory(server)
+add_subdirectory(clients)
 
 if(KERF_BUILD_TESTS OR KERF_BUILD_BENCH)
   enable_testing()

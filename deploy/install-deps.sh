@@ -15,6 +15,11 @@ packages=(
   python3-pytest      # the command-line tests
   libhdf5-dev         # run records (engine/io, HDF5 C++ API)
   python3-h5py        # the test that h5py reads a run record
+  libgrpc++-dev       # kerf-server and the kerf CLI (gRPC 1.51, C++)
+  protobuf-compiler-grpc  # grpc_cpp_plugin and grpc_python_plugin, run by the build
+  libsqlite3-dev      # the job queue and result store (server/store)
+  python3-grpcio      # the Python client
+  python3-protobuf    # the Python client's messages
 )
 
 missing=()

@@ -1,0 +1,1 @@
+# kerf_store (helper writes this)

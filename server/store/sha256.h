@@ -1,0 +1,14 @@
+// SHA-256 (FIPS 180-4), written here so that the cache key needs no crypto library.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+namespace kerf::store {
+
+std::array<std::uint8_t, 32> sha256(std::string_view data);
+std::string sha256_hex(std::string_view data);  // 64 lowercase hex digits
+
+}  // namespace kerf::store

@@ -1,0 +1,92 @@
+// The server's SQLite database: the job queue (a job submitted is a job kept) and the result
+// store that is the lab's shared database and the cache. One connection, WAL mode, a busy
+// timeout, a schema version with migrations. Thread-safe: every call takes the store's lock.
+//
+// Jobs are kept as their kerf.v1.Job message plus the columns that select them (state,
+// priority, submission order). Results are rows with the scene parameters and every metric as
+// columns, so that QueryResults is SQL. Failed runs are recorded as results too, with their
+// error, but never returned by cached_result() or query().
+#pragma once
+
+#include <cstdint>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "kerf/v1/service.pb.h"
+
+struct sqlite3;
+
+namespace kerf::store {
+
+// A database error (open, migrate, read, write), naming the file and SQLite's message.
+class StoreError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A query naming a field that is not a column, or a range with min > max. The message names
+// the field and lists the fields there are.
+class QueryError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+struct ResultRecord {
+  std::string hash;
+  std::string model_version;
+  std::string job_id;
+  kerf::v1::Scene scene;       // resolved
+  kerf::v1::RunResult result;
+  bool succeeded = true;       // false: a failed run, kept for the record
+  std::string error;           // why it failed
+  std::string artifact_path;   // the HDF5 run record; may be empty
+  std::int64_t artifact_bytes = 0;
+  std::string host;
+  double started_unix_s = 0.0;
+  double finished_unix_s = 0.0;
+};
+
+class Store {
+ public:
+  static constexpr int kSchemaVersion = 1;
+
+  // Opens or creates the database at `path` and migrates it to kSchemaVersion. Throws
+  // StoreError; a database of a newer schema than this build knows is refused.
+  explicit Store(const std::string& path);
+  ~Store();
+  Store(const Store&) = delete;
+  Store& operator=(const Store&) = delete;
+
+  int schema_version();
+
+  // Jobs. insert_job refuses an existing id (StoreError); update_job replaces by job_id.
+  void insert_job(const kerf::v1::Job& job);
+  void update_job(const kerf::v1::Job& job);
+  std::optional<kerf::v1::Job> job(const std::string& job_id);
+  // Jobs in any of `states`, in queue order: priority descending, then submission order.
+  std::vector<kerf::v1::Job> jobs_in_states(const std::vector<kerf::v1::JobState::Value>& states);
+  // List: states (any, empty = all), labels (all must match), newest first, limit (0 = 100).
+  std::vector<kerf::v1::Job> list_jobs(const kerf::v1::ListRequest& request);
+
+  // Results, keyed by hash (which includes the model version). A succeeded result replaces
+  // whatever the hash had; a failed one never replaces a succeeded one.
+  void put_result(const ResultRecord& record);
+  // The succeeded result of `hash`, if there is one.
+  std::optional<ResultRecord> cached_result(const std::string& hash);
+  // Succeeded results matching every range and grit, of `model_version` ("" = `own_version`,
+  // "*" = all), newest first, limit (0 = 1000). Throws QueryError for an unknown field.
+  std::vector<kerf::v1::ResultRow> query(const kerf::v1::QueryResultsRequest& request,
+                                          const std::string& own_version);
+  // The fields a Range may name (scene paths and result metrics).
+  static std::vector<std::string> queryable_fields();
+
+ private:
+  std::mutex mutex_;
+  sqlite3* db_ = nullptr;
+  std::string path_;
+};
+
+}  // namespace kerf::store
