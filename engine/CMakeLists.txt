@@ -62,8 +62,16 @@ add_library(kerf_io STATIC
 )
 target_link_libraries(kerf_io PUBLIC kerf_engine PRIVATE HDF5::HDF5)
 
+# The run loop (run/scene_run.h): shared by kerf-sim and the server's workers.
+add_library(kerf_run STATIC
+  run/scene_run.cpp
+  run/run_checkpoint.cpp
+  run/result_json.cpp
+)
+target_link_libraries(kerf_run PUBLIC kerf_scene_spec kerf_io)
+
 add_executable(kerf-sim cli/kerf_sim.cpp cli/contact_demo.cpp cli/accuracy.cpp cli/plot.cpp
                cli/stress.cpp cli/run.cpp)
-target_link_libraries(kerf-sim PRIVATE kerf_engine kerf_scene_spec kerf_io)
+target_link_libraries(kerf-sim PRIVATE kerf_run)
 # Plots come from the Python package in clients/python (see cli/plot.h).
 target_compile_definitions(kerf-sim PRIVATE KERF_PYTHON_DIR="${PROJECT_SOURCE_DIR}/clients/python")

@@ -1,0 +1,257 @@
+#include "run/scene_run.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include "io/run_record.h"
+#include "measure/removal_rate.h"
+#include "measure/roughness.h"
+#include "run/run_checkpoint.h"
+#include "scene_spec/canonical_json.h"
+#include "scene_spec/scene_to_world.h"
+
+namespace kerf {
+
+namespace {
+
+std::string hex64(std::uint64_t x) {
+  char buffer[17];
+  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(x));
+  return buffer;
+}
+
+// The world of one scene with what a run reads from it: the surface position, the geometry.
+class SceneRunState {
+ public:
+  explicit SceneRunState(const kerf::v1::Scene& scene)
+      : built_(build_wire_saw_scene(wire_saw_spec(scene))),
+        fracture_(built_.fracture),
+        world_(std::move(built_.bodies), built_.options, std::move(built_.modules), std::move(built_.observers)),
+        length_(scene.window().length_um() * 1e-6) {}
+
+  World& world() { return world_; }
+  const WireSawScene& built() const { return built_; }
+  const FractureModule* fracture() const { return fracture_; }
+  long long events() const { return fracture_ ? static_cast<long long>(fracture_->events().size()) : 0; }
+
+  // The mean surface position: where the blocks' tops were, lowered by what fracture removed
+  // (exactly the area cut out, spread over the window).
+  double surface_position() const {
+    return built_.surface_top - (fracture_ ? fracture_->removed_area() / length_ : 0.0);
+  }
+  std::vector<ConvexPolygon> surface() const {
+    std::vector<ConvexPolygon> pieces;
+    for (int s = built_.first_surface; s < built_.first_surface + built_.surface_count; ++s) {
+      if (world_.active(s)) pieces.push_back(world_.polygon(s));
+    }
+    return pieces;
+  }
+  std::vector<ConvexPolygon> grains() const {
+    std::vector<ConvexPolygon> out;
+    for (int g = built_.first_grain; g < built_.first_grain + built_.grain_count; ++g) out.push_back(world_.polygon(g));
+    return out;
+  }
+  RunSnapshot snapshot() const {
+    return {world_.time(), surface(), grains(), world_.polygon(built_.wire), length_};
+  }
+
+ private:
+  WireSawScene built_;
+  const FractureModule* fracture_;
+  World world_;
+  double length_;
+};
+
+// The run record (RunControl::record_path): the scene, a time series and snapshots at the
+// scene's snapshot interval, every removal event, checkpoints, the result.
+class RecordWriter {
+ public:
+  RecordWriter(const std::string& path, const kerf::v1::Scene& scene)
+      : record_(path), snapshot_every_(scene.output().snapshot_interval_s()) {
+    record_.set_scene(canonical_json(scene));
+  }
+
+  bool due(double t) const { return snapshot_every_ > 0.0 && t >= next_snapshot_; }
+
+  void write(SceneRunState& run, const RemovalRateEstimator& rate, bool force) {
+    World& world = run.world();
+    if (const FractureModule* fracture = run.fracture()) {
+      for (; recorded_events_ < fracture->events().size(); ++recorded_events_) {
+        const RemovalEvent& ev = fracture->events()[recorded_events_];
+        record_.add_event({ev.time, ev.x, ev.normal_force, ev.lateral_length, ev.lateral_depth, ev.median_depth,
+                           ev.removed_area, ev.grain});
+      }
+    }
+    if (!force && !due(world.time())) return;
+    if (world.time() <= last_sample_) return;
+    next_snapshot_ += snapshot_every_;
+    last_sample_ = world.time();
+    const RemovalRateEstimate r = rate.batch_means();
+    const EnergyLedger e = world.energy();
+    record_.add_sample({world.time(), world.steps(), run.surface_position(), r.rate_m_per_s,
+                        r.has_error() ? r.standard_error_m_per_s : 0.0, e.kinetic, e.relative_residual(),
+                        world.position(run.built().wire).y, run.events()});
+    const std::vector<ConvexPolygon> grains = run.grains();
+    const std::vector<ConvexPolygon> surface = run.surface();
+    record_.add_snapshot(world.time(), rings_of(surface), rings_of(grains), ring_of(world.polygon(run.built().wire)));
+  }
+
+  void checkpoint(SceneRunState& run, const RemovalRateEstimator& rate) {
+    write(run, rate, false);
+    record_.set_checkpoint(encode_run_checkpoint(run.world(), rate), run.world().time());
+    record_.flush();
+  }
+
+  RunRecorder& recorder() { return record_; }
+
+ private:
+  RunRecorder record_;
+  double snapshot_every_;
+  double next_snapshot_ = 0.0;
+  double last_sample_ = -1.0;
+  size_t recorded_events_ = 0;
+};
+
+void fill_result(RunResult& out, SceneRunState& run, const RemovalRateEstimator& rate_estimator,
+                 const kerf::v1::Scene& scene) {
+  World& world = run.world();
+  const WireSawScene& built = run.built();
+  const EnergyLedger e = world.energy();
+  const RemovalRateEstimate estimate = rate_estimator.batch_means();
+  out.removal_rate_m_per_s = estimate.rate_m_per_s;
+  out.removal_rate_stderr_m_per_s = estimate.has_error() ? estimate.standard_error_m_per_s : 0.0;
+  out.removal_rate_relative_error =
+      estimate.has_error() && estimate.rate_m_per_s > 0.0 ? estimate.relative_error : -1.0;
+  out.removal_rate_batches = estimate.effective_batches;
+  const std::vector<ConvexPolygon> surface = run.surface();
+  out.rz_m = roughness_rz(surface_profile(surface, built.options.window, built.surface_top - built.block_height));
+  out.preston_m2_per_n = estimate.rate_m_per_s / (scene.wire().pressure_pa() * scene.wire().speed_m_per_s());
+  out.sim_time_s = world.time();
+  out.steps = world.steps();
+  out.removal_events = run.events();
+  out.state_digest = hex64(world.state_digest());
+  out.dt_s = world.dt();
+  out.time_step_reason = world.time_step_choice().reason;
+  out.energy_relative_residual = e.relative_residual();
+  out.max_overlap_fraction = world.max_overlap_fraction();
+  if (const FractureModule* fracture = run.fracture()) {
+    for (const RemovalEvent& ev : fracture->events()) {
+      out.median_crack_depth_max_m = std::max(out.median_crack_depth_max_m, ev.median_depth);
+      out.median_crack_depth_mean_m += ev.median_depth / static_cast<double>(out.removal_events);
+    }
+    out.peak_surface_force_n = fracture->peak_normal_force();
+  }
+  out.integrator_max_position_correction = world.max_step_error().max_position_correction;
+  out.integrator_max_velocity_correction = world.max_step_error().max_velocity_correction;
+  out.scene_json = canonical_json(scene);
+  out.grain_count = built.grain_count;
+  out.surface_blocks = built.surface_blocks;
+}
+
+}  // namespace
+
+RunResult run_scene(const kerf::v1::Scene& scene, const RunControl& control) {
+  SceneRunState run(scene);
+  World& world = run.world();
+  RemovalRateEstimator rate_estimator;
+  const long long sample_every = 16;  // steps between samples of the surface position
+  if (!control.resume_from.empty()) restore_run_checkpoint(control.resume_from, world, rate_estimator);
+
+  std::unique_ptr<RecordWriter> record;
+  if (!control.record_path.empty()) {
+    record = std::make_unique<RecordWriter>(control.record_path, scene);
+    record->write(run, rate_estimator, false);
+  }
+
+  const double t_end = scene.run().sim_time_s();
+  const double wall_limit = scene.run().wall_time_limit_s();
+  const double progress_every = scene.output().progress_interval_s();
+  const double target = scene.run().target_rel_error();
+  const auto start = std::chrono::steady_clock::now();
+  auto last_progress = start;
+  auto last_checkpoint = start;
+  double next_live_snapshot = world.time();
+  auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  auto progress = [&] {
+    const EnergyLedger e = world.energy();
+    const RemovalRateEstimate r = rate_estimator.batch_means();
+    return RunProgress{world.time(),     t_end,          world.steps(),
+                       run.events(),     r.rate_m_per_s, r.has_error() ? r.standard_error_m_per_s : 0.0,
+                       e.relative_residual(), world.max_step_error().max_position_correction, wall()};
+  };
+  const bool live_snapshots = control.on_snapshot && control.snapshot_interval_s > 0.0;
+  if (live_snapshots) {
+    control.on_snapshot(run.snapshot());
+    next_live_snapshot += control.snapshot_interval_s;
+  }
+
+  RunResult result;
+  result.stop_reason = "sim_time";
+  try {
+    while (world.time() < t_end) {
+      world.step();
+      if (world.steps() % sample_every == 0) rate_estimator.add(world.time(), run.surface_position());
+      if (record && record->due(world.time())) record->write(run, rate_estimator, false);
+      if (live_snapshots && world.time() >= next_live_snapshot) {
+        control.on_snapshot(run.snapshot());
+        next_live_snapshot += control.snapshot_interval_s;
+      }
+      if ((world.steps() & 255) != 0) continue;  // clocks and the stop flag every 256 steps
+      if (control.stop && control.stop->load(std::memory_order_relaxed)) {
+        result.stop_reason = "interrupted";
+        break;
+      }
+      const auto now = std::chrono::steady_clock::now();
+      if (wall_limit > 0.0 && wall() >= wall_limit) {
+        result.stop_reason = "wall_time_limit";
+        break;
+      }
+      if (record && control.checkpoint_interval_wall_s > 0.0 &&
+          std::chrono::duration<double>(now - last_checkpoint).count() >= control.checkpoint_interval_wall_s) {
+        last_checkpoint = now;
+        record->checkpoint(run, rate_estimator);
+      }
+      if (std::chrono::duration<double>(now - last_progress).count() >= progress_every) {
+        last_progress = now;
+        const RunProgress p = progress();
+        if (control.on_progress) control.on_progress(p);
+        if (target > 0.0 && p.removal_rate_stderr_m_per_s > 0.0 && p.removal_rate_m_per_s > 0.0 &&
+            p.removal_rate_stderr_m_per_s / p.removal_rate_m_per_s <= target) {
+          result.stop_reason = "target_rel_error";
+          break;
+        }
+      }
+    }
+  } catch (const SimulationError& e) {
+    result.stop_reason = "unstable";
+    result.error = e.what();
+  }
+  if (control.on_progress) control.on_progress(progress());
+
+  result.wall_s = wall();
+  fill_result(result, run, rate_estimator, scene);
+  if (record) {
+    record->write(run, rate_estimator, true);  // a last sample and snapshot of the final state
+    RunRecorder& r = record->recorder();
+    r.set_result("removal_rate_m_per_s", result.removal_rate_m_per_s);
+    r.set_result("removal_rate_stderr_m_per_s", result.removal_rate_stderr_m_per_s);
+    r.set_result("rz_m", result.rz_m);
+    r.set_result("preston_m2_per_n", result.preston_m2_per_n);
+    r.set_result("sim_time_s", result.sim_time_s);
+    r.set_result("steps", static_cast<std::int64_t>(result.steps));
+    r.set_result("wall_s", result.wall_s);
+    r.set_result("removal_events", static_cast<std::int64_t>(result.removal_events));
+    r.set_result("state_digest", result.state_digest);
+    r.set_result("stop_reason", result.stop_reason);
+    r.set_result("energy_relative_residual", result.energy_relative_residual);
+    if (result.stop_reason != "unstable") {
+      r.set_checkpoint(encode_run_checkpoint(world, rate_estimator), world.time());
+    }
+    r.close();
+  }
+  return result;
+}
+
+}  // namespace kerf

@@ -1,0 +1,101 @@
+// kerf-server --listen HOST:PORT --db FILE --data-dir DIR [--workers N]: the lab's job server.
+// Loopback by default. SIGTERM or SIGINT stop it gracefully: no new work is taken, running
+// jobs write a checkpoint and go back to the queue, the database is closed cleanly; the next
+// server takes them up again.
+#include <grpcpp/ext/proto_server_reflection_plugin.h>
+#include <grpcpp/grpcpp.h>
+#include <grpcpp/health_check_service_interface.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdio>
+#include <memory>
+#include <thread>
+
+#include "server_options.h"
+#include "service/job_manager.h"
+#include "service/job_service.h"
+#include "store/store.h"
+
+namespace {
+
+std::string host_name() {
+  char buffer[256] = {};
+  if (gethostname(buffer, sizeof buffer - 1) != 0) return "unknown";
+  return buffer;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  kerf::server::ServerOptions options;
+  if (int status = kerf::server::parse_server_options(argc, argv, options); status >= 0) return status;
+
+  // Signals are taken by one thread with sigwait, never by a handler in the middle of a
+  // gRPC or SQLite call: block them here, before any thread starts, so every thread inherits it.
+  sigset_t stop_signals;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGTERM);
+  sigaddset(&stop_signals, SIGINT);
+  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+
+  std::unique_ptr<kerf::store::Store> store;
+  try {
+    store = std::make_unique<kerf::store::Store>(options.db_path);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "kerf-server: --db %s: %s\n", options.db_path.c_str(), e.what());
+    return 2;
+  }
+  kerf::server::JobManagerConfig config;
+  config.data_dir = options.data_dir;
+  config.workers = options.workers;
+  config.limits = options.limits;
+  config.host = host_name();
+  config.checkpoint_interval_wall_s = options.checkpoint_interval_s;
+  std::unique_ptr<kerf::server::JobManager> manager;
+  try {
+    manager = std::make_unique<kerf::server::JobManager>(*store, config);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "kerf-server: --data-dir %s: %s\n", options.data_dir.c_str(), e.what());
+    return 2;
+  }
+  kerf::server::JobService service(*manager);
+
+  grpc::EnableDefaultHealthCheckService(true);
+  grpc::reflection::InitProtoReflectionServerBuilderPlugin();
+  grpc::ServerBuilder builder;
+  int port = 0;
+  builder.AddListeningPort(options.listen, grpc::InsecureServerCredentials(), &port);
+  builder.RegisterService(&service);
+  // A scene is a few kB: a request far larger is a mistake or an attack. Answers (a query of
+  // a thousand rows, a 1 MiB artifact chunk) fit well inside the send limit.
+  builder.SetMaxReceiveMessageSize(1 << 20);
+  builder.SetMaxSendMessageSize(32 << 20);
+  std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
+  if (!server || port == 0) {
+    std::fprintf(stderr, "kerf-server: --listen %s: cannot listen there\n", options.listen.c_str());
+    return 2;
+  }
+  manager->start();
+  server->GetHealthCheckService()->SetServingStatus(true);
+  const std::string host = options.listen.substr(0, options.listen.rfind(':'));
+  std::printf("kerf-server: listening on %s:%d, %d workers, database %s, data %s\n", host.c_str(), port,
+              manager->workers(), options.db_path.c_str(), options.data_dir.c_str());
+  std::fflush(stdout);
+
+  std::thread stopper([&] {
+    int signal_number = 0;
+    sigwait(&stop_signals, &signal_number);
+    std::fprintf(stderr, "kerf-server: %s: stopping; running jobs are checkpointed and requeued\n",
+                 signal_number == SIGTERM ? "SIGTERM" : "SIGINT");
+    server->GetHealthCheckService()->SetServingStatus(false);
+    manager->shutdown();
+    server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(5));
+  });
+  server->Wait();
+  stopper.join();
+  manager.reset();
+  store.reset();
+  std::fprintf(stderr, "kerf-server: stopped\n");
+  return 0;
+}

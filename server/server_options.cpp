@@ -1,0 +1,77 @@
+#include "server_options.h"
+
+#include <charconv>
+#include <cstdio>
+#include <cstring>
+#include <thread>
+
+namespace kerf::server {
+
+namespace {
+
+const char* const kUsage =
+    "usage: kerf-server [--listen HOST:PORT] [--db FILE] [--data-dir DIR] [--workers N]\n"
+    "                   [--max-queue N] [--max-grains N] [--max-sim-time SECONDS]\n"
+    "                   [--checkpoint-interval SECONDS]\n"
+    "  --listen      where to serve gRPC (default 127.0.0.1:50051; port 0 picks a free one)\n"
+    "  --db          the SQLite database: job queue and result store (default kerf.db)\n"
+    "  --data-dir    where run records (HDF5) are kept (default kerf-data)\n"
+    "  --workers     simulations run at once (default: one per core)\n"
+    "  --max-queue, --max-grains, --max-sim-time: limits on what a submit may ask\n"
+    "  --checkpoint-interval: wall time between checkpoints of a running job (default 30)\n"
+    "SIGTERM or SIGINT stop it; running jobs are checkpointed and go on after a restart.\n";
+
+int usage_error(const std::string& message) {
+  std::fprintf(stderr, "kerf-server: %s\n%s", message.c_str(), kUsage);
+  return 2;
+}
+
+template <class Number>
+bool parse_number(const char* text, Number& out) {
+  const char* end = text + std::strlen(text);
+  const auto result = std::from_chars(text, end, out);
+  return result.ec == std::errc() && result.ptr == end;
+}
+
+}  // namespace
+
+int parse_server_options(int argc, char** argv, ServerOptions& o) {
+  for (int k = 1; k < argc; ++k) {
+    const std::string flag = argv[k];
+    if (flag == "--help" || flag == "-h") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+    if (k + 1 >= argc) return usage_error("'" + flag + "' needs a value, or is not an option");
+    const char* value = argv[++k];
+    bool ok = true;
+    if (flag == "--listen") {
+      o.listen = value;
+      ok = o.listen.rfind(':') != std::string::npos;
+    } else if (flag == "--db") {
+      o.db_path = value;
+    } else if (flag == "--data-dir") {
+      o.data_dir = value;
+    } else if (flag == "--workers") {
+      ok = parse_number(value, o.workers) && o.workers >= 1 && o.workers <= 256;
+    } else if (flag == "--max-queue") {
+      ok = parse_number(value, o.limits.max_queued) && o.limits.max_queued >= 1;
+    } else if (flag == "--max-grains") {
+      ok = parse_number(value, o.limits.max_grains) && o.limits.max_grains >= 1;
+    } else if (flag == "--max-sim-time") {
+      ok = parse_number(value, o.limits.max_sim_time_s) && o.limits.max_sim_time_s > 0.0;
+    } else if (flag == "--checkpoint-interval") {
+      ok = parse_number(value, o.checkpoint_interval_s) && o.checkpoint_interval_s >= 0.0;
+    } else if (flag == "--http") {
+      return usage_error("--http " + std::string(value) +
+                         ": the HTTP gateway (web dashboard) is not built yet; use the gRPC port");
+    } else {
+      return usage_error("unknown option '" + flag + "'");
+    }
+    if (!ok) return usage_error(flag + " " + value + ": not a valid value");
+  }
+  if (o.workers == 0) o.workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return -1;
+}
+
+}  // namespace kerf::server

@@ -1,0 +1,22 @@
+// The command line of kerf-server.
+#pragma once
+
+#include <string>
+
+#include "service/limits.h"
+
+namespace kerf::server {
+
+struct ServerOptions {
+  std::string listen = "127.0.0.1:50051";
+  std::string db_path = "kerf.db";
+  std::string data_dir = "kerf-data";
+  int workers = 0;  // 0: one per core
+  double checkpoint_interval_s = 30.0;
+  ServerLimits limits;
+};
+
+// Returns -1 to go on, or the exit code (0 after --help, 2 after a usage error).
+int parse_server_options(int argc, char** argv, ServerOptions& options);
+
+}  // namespace kerf::server

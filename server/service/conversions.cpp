@@ -1,0 +1,67 @@
+#include "service/conversions.h"
+
+#include <chrono>
+
+namespace kerf::server {
+
+namespace {
+
+void fill(kerf::v1::Polygon& out, const ConvexPolygon& polygon) {
+  out.mutable_x()->Reserve(polygon.size());
+  out.mutable_y()->Reserve(polygon.size());
+  for (const Vec2& v : polygon.vertices()) {
+    out.add_x(v.x);
+    out.add_y(v.y);
+  }
+}
+
+}  // namespace
+
+kerf::v1::Progress to_message(const RunProgress& p) {
+  kerf::v1::Progress out;
+  out.set_sim_time_s(p.sim_time_s);
+  out.set_target_sim_time_s(p.target_sim_time_s);
+  out.set_steps(p.steps);
+  out.set_removal_events(p.removal_events);
+  out.set_removal_rate_m_per_s(p.removal_rate_m_per_s);
+  out.set_removal_rate_stderr_m_per_s(p.removal_rate_stderr_m_per_s);
+  out.set_energy_relative_residual(p.energy_relative_residual);
+  out.set_integrator_max_position_correction(p.integrator_max_position_correction);
+  out.set_wall_s(p.wall_s);
+  return out;
+}
+
+kerf::v1::Snapshot to_message(const RunSnapshot& s) {
+  kerf::v1::Snapshot out;
+  out.set_t(s.t);
+  for (const ConvexPolygon& p : s.surface) fill(*out.add_surface(), p);
+  for (const ConvexPolygon& p : s.grains) fill(*out.add_grains(), p);
+  fill(*out.mutable_wire(), s.wire);
+  out.set_window_length_m(s.window_length_m);
+  return out;
+}
+
+kerf::v1::RunResult to_message(const RunResult& r) {
+  kerf::v1::RunResult out;
+  out.set_removal_rate_m_per_s(r.removal_rate_m_per_s);
+  out.set_removal_rate_stderr_m_per_s(r.removal_rate_stderr_m_per_s);
+  out.set_rz_m(r.rz_m);
+  out.set_preston_m2_per_n(r.preston_m2_per_n);
+  out.set_sim_time_s(r.sim_time_s);
+  out.set_steps(r.steps);
+  out.set_wall_s(r.wall_s);
+  out.set_removal_events(r.removal_events);
+  out.set_state_digest(r.state_digest);
+  out.set_stop_reason(r.stop_reason);
+  out.set_energy_relative_residual(r.energy_relative_residual);
+  out.set_median_crack_depth_mean_m(r.median_crack_depth_mean_m);
+  out.set_median_crack_depth_max_m(r.median_crack_depth_max_m);
+  out.set_json(result_json(r));
+  return out;
+}
+
+double unix_now_s() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace kerf::server

@@ -1,0 +1,452 @@
+#include "service/job_manager.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <random>
+
+#include "io/run_record.h"
+#include "run/model_version.h"
+#include "run/scene_run.h"
+#include "scene_spec/canonical_json.h"
+#include "scene_spec/scene_defaults.h"
+#include "scene_spec/scene_error.h"
+#include "scene_spec/scene_file.h"
+#include "service/conversions.h"
+#include "service/service_error.h"
+#include "store/cache_key.h"
+#include "util/format.h"
+
+namespace kerf::server {
+
+using kerf::v1::Job;
+using kerf::v1::JobState;
+
+namespace {
+
+bool is_done(JobState::Value state) {
+  return state == JobState::SUCCEEDED || state == JobState::FAILED || state == JobState::CANCELLED;
+}
+
+// Job ids: random, so that ids from servers sharing a database never collide.
+std::string new_job_id() {
+  static std::mutex mutex;
+  static std::mt19937_64 generator{std::random_device{}()};
+  std::lock_guard lock(mutex);
+  char buffer[24];
+  std::snprintf(buffer, sizeof buffer, "job-%012llx",
+                static_cast<unsigned long long>(generator() & 0xffffffffffffULL));
+  return buffer;
+}
+
+kerf::v1::Scene resolved_scene(const kerf::v1::SubmitRequest& request) {
+  kerf::v1::Scene scene = request.scene();
+  try {
+    for (const std::string& assignment : request.overrides()) apply_override(scene, assignment);
+    scene = resolve_defaults(std::move(scene));
+    validate_scene(scene);
+  } catch (const SceneError& e) {
+    throw ServiceError(ErrorKind::kInvalidArgument, e.what());
+  }
+  const double snapshots = request.snapshot_interval_s();
+  if (!std::isfinite(snapshots) || snapshots < 0.0) {
+    throw ServiceError(ErrorKind::kInvalidArgument, "snapshot_interval_s = " + format_number(snapshots) +
+                                                        " is out of range: 0 (no snapshots) or a positive number of seconds");
+  }
+  return scene;
+}
+
+}  // namespace
+
+bool JobManager::QueueEntry::operator<(const QueueEntry& other) const {
+  if (priority != other.priority) return priority < other.priority;
+  return seq > other.seq;  // earlier submissions first
+}
+
+JobManager::JobManager(store::Store& store, JobManagerConfig config) : store_(store), config_(std::move(config)) {
+  if (config_.workers < 1) config_.workers = 1;
+  std::filesystem::create_directories(std::filesystem::path(config_.data_dir) / "runs");
+}
+
+JobManager::~JobManager() { shutdown(); }
+
+void JobManager::start() {
+  std::lock_guard lock(mutex_);
+  if (started_) return;
+  started_ = true;
+  for (Job& job : store_.jobs_in_states({JobState::CACHE_CHECK, JobState::QUEUED, JobState::RUNNING})) {
+    if (job.state() != JobState::QUEUED) {
+      job.set_state(JobState::QUEUED);
+      save(job);
+    }
+    auto active = std::make_shared<Active>();
+    active->job = job;
+    active->feed->publish_state(job);
+    in_flight_.emplace(job.hash(), job.job_id());
+    active_[job.job_id()] = active;
+    enqueue_locked(active);
+  }
+  for (int w = 0; w < config_.workers; ++w) threads_.emplace_back([this] { worker_loop(); });
+}
+
+void JobManager::shutdown() {
+  {
+    std::lock_guard lock(mutex_);
+    if (stopping_) return;
+    stopping_ = true;
+    for (auto& [id, active] : active_) active->stop = true;
+  }
+  work_ready_.notify_all();
+  for (std::thread& t : threads_) t.join();
+  threads_.clear();
+  std::lock_guard lock(mutex_);
+  for (auto& [id, active] : active_) active->feed->close();
+}
+
+void JobManager::enqueue_locked(std::shared_ptr<Active> active) {
+  queue_.push_back({active->job.priority(), next_seq_++, active->job.job_id()});
+  std::push_heap(queue_.begin(), queue_.end());
+}
+
+void JobManager::save(const Job& job) {
+  try {
+    store_.update_job(job);
+  } catch (const store::StoreError& e) {
+    throw ServiceError(ErrorKind::kInternal, e.what());
+  }
+}
+
+Job JobManager::submit(const kerf::v1::SubmitRequest& request) {
+  {
+    std::lock_guard lock(mutex_);
+    if (stopping_) throw ServiceError(ErrorKind::kUnavailable, "the server is shutting down; submit again after it restarts");
+  }
+  const kerf::v1::Scene scene = resolved_scene(request);
+  check_limits(scene, request.snapshot_interval_s(), config_.limits);
+
+  Job job;
+  job.set_job_id(new_job_id());
+  job.set_hash(store::cache_key(scene, kModelVersion));
+  job.set_model_version(kModelVersion);
+  job.set_priority(request.priority());
+  *job.mutable_labels() = request.labels();
+  job.set_snapshot_interval_s(request.snapshot_interval_s());
+  job.set_submitted_unix_s(unix_now_s());
+  *job.mutable_scene() = scene;
+  try {
+    if (!request.skip_cache()) {
+      if (std::optional<store::ResultRecord> hit = store_.cached_result(job.hash())) {
+        job.set_state(JobState::SUCCEEDED);
+        job.set_cached(true);
+        job.set_finished_unix_s(job.submitted_unix_s());
+        job.mutable_progress()->set_sim_time_s(hit->result.sim_time_s());
+        job.mutable_progress()->set_target_sim_time_s(scene.run().sim_time_s());
+        job.mutable_progress()->set_steps(hit->result.steps());
+        job.mutable_progress()->set_removal_events(hit->result.removal_events());
+        job.mutable_progress()->set_removal_rate_m_per_s(hit->result.removal_rate_m_per_s());
+        job.mutable_progress()->set_removal_rate_stderr_m_per_s(hit->result.removal_rate_stderr_m_per_s());
+        store_.insert_job(job);
+        return job;
+      }
+    }
+    std::lock_guard lock(mutex_);
+    if (stopping_) throw ServiceError(ErrorKind::kUnavailable, "the server is shutting down; submit again after it restarts");
+    // Identical work in flight runs once: attach to the job that has it.
+    if (auto it = in_flight_.find(job.hash()); it != in_flight_.end()) return active_.at(it->second)->job;
+    const std::size_t waiting = queue_.size();
+    if (waiting >= config_.limits.max_queued) {
+      throw ServiceError(ErrorKind::kResourceExhausted, "queue: " + std::to_string(waiting) +
+                                                            " jobs are waiting, this server's limit is " +
+                                                            std::to_string(config_.limits.max_queued));
+    }
+    job.set_state(JobState::QUEUED);
+    store_.insert_job(job);
+    auto active = std::make_shared<Active>();
+    active->job = job;
+    active->feed->publish_state(job);
+    in_flight_.emplace(job.hash(), job.job_id());
+    active_[job.job_id()] = active;
+    enqueue_locked(active);
+  } catch (const store::StoreError& e) {
+    throw ServiceError(ErrorKind::kInternal, e.what());
+  }
+  work_ready_.notify_one();
+  return job;
+}
+
+Job JobManager::finished_job(const std::string& job_id) {
+  std::optional<Job> job;
+  try {
+    job = store_.job(job_id);
+  } catch (const store::StoreError& e) {
+    throw ServiceError(ErrorKind::kInternal, e.what());
+  }
+  if (!job) throw ServiceError(ErrorKind::kNotFound, "job '" + job_id + "' is not known to this server");
+  return *job;
+}
+
+Job JobManager::get(const std::string& job_id) {
+  {
+    std::lock_guard lock(mutex_);
+    if (auto it = active_.find(job_id); it != active_.end()) return it->second->job;
+  }
+  return finished_job(job_id);
+}
+
+std::vector<Job> JobManager::list(const kerf::v1::ListRequest& request) {
+  std::vector<Job> jobs;
+  try {
+    jobs = store_.list_jobs(request);
+  } catch (const store::StoreError& e) {
+    throw ServiceError(ErrorKind::kInternal, e.what());
+  }
+  // The store has each state; a running job's progress is fresher in memory.
+  std::lock_guard lock(mutex_);
+  for (Job& job : jobs) {
+    if (auto it = active_.find(job.job_id()); it != active_.end()) job = it->second->job;
+  }
+  return jobs;
+}
+
+Job JobManager::cancel(const std::string& job_id) {
+  std::shared_ptr<Active> active;
+  {
+    std::unique_lock lock(mutex_);
+    auto it = active_.find(job_id);
+    if (it == active_.end()) {
+      lock.unlock();
+      return finished_job(job_id);  // done already: cancelling is a no-op
+    }
+    active = it->second;
+    if (active->running) {
+      // The worker stops within 256 steps and records the job as cancelled.
+      active->cancel_requested = true;
+      active->stop = true;
+      job_done_.wait_for(lock, std::chrono::seconds(10), [&] { return !active_.contains(job_id); });
+      return active->job;
+    }
+    active->job.set_state(JobState::CANCELLED);
+    active->job.set_finished_unix_s(unix_now_s());
+    save(active->job);
+    active_.erase(job_id);
+    in_flight_.erase(active->job.hash());
+    // Its queue entry stays in the heap and is skipped when it comes up.
+  }
+  active->feed->finish(active->job, std::nullopt);
+  return active->job;
+}
+
+kerf::v1::ResultResponse JobManager::result(const std::string& job_id) {
+  kerf::v1::ResultResponse response;
+  *response.mutable_job() = get(job_id);
+  if (response.job().state() == JobState::SUCCEEDED) {
+    std::optional<store::ResultRecord> record;
+    try {
+      record = store_.cached_result(response.job().hash());
+    } catch (const store::StoreError& e) {
+      throw ServiceError(ErrorKind::kInternal, e.what());
+    }
+    if (record) *response.mutable_result() = record->result;
+  }
+  return response;
+}
+
+std::vector<kerf::v1::ResultRow> JobManager::query(const kerf::v1::QueryResultsRequest& request) {
+  try {
+    return store_.query(request, kModelVersion);
+  } catch (const store::QueryError& e) {
+    throw ServiceError(ErrorKind::kInvalidArgument, e.what());
+  } catch (const store::StoreError& e) {
+    throw ServiceError(ErrorKind::kInternal, e.what());
+  }
+}
+
+std::shared_ptr<JobFeed> JobManager::feed(const std::string& job_id) {
+  {
+    std::lock_guard lock(mutex_);
+    if (auto it = active_.find(job_id); it != active_.end()) return it->second->feed;
+  }
+  kerf::v1::ResultResponse done = result(job_id);
+  auto feed = std::make_shared<JobFeed>();
+  std::optional<kerf::v1::RunResult> result;
+  if (done.has_result()) result = done.result();
+  feed->finish(done.job(), std::move(result));
+  return feed;
+}
+
+std::string JobManager::artifact_path(const std::string& job_id) {
+  const Job job = get(job_id);
+  if (job.state() != JobState::SUCCEEDED) {
+    throw ServiceError(ErrorKind::kFailedPrecondition,
+                       "job '" + job_id + "' is " + JobState::Value_Name(job.state()) +
+                           ": a run record is served once the job has succeeded");
+  }
+  std::optional<store::ResultRecord> record;
+  try {
+    record = store_.cached_result(job.hash());
+  } catch (const store::StoreError& e) {
+    throw ServiceError(ErrorKind::kInternal, e.what());
+  }
+  if (!record || record->artifact_path.empty() || !std::filesystem::exists(record->artifact_path)) {
+    throw ServiceError(ErrorKind::kNotFound, "job '" + job_id + "' has no run record on this server");
+  }
+  return record->artifact_path;
+}
+
+std::size_t JobManager::queued() const {
+  std::lock_guard lock(mutex_);
+  return std::count_if(active_.begin(), active_.end(), [](const auto& a) { return !a.second->running; });
+}
+
+std::size_t JobManager::running() const {
+  std::lock_guard lock(mutex_);
+  return std::count_if(active_.begin(), active_.end(), [](const auto& a) { return a.second->running; });
+}
+
+std::string JobManager::record_path(const Job& job, int attempt) const {
+  return (std::filesystem::path(config_.data_dir) / "runs" / (job.job_id() + "-" + std::to_string(attempt) + ".h5"))
+      .string();
+}
+
+void JobManager::worker_loop() {
+  for (;;) {
+    std::shared_ptr<Active> active;
+    {
+      std::unique_lock lock(mutex_);
+      work_ready_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
+      if (stopping_) return;
+      std::pop_heap(queue_.begin(), queue_.end());
+      const std::string id = queue_.back().job_id;
+      queue_.pop_back();
+      auto it = active_.find(id);
+      if (it == active_.end() || it->second->running) continue;  // cancelled while queued
+      active = it->second;
+      active->running = true;
+      active->job.set_state(JobState::RUNNING);
+      active->job.set_attempts(active->job.attempts() + 1);
+      active->job.set_started_unix_s(unix_now_s());
+      try {
+        save(active->job);
+      } catch (const ServiceError& e) {
+        std::fprintf(stderr, "kerf-server: %s\n", e.what());
+      }
+      active->feed->publish_state(active->job);
+    }
+    run_job(active);
+  }
+}
+
+void JobManager::run_job(const std::shared_ptr<Active>& active) {
+  Job job;
+  {
+    std::lock_guard lock(mutex_);
+    job = active->job;
+  }
+  RunControl control;
+  control.stop = &active->stop;
+  control.record_path = record_path(job, job.attempts());
+  control.checkpoint_interval_wall_s = config_.checkpoint_interval_wall_s;
+  control.snapshot_interval_s = job.snapshot_interval_s();
+  control.on_progress = [&](const RunProgress& p) {
+    const kerf::v1::Progress message = to_message(p);
+    {
+      std::lock_guard lock(mutex_);
+      *active->job.mutable_progress() = message;
+    }
+    active->feed->publish_progress(message);
+  };
+  control.on_snapshot = [&](const RunSnapshot& s) {
+    active->feed->publish_snapshot(std::make_shared<const kerf::v1::Snapshot>(to_message(s)));
+  };
+  // A job run before (the server stopped or died) goes on from the latest readable checkpoint.
+  const std::string scene_text = canonical_json(job.scene());
+  for (int attempt = job.attempts() - 1; attempt >= 1 && control.resume_from.empty(); --attempt) {
+    try {
+      RecordedCheckpoint checkpoint = read_recorded_checkpoint(record_path(job, attempt));
+      if (checkpoint.scene == scene_text) control.resume_from = std::move(checkpoint.bytes);
+    } catch (const std::exception&) {
+      // No checkpoint there (the run died before its first one): try an older attempt.
+    }
+  }
+
+  RunResult result;
+  std::string failure;
+  try {
+    try {
+      result = run_scene(job.scene(), control);
+    } catch (const std::invalid_argument&) {
+      if (control.resume_from.empty()) throw;
+      control.resume_from.clear();  // a checkpoint of another build: start over
+      result = run_scene(job.scene(), control);
+    }
+  } catch (const std::exception& e) {
+    failure = e.what();
+  }
+
+  std::optional<kerf::v1::RunResult> message;
+  bool requeued = false;
+  {
+    std::lock_guard lock(mutex_);
+    Job& done = active->job;
+    done.set_finished_unix_s(unix_now_s());
+    if (!failure.empty()) {
+      done.set_state(JobState::FAILED);
+      done.set_error(failure);
+    } else if (result.stop_reason == "interrupted" && active->cancel_requested) {
+      done.set_state(JobState::CANCELLED);
+    } else if (result.stop_reason == "interrupted") {
+      // The server is stopping: the record holds a checkpoint, the next server goes on from it.
+      done.set_state(JobState::QUEUED);
+      done.set_finished_unix_s(0.0);
+      requeued = true;
+    } else {
+      message = to_message(result);
+      store::ResultRecord record;
+      record.hash = done.hash();
+      record.model_version = done.model_version();
+      record.job_id = done.job_id();
+      record.scene = done.scene();
+      record.result = *message;
+      record.succeeded = result.stop_reason != "unstable";
+      record.error = result.error;
+      record.artifact_path = control.record_path;
+      std::error_code ignored;
+      record.artifact_bytes = static_cast<std::int64_t>(std::filesystem::file_size(control.record_path, ignored));
+      if (ignored) record.artifact_bytes = 0;
+      record.host = config_.host;
+      record.started_unix_s = done.started_unix_s();
+      record.finished_unix_s = done.finished_unix_s();
+      try {
+        store_.put_result(record);
+      } catch (const store::StoreError& e) {
+        failure = e.what();
+      }
+      if (!failure.empty()) {
+        done.set_state(JobState::FAILED);
+        done.set_error("the result could not be stored: " + failure);
+        message.reset();
+      } else if (record.succeeded) {
+        done.set_state(JobState::SUCCEEDED);
+      } else {
+        done.set_state(JobState::FAILED);
+        done.set_error(result.error);
+        message.reset();
+      }
+    }
+    try {
+      save(done);
+    } catch (const ServiceError& e) {
+      std::fprintf(stderr, "kerf-server: %s\n", e.what());
+    }
+    active->running = false;
+    if (!requeued) {
+      active_.erase(done.job_id());
+      in_flight_.erase(done.hash());
+    }
+  }
+  job_done_.notify_all();
+  if (!requeued) active->feed->finish(active->job, std::move(message));
+}
+
+}  // namespace kerf::server

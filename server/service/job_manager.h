@@ -1,0 +1,98 @@
+// The jobs of one server: submission (validation, limits, the cache check, deduplication of
+// identical work in flight), the queue, the worker pool that runs the engine, cancellation,
+// recovery after a restart and a graceful stop. Knows nothing of gRPC (errors are
+// ServiceError); job_service.h puts it on the network.
+//
+// Every change of a job is written to the store before it is published, so that a job
+// submitted is a job kept: after a restart, queued jobs run, and jobs that were running run
+// again, from the checkpoint in their run record where it can be read.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "service/job_feed.h"
+#include "service/limits.h"
+#include "store/store.h"
+
+namespace kerf::server {
+
+struct JobManagerConfig {
+  std::string data_dir;         // run records go to <data_dir>/runs/
+  int workers = 1;
+  ServerLimits limits;
+  std::string host;             // recorded with each result
+  double checkpoint_interval_wall_s = 30.0;  // checkpoints into a running job's record
+};
+
+class JobManager {
+ public:
+  JobManager(store::Store& store, JobManagerConfig config);
+  ~JobManager();  // shutdown()
+  JobManager(const JobManager&) = delete;
+  JobManager& operator=(const JobManager&) = delete;
+
+  // Takes up the jobs a previous server left queued or running, then starts the workers.
+  void start();
+  // Stops taking work, interrupts running jobs (each writes a checkpoint and goes back to the
+  // queue in the store), closes the live feeds, joins the workers. Idempotent.
+  void shutdown();
+
+  kerf::v1::Job submit(const kerf::v1::SubmitRequest& request);
+  kerf::v1::Job get(const std::string& job_id);
+  std::vector<kerf::v1::Job> list(const kerf::v1::ListRequest& request);
+  kerf::v1::Job cancel(const std::string& job_id);
+  kerf::v1::ResultResponse result(const std::string& job_id);
+  std::vector<kerf::v1::ResultRow> query(const kerf::v1::QueryResultsRequest& request);
+  // The feed of a job: live while it is queued or running, a finished one otherwise.
+  std::shared_ptr<JobFeed> feed(const std::string& job_id);
+  // The path of a succeeded job's run record. Throws kNotFound / kFailedPrecondition.
+  std::string artifact_path(const std::string& job_id);
+
+  int workers() const { return config_.workers; }
+  std::size_t queued() const;
+  std::size_t running() const;
+
+ private:
+  struct Active {
+    kerf::v1::Job job;
+    std::shared_ptr<JobFeed> feed = std::make_shared<JobFeed>();
+    std::atomic<bool> stop{false};
+    bool cancel_requested = false;
+    bool running = false;
+  };
+  struct QueueEntry {
+    int priority;
+    long long seq;
+    std::string job_id;
+    bool operator<(const QueueEntry& other) const;  // the max-heap order: priority, then FIFO
+  };
+
+  void worker_loop();
+  void run_job(const std::shared_ptr<Active>& active);
+  void enqueue_locked(std::shared_ptr<Active> active);
+  void save(const kerf::v1::Job& job);
+  std::string record_path(const kerf::v1::Job& job, int attempt) const;
+  kerf::v1::Job finished_job(const std::string& job_id);  // from the store; kNotFound
+
+  store::Store& store_;
+  JobManagerConfig config_;
+  mutable std::mutex mutex_;
+  std::condition_variable work_ready_;
+  std::condition_variable job_done_;  // a job left active_ (cancel waits for its worker)
+  std::map<std::string, std::shared_ptr<Active>> active_;  // queued or running, by id
+  std::map<std::string, std::string> in_flight_;           // hash -> job id
+  std::vector<QueueEntry> queue_;                          // a heap
+  long long next_seq_ = 0;
+  bool stopping_ = false;
+  bool started_ = false;
+  std::vector<std::thread> threads_;
+};
+
+}  // namespace kerf::server

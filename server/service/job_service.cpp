@@ -1,0 +1,87 @@
+#include "service/job_service.h"
+
+#include "service/download_reactor.h"
+#include "service/status.h"
+#include "service/watch_reactor.h"
+
+namespace kerf::server {
+
+namespace {
+
+template <class Body>
+grpc::ServerUnaryReactor* answer(grpc::CallbackServerContext* context, Body&& body) {
+  grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
+  reactor->Finish(guarded(std::forward<Body>(body)));
+  return reactor;
+}
+
+}  // namespace
+
+grpc::ServerUnaryReactor* JobService::Submit(grpc::CallbackServerContext* context,
+                                             const kerf::v1::SubmitRequest* request, kerf::v1::Job* response) {
+  return answer(context, [&] { *response = manager_.submit(*request); });
+}
+
+grpc::ServerWriteReactor<kerf::v1::WatchEvent>* JobService::Watch(grpc::CallbackServerContext*,
+                                                                  const kerf::v1::WatchRequest* request) {
+  std::shared_ptr<JobFeed> feed;
+  const grpc::Status status = guarded([&] {
+    require_job_id(request->job_id());
+    feed = manager_.feed(request->job_id());
+  });
+  if (!status.ok()) return new RefusedStream<kerf::v1::WatchEvent>(status);
+  return new WatchReactor(std::move(feed));
+}
+
+grpc::ServerUnaryReactor* JobService::Get(grpc::CallbackServerContext* context, const kerf::v1::GetRequest* request,
+                                          kerf::v1::Job* response) {
+  return answer(context, [&] {
+    require_job_id(request->job_id());
+    *response = manager_.get(request->job_id());
+  });
+}
+
+grpc::ServerUnaryReactor* JobService::List(grpc::CallbackServerContext* context, const kerf::v1::ListRequest* request,
+                                           kerf::v1::ListResponse* response) {
+  return answer(context, [&] {
+    for (kerf::v1::Job& job : manager_.list(*request)) *response->add_jobs() = std::move(job);
+  });
+}
+
+grpc::ServerUnaryReactor* JobService::Cancel(grpc::CallbackServerContext* context,
+                                             const kerf::v1::CancelRequest* request, kerf::v1::Job* response) {
+  return answer(context, [&] {
+    require_job_id(request->job_id());
+    *response = manager_.cancel(request->job_id());
+  });
+}
+
+grpc::ServerUnaryReactor* JobService::GetResult(grpc::CallbackServerContext* context,
+                                                const kerf::v1::GetResultRequest* request,
+                                                kerf::v1::ResultResponse* response) {
+  return answer(context, [&] {
+    require_job_id(request->job_id());
+    *response = manager_.result(request->job_id());
+  });
+}
+
+grpc::ServerUnaryReactor* JobService::QueryResults(grpc::CallbackServerContext* context,
+                                                   const kerf::v1::QueryResultsRequest* request,
+                                                   kerf::v1::QueryResultsResponse* response) {
+  return answer(context, [&] {
+    for (kerf::v1::ResultRow& row : manager_.query(*request)) *response->add_rows() = std::move(row);
+  });
+}
+
+grpc::ServerWriteReactor<kerf::v1::ArtifactChunk>* JobService::DownloadArtifact(
+    grpc::CallbackServerContext*, const kerf::v1::DownloadArtifactRequest* request) {
+  std::string path;
+  const grpc::Status status = guarded([&] {
+    require_job_id(request->job_id());
+    path = manager_.artifact_path(request->job_id());
+  });
+  if (!status.ok()) return new RefusedStream<kerf::v1::ArtifactChunk>(status);
+  return new DownloadReactor(path);
+}
+
+}  // namespace kerf::server

@@ -1,0 +1,24 @@
+// The limits a server sets on what one job may ask, so that one submit cannot take the
+// machine: each is refused with RESOURCE_EXHAUSTED naming the field, its value and the limit.
+#pragma once
+
+#include <cstddef>
+
+#include "kerf/v1/service.pb.h"
+
+namespace kerf::server {
+
+struct ServerLimits {
+  unsigned max_grains = 2000;          // grains.count
+  double max_sim_time_s = 0.1;         // run.sim_time_s (about 4 h of wall time at 1e5 Pa)
+  // run.sim_time_s / snapshot interval, streamed or recorded (a 40-grain snapshot is ~6 kB of
+  // the run record: 1e5 of them ~0.6 GB)
+  double max_snapshots = 1e5;
+  double min_progress_interval_s = 0.1;  // output.progress_interval_s
+  std::size_t max_queued = 1000;       // jobs waiting for a worker
+};
+
+// Throws ServiceError(kResourceExhausted) for the first limit `resolved` breaks.
+void check_limits(const kerf::v1::Scene& resolved, double stream_snapshot_interval_s, const ServerLimits& limits);
+
+}  // namespace kerf::server

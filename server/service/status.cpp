@@ -1,0 +1,21 @@
+#include "service/status.h"
+
+namespace kerf::server {
+
+grpc::StatusCode status_code(ErrorKind kind) {
+  switch (kind) {
+    case ErrorKind::kInvalidArgument: return grpc::StatusCode::INVALID_ARGUMENT;
+    case ErrorKind::kNotFound: return grpc::StatusCode::NOT_FOUND;
+    case ErrorKind::kResourceExhausted: return grpc::StatusCode::RESOURCE_EXHAUSTED;
+    case ErrorKind::kFailedPrecondition: return grpc::StatusCode::FAILED_PRECONDITION;
+    case ErrorKind::kUnavailable: return grpc::StatusCode::UNAVAILABLE;
+    case ErrorKind::kInternal: return grpc::StatusCode::INTERNAL;
+  }
+  return grpc::StatusCode::UNKNOWN;
+}
+
+void require_job_id(const std::string& job_id) {
+  if (job_id.empty()) throw ServiceError(ErrorKind::kInvalidArgument, "job_id is empty: give the id Submit returned");
+}
+
+}  // namespace kerf::server
