@@ -1,0 +1,238 @@
+// The job manager without a network: what a submit becomes, the cache, deduplication,
+// cancellation, limits, and a restart that goes on from the checkpoint to the same state.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include "run/model_version.h"
+#include "run/scene_run.h"
+#include "scene_spec/scene_defaults.h"
+#include "scene_spec/scene_file.h"
+#include "service/job_manager.h"
+#include "service/service_error.h"
+#include "store/cache_key.h"
+
+namespace kerf::server {
+namespace {
+
+using kerf::v1::Job;
+using kerf::v1::JobState;
+
+std::string fresh_dir(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / ("kerf-job-manager-" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+kerf::v1::SubmitRequest fluid_job(double sim_time_s) {
+  kerf::v1::SubmitRequest request;
+  *request.mutable_scene() = load_scene_file(std::string(KERF_SCENES_DIR) + "/fluid_only.json");
+  request.add_overrides("run.sim_time_s=" + std::to_string(sim_time_s));
+  request.add_overrides("output.progress_interval_s=0.1");  // progress soon after the start
+  return request;
+}
+
+Job wait_until(JobManager& manager, const std::string& id, bool (*done)(const Job&), double seconds = 120.0) {
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  for (;;) {
+    Job job = manager.get(id);
+    if (done(job) || std::chrono::steady_clock::now() > give_up) return job;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
+bool finished(const Job& job) {
+  return job.state() == JobState::SUCCEEDED || job.state() == JobState::FAILED || job.state() == JobState::CANCELLED;
+}
+bool running_with_progress(const Job& job) { return job.state() == JobState::RUNNING && job.progress().steps() > 0; }
+
+struct Fixture {
+  explicit Fixture(const std::string& name, int workers = 1)
+      : dir(fresh_dir(name)), store(dir + "/kerf.db"), manager(store, config(dir, workers)) {
+    manager.start();
+  }
+  static JobManagerConfig config(const std::string& dir, int workers) {
+    JobManagerConfig c;
+    c.data_dir = dir + "/data";
+    c.workers = workers;
+    c.host = "test";
+    c.checkpoint_interval_wall_s = 0.0;
+    return c;
+  }
+  std::string dir;
+  store::Store store;
+  JobManager manager;
+};
+
+TEST(JobManager, RunsAJobThenAnswersTheSamePhysicsFromTheCache) {
+  Fixture f("cache");
+  kerf::v1::SubmitRequest request = fluid_job(2e-6);
+  const Job first = f.manager.submit(request);
+  EXPECT_FALSE(first.cached());
+  EXPECT_EQ(first.state(), JobState::QUEUED);
+  EXPECT_EQ(first.hash(), store::cache_key(first.scene(), kModelVersion));
+  const Job done = wait_until(f.manager, first.job_id(), finished);
+  ASSERT_EQ(done.state(), JobState::SUCCEEDED) << done.error();
+  EXPECT_EQ(done.attempts(), 1);
+  const kerf::v1::ResultResponse result = f.manager.result(first.job_id());
+  EXPECT_GT(result.result().steps(), 0);
+  EXPECT_NEAR(result.result().sim_time_s(), 2e-6, 1e-7);
+  EXPECT_TRUE(std::filesystem::exists(f.manager.artifact_path(first.job_id())));
+
+  // Labels, priority and the snapshot cadence are not physics: still a hit.
+  request.set_priority(5);
+  (*request.mutable_labels())["study"] = "speed";
+  request.set_snapshot_interval_s(1e-7);
+  const Job again = f.manager.submit(request);
+  EXPECT_TRUE(again.cached());
+  EXPECT_EQ(again.state(), JobState::SUCCEEDED);
+  EXPECT_EQ(again.hash(), first.hash());
+  EXPECT_NE(again.job_id(), first.job_id());
+  EXPECT_EQ(f.manager.result(again.job_id()).result().state_digest(), result.result().state_digest());
+}
+
+TEST(JobManager, SkipCacheRunsAgainToTheSameBits) {
+  Fixture f("determinism");
+  kerf::v1::SubmitRequest request = fluid_job(2e-6);
+  request.set_skip_cache(true);
+  const Job a = wait_until(f.manager, f.manager.submit(request).job_id(), finished);
+  const Job b = wait_until(f.manager, f.manager.submit(request).job_id(), finished);
+  ASSERT_EQ(a.state(), JobState::SUCCEEDED);
+  ASSERT_EQ(b.state(), JobState::SUCCEEDED);
+  EXPECT_NE(a.job_id(), b.job_id());
+  const kerf::v1::RunResult ra = f.manager.result(a.job_id()).result();
+  const kerf::v1::RunResult rb = f.manager.result(b.job_id()).result();
+  EXPECT_EQ(ra.state_digest(), rb.state_digest());
+  EXPECT_EQ(ra.steps(), rb.steps());
+  EXPECT_EQ(ra.removal_rate_m_per_s(), rb.removal_rate_m_per_s());
+}
+
+TEST(JobManager, IdenticalWorkInFlightRunsOnceAndPriorityOrdersTheQueue) {
+  Fixture f("dedup");
+  const Job blocker = f.manager.submit(fluid_job(4e-5));  // keeps the one worker busy
+  wait_until(f.manager, blocker.job_id(), running_with_progress);
+  const Job low = f.manager.submit(fluid_job(2e-6));
+  const Job same = f.manager.submit(fluid_job(2e-6));
+  EXPECT_EQ(same.job_id(), low.job_id());  // attached, not queued twice
+  kerf::v1::SubmitRequest urgent = fluid_job(3e-6);
+  urgent.set_priority(10);
+  const Job high = f.manager.submit(urgent);
+  EXPECT_EQ(f.manager.queued(), 2u);
+  f.manager.cancel(blocker.job_id());
+  const Job high_done = wait_until(f.manager, high.job_id(), finished);
+  const Job low_done = wait_until(f.manager, low.job_id(), finished);
+  ASSERT_EQ(high_done.state(), JobState::SUCCEEDED);
+  ASSERT_EQ(low_done.state(), JobState::SUCCEEDED);
+  EXPECT_LE(high_done.started_unix_s(), low_done.started_unix_s());
+}
+
+TEST(JobManager, CancelsQueuedAndRunningJobs) {
+  Fixture f("cancel");
+  const Job running = f.manager.submit(fluid_job(1e-3));
+  wait_until(f.manager, running.job_id(), running_with_progress);
+  const Job queued = f.manager.submit(fluid_job(3e-6));
+  EXPECT_EQ(f.manager.cancel(queued.job_id()).state(), JobState::CANCELLED);
+  const Job stopped = f.manager.cancel(running.job_id());
+  EXPECT_EQ(stopped.state(), JobState::CANCELLED);
+  EXPECT_LT(stopped.progress().sim_time_s(), 1e-3);
+  EXPECT_EQ(f.manager.cancel(running.job_id()).state(), JobState::CANCELLED);  // again: a no-op
+  EXPECT_EQ(f.manager.running(), 0u);
+  // A cancelled run is no result: the same physics runs when asked again.
+  EXPECT_FALSE(f.manager.submit(fluid_job(3e-6)).cached());
+}
+
+void expect_refused(JobManager& manager, const kerf::v1::SubmitRequest& request, ErrorKind kind,
+                    const std::string& says) {
+  try {
+    manager.submit(request);
+    ADD_FAILURE() << "accepted; expected a refusal saying '" << says << "'";
+  } catch (const ServiceError& e) {
+    EXPECT_EQ(e.kind(), kind) << e.what();
+    EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+  }
+}
+
+TEST(JobManager, RefusesBadScenesAndWorkOverTheLimitsNamingTheField) {
+  Fixture f("limits");
+  kerf::v1::SubmitRequest bad = fluid_job(2e-6);
+  bad.add_overrides("wire.speed_m_per_s=-3");
+  expect_refused(f.manager, bad, ErrorKind::kInvalidArgument, "wire.speed_m_per_s = -3");
+  kerf::v1::SubmitRequest unknown = fluid_job(2e-6);
+  unknown.add_overrides("wire.sped=3");
+  expect_refused(f.manager, unknown, ErrorKind::kInvalidArgument, "wire.sped");
+  kerf::v1::SubmitRequest many = fluid_job(2e-6);
+  many.add_overrides("grains.count=3000");
+  many.add_overrides("window.length_um=5000");
+  expect_refused(f.manager, many, ErrorKind::kResourceExhausted, "grains.count = 3000");
+  expect_refused(f.manager, fluid_job(0.5), ErrorKind::kResourceExhausted, "run.sim_time_s = 0.5");
+  kerf::v1::SubmitRequest chatty = fluid_job(1e-3);
+  chatty.set_snapshot_interval_s(1e-9);
+  expect_refused(f.manager, chatty, ErrorKind::kResourceExhausted, "snapshot_interval_s = 1e-09");
+  kerf::v1::SubmitRequest negative = fluid_job(1e-6);
+  negative.set_snapshot_interval_s(-1.0);
+  expect_refused(f.manager, negative, ErrorKind::kInvalidArgument, "snapshot_interval_s = -1");
+  try {
+    f.manager.get("job-nonexistent");
+    ADD_FAILURE() << "an unknown job was found";
+  } catch (const ServiceError& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kNotFound);
+  }
+}
+
+TEST(JobManager, RefusesSubmitsOverTheQueueLimit) {
+  const std::string dir = fresh_dir("queue");
+  store::Store store(dir + "/kerf.db");
+  JobManagerConfig config = Fixture::config(dir, 1);
+  config.limits.max_queued = 2;
+  JobManager manager(store, config);
+  manager.start();
+  const Job blocker = manager.submit(fluid_job(1e-3));
+  wait_until(manager, blocker.job_id(), running_with_progress);
+  manager.submit(fluid_job(2e-6));
+  manager.submit(fluid_job(3e-6));
+  expect_refused(manager, fluid_job(4e-6), ErrorKind::kResourceExhausted, "limit is 2");
+  manager.shutdown();
+}
+
+TEST(JobManager, ARestartRunsQueuedJobsAndResumesRunningOnesToTheSameState) {
+  const std::string dir = fresh_dir("restart");
+  kerf::v1::SubmitRequest long_job = fluid_job(1.5e-4);
+  std::string running_id, queued_id;
+  {
+    store::Store store(dir + "/kerf.db");
+    JobManager manager(store, Fixture::config(dir, 1));
+    manager.start();
+    running_id = manager.submit(long_job).job_id();
+    const Job midway = wait_until(manager, running_id, running_with_progress);
+    ASSERT_EQ(midway.state(), JobState::RUNNING);
+    queued_id = manager.submit(fluid_job(2e-6)).job_id();
+    manager.shutdown();
+    const Job parked = manager.get(running_id);
+    EXPECT_EQ(parked.state(), JobState::QUEUED);
+    EXPECT_EQ(parked.attempts(), 1);
+    EXPECT_GT(parked.progress().sim_time_s(), 0.0);
+    EXPECT_LT(parked.progress().sim_time_s(), 1.5e-4);
+  }
+  store::Store store(dir + "/kerf.db");
+  JobManager manager(store, Fixture::config(dir, 1));
+  manager.start();
+  const Job resumed = wait_until(manager, running_id, finished);
+  const Job other = wait_until(manager, queued_id, finished);
+  ASSERT_EQ(resumed.state(), JobState::SUCCEEDED) << resumed.error();
+  ASSERT_EQ(other.state(), JobState::SUCCEEDED) << other.error();
+  EXPECT_EQ(resumed.attempts(), 2);
+
+  // The resumed job ends in the state of a run that was never interrupted.
+  kerf::v1::Scene scene = long_job.scene();
+  for (const std::string& o : long_job.overrides()) apply_override(scene, o);
+  const RunResult straight = run_scene(resolve_defaults(scene), RunControl{});
+  const kerf::v1::RunResult answer = manager.result(running_id).result();
+  EXPECT_EQ(answer.state_digest(), straight.state_digest);
+  EXPECT_EQ(answer.steps(), straight.steps);
+}
+
+}  // namespace
+}  // namespace kerf::server
