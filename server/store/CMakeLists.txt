@@ -1,1 +1,16 @@
-# kerf_store (helper writes this)
+# kerf_store: the server's SQLite database (job queue and result store) and the result-cache
+# key with its own SHA-256. SQLite stays PRIVATE: store.h only forward-declares sqlite3.
+find_package(SQLite3 REQUIRED)
+
+add_library(kerf_store STATIC
+  sha256.cpp
+  cache_key.cpp
+  store.cpp
+  # Internal to the library (no header of theirs is included by store.h):
+  sqlite_statement.cpp  # RAII prepared statements and transactions, the StoreError text
+  schema.cpp            # connection PRAGMAs and the migration steps
+  result_columns.cpp    # queryable result columns: field name, column name, value
+)
+target_include_directories(kerf_store PUBLIC ${PROJECT_SOURCE_DIR}/server)
+target_link_libraries(kerf_store PUBLIC kerf_service_proto kerf_scene_spec
+                      PRIVATE SQLite::SQLite3 kerf_options)

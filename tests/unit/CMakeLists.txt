@@ -93,3 +93,9 @@ if(KERF_PYTHON3 AND kerf_h5py_status EQUAL 0)
 else()
   message(STATUS "kerf: no h5py for /usr/bin/python3, the h5py run-record test is left out")
 endif()
+# The server's store (server/store): SHA-256, the result-cache key, the SQLite queue and results.
+# The test opens the database itself too (a second connection), hence SQLite here.
+kerf_unit_test(test_store store/sha256_test.cpp store/cache_key_test.cpp store/store_test.cpp)
+find_package(SQLite3 REQUIRED)
+target_link_libraries(test_store PRIVATE kerf_store SQLite::SQLite3)
+target_compile_definitions(test_store PRIVATE KERF_SCENES_DIR="${PROJECT_SOURCE_DIR}/engine/scenes")

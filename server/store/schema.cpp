@@ -1,0 +1,136 @@
+#include "store/schema.h"
+
+#include <sqlite3.h>
+
+#include "store/sqlite_statement.h"
+#include "store/store.h"
+
+namespace kerf::store::detail {
+
+namespace {
+
+// Version 1: the job queue (each job as its kerf.v1.Job message plus the columns that select
+// and order it; labels in their own table so that List filters in SQL) and the results, with
+// the scene parameters and metrics of result_columns.h as columns.
+constexpr const char* kVersion1 = R"sql(
+CREATE TABLE jobs (
+  job_id TEXT PRIMARY KEY NOT NULL,
+  hash TEXT NOT NULL,
+  state INTEGER NOT NULL,
+  priority INTEGER NOT NULL,
+  seq INTEGER NOT NULL UNIQUE,
+  submitted_unix_s REAL NOT NULL,
+  job BLOB NOT NULL
+);
+CREATE INDEX jobs_by_state ON jobs (state, priority DESC, seq);
+CREATE TABLE job_labels (
+  job_id TEXT NOT NULL REFERENCES jobs (job_id) ON DELETE CASCADE,
+  key TEXT NOT NULL,
+  value TEXT NOT NULL,
+  PRIMARY KEY (job_id, key)
+);
+CREATE INDEX job_labels_by_pair ON job_labels (key, value);
+CREATE TABLE results (
+  hash TEXT PRIMARY KEY NOT NULL,
+  model_version TEXT NOT NULL,
+  job_id TEXT NOT NULL,
+  succeeded INTEGER NOT NULL,
+  error TEXT NOT NULL,
+  scene_json TEXT NOT NULL,
+  scene BLOB NOT NULL,
+  result BLOB NOT NULL,
+  result_json TEXT NOT NULL,
+  artifact_path TEXT NOT NULL,
+  artifact_bytes INTEGER NOT NULL,
+  host TEXT NOT NULL,
+  started_unix_s REAL NOT NULL,
+  finished_unix_s REAL NOT NULL,
+  seed INTEGER,
+  window_length_um REAL,
+  grains_count INTEGER,
+  grains_grit TEXT,
+  wire_speed_m_per_s REAL,
+  wire_pressure_pa REAL,
+  slurry_enabled INTEGER,
+  slurry_viscosity_pa_s REAL,
+  fracture_enabled INTEGER,
+  fracture_critical_force_n REAL,
+  run_sim_time_s REAL,
+  numerics_integrator TEXT,
+  removal_rate_m_per_s REAL,
+  removal_rate_stderr_m_per_s REAL,
+  rz_m REAL,
+  preston_m2_per_n REAL,
+  sim_time_s REAL,
+  steps INTEGER,
+  wall_s REAL,
+  removal_events INTEGER,
+  energy_relative_residual REAL,
+  median_crack_depth_mean_m REAL,
+  median_crack_depth_max_m REAL
+);
+CREATE INDEX results_newest ON results (succeeded, finished_unix_s DESC);
+CREATE INDEX results_by_version ON results (model_version, finished_unix_s DESC);
+)sql";
+
+// A PRAGMA's single value as text (PRAGMAs take no bound parameters).
+std::string pragma_text(sqlite3* db, const std::string& path, const std::string& pragma) {
+  Statement s(db, path, "PRAGMA " + pragma);
+  return s.step() ? s.column_text(0) : std::string();
+}
+
+}  // namespace
+
+const std::vector<std::string>& migrations() {
+  static const std::vector<std::string> steps = {kVersion1};
+  return steps;
+}
+
+int user_version(sqlite3* db, const std::string& path) {
+  Statement s(db, path, "PRAGMA user_version");
+  return s.step() ? static_cast<int>(s.column_int(0)) : 0;
+}
+
+void configure_connection(sqlite3* db, const std::string& path, int known) {
+  if (sqlite3_busy_timeout(db, 5000) != SQLITE_OK) throw_sqlite(db, path, "cannot set the busy timeout");
+
+  const int found = user_version(db, path);
+  if (found > known) {
+    std::string message = path;
+    message.append(": the database has schema version ").append(std::to_string(found));
+    message.append(", newer than the version this build knows (").append(std::to_string(known));
+    message.append("); refusing to open it");
+    throw StoreError(message);
+  }
+
+  exec(db, path, "PRAGMA foreign_keys = ON");
+  // journal_mode answers with the mode it ended in; a file system without shared memory
+  // (some network mounts) stays in its old mode, and the store would not be what it claims.
+  const std::string mode = pragma_text(db, path, "journal_mode = WAL");
+  if (mode != "wal" && !(path == ":memory:" && mode == "memory")) {
+    throw StoreError(path + ": cannot use write-ahead logging (journal_mode is '" + mode + "')");
+  }
+  // In WAL mode NORMAL is durable against crashes of the process, and loses at most the last
+  // commits on power loss; it spares an fsync per transaction.
+  exec(db, path, "PRAGMA synchronous = NORMAL");
+}
+
+void migrate(sqlite3* db, const std::string& path, int target) {
+  const std::vector<std::string>& steps = migrations();
+  if (static_cast<int>(steps.size()) != target) {
+    throw StoreError(path + ": this build has " + std::to_string(steps.size()) + " migration steps for schema version " +
+                     std::to_string(target));
+  }
+  for (;;) {
+    Transaction transaction(db, path);
+    // Read again under the write lock: another process may have migrated meanwhile.
+    const int version = user_version(db, path);
+    if (version >= target) return;  // the transaction rolls back; nothing was written
+    exec(db, path, steps[static_cast<std::size_t>(version)]);
+    // The version is this build's own integer, not a value from outside.
+    exec(db, path, "PRAGMA user_version = " + std::to_string(version + 1));
+    transaction.commit();
+  }
+}
+
+}  // namespace kerf::store::detail

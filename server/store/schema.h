@@ -1,0 +1,27 @@
+// The store's schema and how a connection is set up: PRAGMAs, and the migrations that take a
+// database from its PRAGMA user_version to the version this build knows. Internal to
+// kerf_store.
+#pragma once
+
+#include <string>
+#include <vector>
+
+struct sqlite3;
+
+namespace kerf::store::detail {
+
+// migrations()[v] takes a database from user_version v to v + 1. Steps are history: once
+// released, a step never changes; a new schema is a new step.
+const std::vector<std::string>& migrations();
+
+int user_version(sqlite3* db, const std::string& path);
+
+// Sets the busy timeout, refuses (StoreError) a database of a schema newer than `known`
+// before changing anything in it, then turns on foreign keys, WAL and synchronous=NORMAL.
+void configure_connection(sqlite3* db, const std::string& path, int known);
+
+// Runs the steps from the database's user_version to `target`, each in its own transaction
+// together with its new user_version, so that a crash leaves a whole version.
+void migrate(sqlite3* db, const std::string& path, int target);
+
+}  // namespace kerf::store::detail

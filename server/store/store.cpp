@@ -1,0 +1,305 @@
+#include "store/store.h"
+
+#include <sqlite3.h>
+
+#include <cmath>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "scene_spec/canonical_json.h"
+#include "store/result_columns.h"
+#include "store/schema.h"
+#include "store/sqlite_statement.h"
+#include "util/format.h"
+
+namespace kerf::store {
+
+namespace v1 = kerf::v1;
+using detail::Statement;
+using detail::Transaction;
+
+namespace {
+
+// "?, ?, ?" for an IN list of n values.
+std::string placeholders(std::size_t n) {
+  std::string out;
+  for (std::size_t k = 0; k < n; ++k) out.append(k ? ", ?" : "?");
+  return out;
+}
+
+template <class Message>
+Message parse_blob(const std::string& bytes, const std::string& path, const std::string& what) {
+  Message m;
+  if (!m.ParseFromString(bytes)) {
+    std::string message = path;
+    message.append(": ").append(what).append(": the stored message does not parse");
+    throw StoreError(message);
+  }
+  return m;
+}
+
+// --- Jobs ---
+
+void write_labels(sqlite3* db, const std::string& path, const v1::Job& job) {
+  Statement remove(db, path, "DELETE FROM job_labels WHERE job_id = ?");
+  remove.bind_text(job.job_id()).run();
+  for (const auto& [key, value] : job.labels()) {
+    Statement insert(db, path, "INSERT INTO job_labels (job_id, key, value) VALUES (?, ?, ?)");
+    insert.bind_text(job.job_id()).bind_text(key).bind_text(value).run();
+  }
+}
+
+std::vector<v1::Job> read_jobs(Statement& s, const std::string& path) {
+  std::vector<v1::Job> jobs;
+  while (s.step()) jobs.push_back(parse_blob<v1::Job>(s.column_blob(0), path, "a job"));
+  return jobs;
+}
+
+// --- Results ---
+
+// The columns every result row has before the queryable ones of result_columns.h.
+// put_result binds them in this order.
+constexpr const char* kResultFixedColumns[] = {
+    "hash", "model_version", "job_id", "succeeded", "error",
+    "scene_json", "scene", "result", "result_json",
+    "artifact_path", "artifact_bytes", "host", "started_unix_s", "finished_unix_s",
+};
+
+// INSERT of a whole row. A succeeded result replaces whatever the hash had; a failed one only
+// a failed one (the WHERE of the upsert), so that a succeeded result is never lost to a
+// failed rerun (--no-cache) of the same physics.
+std::string result_upsert_sql(bool succeeded) {
+  std::vector<std::string> names(std::begin(kResultFixedColumns), std::end(kResultFixedColumns));
+  for (const detail::ResultColumn& c : detail::result_columns()) names.emplace_back(c.column);
+  std::string sql = "INSERT INTO results (";
+  for (std::size_t k = 0; k < names.size(); ++k) sql.append(k ? ", " : "").append(names[k]);
+  sql.append(") VALUES (").append(placeholders(names.size())).append(") ON CONFLICT (hash) DO UPDATE SET ");
+  for (std::size_t k = 1; k < names.size(); ++k) {
+    sql.append(k > 1 ? ", " : "").append(names[k]).append(" = excluded.").append(names[k]);
+  }
+  if (!succeeded) sql.append(" WHERE results.succeeded = 0");
+  return sql;
+}
+
+void bind_value(Statement& s, const detail::ColumnValue& value) {
+  if (const auto* i = std::get_if<std::int64_t>(&value)) {
+    s.bind_int(*i);
+  } else if (const auto* x = std::get_if<double>(&value)) {
+    s.bind_real(*x);
+  } else {
+    s.bind_text(std::get<std::string>(value));
+  }
+}
+
+// The query's WHERE clause and its values, in the order of their '?'.
+struct Filter {
+  std::string where = "succeeded = 1";
+  std::vector<detail::ColumnValue> values;
+};
+
+[[noreturn]] void refuse_range(const v1::Range& range, const std::string& why) {
+  std::string message = "cannot query on '";
+  message.append(range.field()).append("': ").append(why).append("; the fields there are: ");
+  const std::vector<std::string> fields = Store::queryable_fields();
+  for (std::size_t k = 0; k < fields.size(); ++k) message.append(k ? ", " : "").append(fields[k]);
+  throw QueryError(message);
+}
+
+Filter query_filter(const v1::QueryResultsRequest& request, const std::string& own_version) {
+  Filter f;
+  // Every range is checked before anything is run, so that a bad one is an error, not an
+  // empty answer.
+  for (const v1::Range& range : request.ranges()) {
+    const detail::ResultColumn* column = detail::range_column(range.field());
+    if (column == nullptr) refuse_range(range, "no such field");
+    if ((range.has_min() && std::isnan(range.min())) || (range.has_max() && std::isnan(range.max()))) {
+      refuse_range(range, "a bound is NaN");
+    }
+    if (range.has_min() && range.has_max() && range.min() > range.max()) {
+      refuse_range(range, "min " + format_number(range.min()) + " > max " + format_number(range.max()));
+    }
+    if (range.has_min()) {
+      f.where.append(" AND ").append(column->column).append(" >= ?");
+      f.values.emplace_back(range.min());
+    }
+    if (range.has_max()) {
+      f.where.append(" AND ").append(column->column).append(" <= ?");
+      f.values.emplace_back(range.max());
+    }
+  }
+  if (!request.grits().empty()) {
+    f.where.append(" AND grains_grit IN (").append(placeholders(static_cast<std::size_t>(request.grits_size()))).append(")");
+    for (const std::string& grit : request.grits()) f.values.emplace_back(grit);
+  }
+  if (request.model_version() != "*") {
+    f.where.append(" AND model_version = ?");
+    f.values.emplace_back(request.model_version().empty() ? own_version : request.model_version());
+  }
+  return f;
+}
+
+}  // namespace
+
+Store::Store(const std::string& path) : path_(path) {
+  const int status = sqlite3_open_v2(path_.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
+  try {
+    if (status != SQLITE_OK) detail::throw_sqlite(db_, path_, "cannot open the database");
+    detail::configure_connection(db_, path_, kSchemaVersion);
+    detail::migrate(db_, path_, kSchemaVersion);
+  } catch (...) {
+    // The destructor does not run for a constructor that throws; sqlite3_open_v2 gives a
+    // handle even when it fails.
+    sqlite3_close_v2(db_);
+    db_ = nullptr;
+    throw;
+  }
+}
+
+Store::~Store() { sqlite3_close_v2(db_); }
+
+int Store::schema_version() {
+  std::lock_guard lock(mutex_);
+  return detail::user_version(db_, path_);
+}
+
+void Store::insert_job(const v1::Job& job) {
+  std::lock_guard lock(mutex_);
+  Transaction transaction(db_, path_);
+  // seq: one past the largest, in the same statement, so that it counts submissions even
+  // across processes (the write lock is held from BEGIN IMMEDIATE).
+  Statement insert(db_, path_,
+                   "INSERT INTO jobs (job_id, hash, state, priority, seq, submitted_unix_s, job) "
+                   "VALUES (?, ?, ?, ?, (SELECT COALESCE(MAX(seq), 0) + 1 FROM jobs), ?, ?)");
+  insert.bind_text(job.job_id()).bind_text(job.hash()).bind_int(job.state()).bind_int(job.priority());
+  insert.bind_real(job.submitted_unix_s()).bind_blob(job.SerializeAsString());
+  try {
+    insert.run();
+  } catch (const StoreError& e) {
+    // Name the job: SQLite's "UNIQUE constraint failed: jobs.job_id" does not.
+    std::string message = e.what();
+    message.append(" (inserting job '").append(job.job_id()).append("')");
+    throw StoreError(message);
+  }
+  write_labels(db_, path_, job);
+  transaction.commit();
+}
+
+void Store::update_job(const v1::Job& job) {
+  std::lock_guard lock(mutex_);
+  Transaction transaction(db_, path_);
+  Statement update(db_, path_,
+                   "UPDATE jobs SET hash = ?, state = ?, priority = ?, submitted_unix_s = ?, job = ? "
+                   "WHERE job_id = ?");
+  update.bind_text(job.hash()).bind_int(job.state()).bind_int(job.priority()).bind_real(job.submitted_unix_s());
+  update.bind_blob(job.SerializeAsString()).bind_text(job.job_id());
+  update.run();
+  if (update.changes() == 0) {
+    std::string message = path_;
+    message.append(": cannot update job '").append(job.job_id()).append("': there is no such job");
+    throw StoreError(message);
+  }
+  write_labels(db_, path_, job);
+  transaction.commit();
+}
+
+std::optional<v1::Job> Store::job(const std::string& job_id) {
+  std::lock_guard lock(mutex_);
+  Statement s(db_, path_, "SELECT job FROM jobs WHERE job_id = ?");
+  s.bind_text(job_id);
+  if (!s.step()) return std::nullopt;
+  return parse_blob<v1::Job>(s.column_blob(0), path_, "job '" + job_id + "'");
+}
+
+std::vector<v1::Job> Store::jobs_in_states(const std::vector<v1::JobState::Value>& states) {
+  std::lock_guard lock(mutex_);
+  if (states.empty()) return {};
+  Statement s(db_, path_,
+              "SELECT job FROM jobs WHERE state IN (" + placeholders(states.size()) +
+                  ") ORDER BY priority DESC, seq ASC");
+  for (v1::JobState::Value state : states) s.bind_int(state);
+  return read_jobs(s, path_);
+}
+
+std::vector<v1::Job> Store::list_jobs(const v1::ListRequest& request) {
+  std::lock_guard lock(mutex_);
+  // Only the message is read: the other columns are copies of its fields, for SQL to select on.
+  std::string sql = "SELECT job FROM jobs WHERE 1";
+  if (!request.states().empty()) {
+    sql.append(" AND state IN (").append(placeholders(static_cast<std::size_t>(request.states_size()))).append(")");
+  }
+  for (std::size_t k = 0; k < request.labels().size(); ++k) {
+    sql.append(" AND EXISTS (SELECT 1 FROM job_labels l WHERE l.job_id = jobs.job_id AND l.key = ? AND l.value = ?)");
+  }
+  sql.append(" ORDER BY seq DESC LIMIT ?");
+  Statement s(db_, path_, sql);
+  for (int state : request.states()) s.bind_int(state);
+  for (const auto& [key, value] : request.labels()) s.bind_text(key).bind_text(value);
+  s.bind_int(request.limit() > 0 ? request.limit() : 100);
+  return read_jobs(s, path_);
+}
+
+void Store::put_result(const ResultRecord& record) {
+  std::lock_guard lock(mutex_);
+  Statement s(db_, path_, result_upsert_sql(record.succeeded));
+  s.bind_text(record.hash).bind_text(record.model_version).bind_text(record.job_id);
+  s.bind_int(record.succeeded ? 1 : 0).bind_text(record.error);
+  s.bind_text(kerf::canonical_json(record.scene)).bind_blob(record.scene.SerializeAsString());
+  s.bind_blob(record.result.SerializeAsString()).bind_text(record.result.json());
+  s.bind_text(record.artifact_path).bind_int(record.artifact_bytes).bind_text(record.host);
+  s.bind_real(record.started_unix_s).bind_real(record.finished_unix_s);
+  for (const detail::ResultColumn& c : detail::result_columns()) bind_value(s, c.value(record.scene, record.result));
+  s.run();
+}
+
+std::optional<ResultRecord> Store::cached_result(const std::string& hash) {
+  std::lock_guard lock(mutex_);
+  Statement s(db_, path_,
+              "SELECT hash, model_version, job_id, scene, result, error, artifact_path, artifact_bytes, host, "
+              "started_unix_s, finished_unix_s FROM results WHERE hash = ? AND succeeded = 1");
+  s.bind_text(hash);
+  if (!s.step()) return std::nullopt;
+  ResultRecord r;
+  r.hash = s.column_text(0);
+  r.model_version = s.column_text(1);
+  r.job_id = s.column_text(2);
+  r.scene = parse_blob<v1::Scene>(s.column_blob(3), path_, "the scene of result " + hash);
+  r.result = parse_blob<v1::RunResult>(s.column_blob(4), path_, "result " + hash);
+  r.succeeded = true;
+  r.error = s.column_text(5);
+  r.artifact_path = s.column_text(6);
+  r.artifact_bytes = s.column_int(7);
+  r.host = s.column_text(8);
+  r.started_unix_s = s.column_real(9);
+  r.finished_unix_s = s.column_real(10);
+  return r;
+}
+
+std::vector<v1::ResultRow> Store::query(const v1::QueryResultsRequest& request, const std::string& own_version) {
+  std::lock_guard lock(mutex_);
+  const Filter filter = query_filter(request, own_version);
+  std::string sql =
+      "SELECT hash, model_version, job_id, scene, result, host, finished_unix_s, artifact_bytes FROM results WHERE ";
+  sql.append(filter.where).append(" ORDER BY finished_unix_s DESC, hash LIMIT ?");
+  Statement s(db_, path_, sql);
+  for (const detail::ColumnValue& value : filter.values) bind_value(s, value);
+  s.bind_int(request.limit() > 0 ? request.limit() : 1000);
+
+  std::vector<v1::ResultRow> rows;
+  while (s.step()) {
+    v1::ResultRow& row = rows.emplace_back();
+    row.set_hash(s.column_text(0));
+    row.set_model_version(s.column_text(1));
+    row.set_job_id(s.column_text(2));
+    *row.mutable_scene() = parse_blob<v1::Scene>(s.column_blob(3), path_, "the scene of result " + row.hash());
+    *row.mutable_result() = parse_blob<v1::RunResult>(s.column_blob(4), path_, "result " + row.hash());
+    row.set_host(s.column_text(5));
+    row.set_finished_unix_s(s.column_real(6));
+    row.set_artifact_bytes(s.column_int(7));
+  }
+  return rows;
+}
+
+std::vector<std::string> Store::queryable_fields() { return detail::range_fields(); }
+
+}  // namespace kerf::store

@@ -1,0 +1,603 @@
+// The server's SQLite store: the file it makes (WAL, schema version), what survives a reopen,
+// the job queue's order and filters, the result cache's rules (a failed run is kept but never
+// served and never replaces a success), QueryResults' ranges, and writers on many threads.
+#include <gtest/gtest.h>
+#include <google/protobuf/util/message_differencer.h>
+#include <sqlite3.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "scene_spec/scene_defaults.h"
+#include "scene_spec/scene_file.h"
+#include "store/store.h"
+
+namespace kerf::store {
+namespace {
+
+namespace v1 = kerf::v1;
+using google::protobuf::util::MessageDifferencer;
+
+// A database file of its own for each test, removed with its WAL and shared-memory files.
+class TempDb {
+ public:
+  TempDb() {
+    static std::atomic<int> counter{0};
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = ::testing::TempDir() + "kerf_store_" + info->test_suite_name() + "_" + info->name() + "_" +
+            std::to_string(::getpid()) + "_" + std::to_string(counter++) + ".sqlite";
+    remove_files();
+  }
+  ~TempDb() { remove_files(); }
+  const std::string& path() const { return path_; }
+
+ private:
+  void remove_files() const {
+    for (const char* suffix : {"", "-wal", "-shm", "-journal"}) std::remove((path_ + suffix).c_str());
+  }
+  std::string path_;
+};
+
+// A second connection, as another process would open the file.
+class RawDb {
+ public:
+  explicit RawDb(const std::string& path) { EXPECT_EQ(sqlite3_open(path.c_str(), &db_), SQLITE_OK); }
+  ~RawDb() { sqlite3_close(db_); }
+  std::string text(const std::string& sql) {
+    sqlite3_stmt* s = nullptr;
+    EXPECT_EQ(sqlite3_prepare_v2(db_, sql.c_str(), -1, &s, nullptr), SQLITE_OK) << sqlite3_errmsg(db_);
+    std::string out;
+    if (sqlite3_step(s) == SQLITE_ROW) out = reinterpret_cast<const char*>(sqlite3_column_text(s, 0));
+    sqlite3_finalize(s);
+    return out;
+  }
+  void exec(const std::string& sql) {
+    EXPECT_EQ(sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(db_);
+  }
+
+ private:
+  sqlite3* db_ = nullptr;
+};
+
+template <class E, class F>
+std::string message_of(F&& f) {
+  try {
+    f();
+  } catch (const E& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// "prefix" followed by the numbers, '-' between them: built by append() because g++ 12 warns
+// falsely (-Wrestrict) on "literal" + std::to_string(...) chains.
+std::string numbered(std::string prefix, int a, int b = -1) {
+  prefix.append(std::to_string(a));
+  if (b >= 0) prefix.append("-").append(std::to_string(b));
+  return prefix;
+}
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+v1::Job make_job(const std::string& id, int priority = 0, v1::JobState::Value state = v1::JobState::QUEUED,
+                 std::map<std::string, std::string> labels = {}) {
+  v1::Job job;
+  job.set_job_id(id);
+  job.set_hash("hash-of-" + id);
+  job.set_model_version("m1");
+  job.set_state(state);
+  job.set_priority(priority);
+  for (const auto& [k, v] : labels) (*job.mutable_labels())[k] = v;
+  job.set_submitted_unix_s(1.7e9);
+  *job.mutable_scene() = resolve_defaults(v1::Scene());
+  return job;
+}
+
+std::vector<std::string> ids(const std::vector<v1::Job>& jobs) {
+  std::vector<std::string> out;
+  for (const v1::Job& j : jobs) out.push_back(j.job_id());
+  return out;
+}
+
+std::vector<std::string> hashes(const std::vector<v1::ResultRow>& rows) {
+  std::vector<std::string> out;
+  for (const v1::ResultRow& r : rows) out.push_back(r.hash());
+  return out;
+}
+
+ResultRecord make_result(const std::string& hash, const std::vector<std::string>& overrides = {},
+                         double removal_rate = 1e-9, double finished = 1.7e9, const std::string& version = "m1") {
+  ResultRecord r;
+  r.hash = hash;
+  r.model_version = version;
+  r.job_id = "job-" + hash;
+  v1::Scene scene;
+  for (const std::string& o : overrides) apply_override(scene, o);
+  r.scene = resolve_defaults(scene);
+  r.result.set_removal_rate_m_per_s(removal_rate);
+  r.result.set_removal_rate_stderr_m_per_s(removal_rate / 10);
+  r.result.set_rz_m(2e-6);
+  r.result.set_preston_m2_per_n(1e-13);
+  r.result.set_sim_time_s(r.scene.run().sim_time_s());
+  r.result.set_steps(123456);
+  r.result.set_wall_s(12.5);
+  r.result.set_removal_events(42);
+  r.result.set_state_digest("digest-" + hash);
+  r.result.set_stop_reason("sim_time");
+  r.result.set_energy_relative_residual(1e-7);
+  r.result.set_median_crack_depth_mean_m(3e-6);
+  r.result.set_median_crack_depth_max_m(7e-6);
+  r.result.set_json(R"({"removal_rate_m_per_s":1e-09})");
+  r.artifact_path = "/data/" + hash + ".h5";
+  r.artifact_bytes = 987654321;
+  r.host = "worker-1";
+  r.started_unix_s = finished - 20;
+  r.finished_unix_s = finished;
+  return r;
+}
+
+v1::Range range(const std::string& field, std::optional<double> min, std::optional<double> max) {
+  v1::Range r;
+  r.set_field(field);
+  if (min) r.set_min(*min);
+  if (max) r.set_max(*max);
+  return r;
+}
+
+// --- The file ---
+
+TEST(StoreFile, FreshFileIsWalAtTheCurrentSchemaVersion) {
+  TempDb db;
+  Store store(db.path());
+  EXPECT_EQ(store.schema_version(), Store::kSchemaVersion);
+  EXPECT_EQ(Store::kSchemaVersion, 1);
+  RawDb raw(db.path());
+  EXPECT_EQ(raw.text("PRAGMA journal_mode"), "wal");  // WAL is a property of the file
+  EXPECT_EQ(raw.text("PRAGMA user_version"), "1");
+  EXPECT_EQ(raw.text("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name IN ('jobs', 'results')"), "2");
+  EXPECT_EQ(raw.text("SELECT tbl_name FROM sqlite_master WHERE type = 'index' AND name = 'jobs_by_state'"), "jobs");
+}
+
+TEST(StoreFile, ReopenKeepsJobsAndResults) {
+  TempDb db;
+  {
+    Store store(db.path());
+    store.insert_job(make_job("a", 0, v1::JobState::QUEUED, {{"who", "ana"}}));
+    store.put_result(make_result("h1"));
+  }
+  Store again(db.path());
+  EXPECT_EQ(again.schema_version(), 1);
+  const std::optional<v1::Job> job = again.job("a");
+  ASSERT_TRUE(job.has_value());
+  EXPECT_TRUE(MessageDifferencer::Equals(*job, make_job("a", 0, v1::JobState::QUEUED, {{"who", "ana"}})));
+  EXPECT_TRUE(again.cached_result("h1").has_value());
+  // Submission order goes on where it stopped.
+  again.insert_job(make_job("b"));
+  EXPECT_EQ(ids(again.jobs_in_states({v1::JobState::QUEUED})), (std::vector<std::string>{"a", "b"}));
+}
+
+TEST(StoreFile, NewerSchemaIsRefusedAndLeftAlone) {
+  TempDb db;
+  {
+    RawDb raw(db.path());
+    raw.exec("CREATE TABLE future (x); PRAGMA user_version = 99");
+  }
+  const std::string message = message_of<StoreError>([&] { Store store(db.path()); });
+  EXPECT_TRUE(contains(message, db.path())) << message;
+  EXPECT_TRUE(contains(message, "99")) << message;
+  EXPECT_TRUE(contains(message, "(1)")) << message;
+  RawDb raw(db.path());
+  EXPECT_EQ(raw.text("PRAGMA user_version"), "99");
+  EXPECT_EQ(raw.text("PRAGMA journal_mode"), "delete");  // not switched to WAL before refusing
+}
+
+TEST(StoreFile, NotADatabaseNamesTheFile) {
+  TempDb db;
+  std::ofstream(db.path()) << "this is not an SQLite database, but it is long enough to have a header......\n";
+  const std::string message = message_of<StoreError>([&] { Store store(db.path()); });
+  EXPECT_TRUE(contains(message, db.path())) << message;
+  EXPECT_TRUE(contains(message, "not a database")) << message;  // SQLite's own words
+}
+
+TEST(StoreFile, UnopenablePathNamesTheFile) {
+  const std::string path = ::testing::TempDir() + "no/such/dir/kerf.sqlite";
+  const std::string message = message_of<StoreError>([&] { Store store(path); });
+  EXPECT_TRUE(contains(message, path)) << message;
+}
+
+// --- Jobs ---
+
+TEST(StoreJobs, InsertGetUpdateWithLabels) {
+  TempDb db;
+  Store store(db.path());
+  const v1::Job job = make_job("j1", 5, v1::JobState::QUEUED, {{"study", "speed"}, {"who", "ana"}});
+  store.insert_job(job);
+  std::optional<v1::Job> read = store.job("j1");
+  ASSERT_TRUE(read.has_value());
+  EXPECT_TRUE(MessageDifferencer::Equals(*read, job)) << read->DebugString();
+  EXPECT_FALSE(store.job("nope").has_value());
+
+  v1::Job running = job;
+  running.set_state(v1::JobState::RUNNING);
+  running.set_started_unix_s(1.7e9 + 3);
+  running.set_attempts(1);
+  running.mutable_progress()->set_steps(1000);
+  running.mutable_labels()->erase("who");
+  (*running.mutable_labels())["study"] = "pressure";
+  store.update_job(running);
+  read = store.job("j1");
+  ASSERT_TRUE(read.has_value());
+  EXPECT_TRUE(MessageDifferencer::Equals(*read, running)) << read->DebugString();
+
+  // The label filter follows the update: the old labels are gone.
+  v1::ListRequest by_old;
+  (*by_old.mutable_labels())["who"] = "ana";
+  EXPECT_TRUE(store.list_jobs(by_old).empty());
+  v1::ListRequest by_new;
+  (*by_new.mutable_labels())["study"] = "pressure";
+  EXPECT_EQ(ids(store.list_jobs(by_new)), (std::vector<std::string>{"j1"}));
+  EXPECT_TRUE(store.jobs_in_states({v1::JobState::QUEUED}).empty());
+  EXPECT_EQ(ids(store.jobs_in_states({v1::JobState::RUNNING})), (std::vector<std::string>{"j1"}));
+}
+
+TEST(StoreJobs, DuplicateInsertAndUnknownUpdateAreErrors) {
+  TempDb db;
+  Store store(db.path());
+  store.insert_job(make_job("j1", 0, v1::JobState::QUEUED, {{"a", "1"}}));
+  std::string message = message_of<StoreError>([&] { store.insert_job(make_job("j1", 9)); });
+  EXPECT_TRUE(contains(message, "j1")) << message;
+  EXPECT_TRUE(contains(message, db.path())) << message;
+  EXPECT_EQ(store.job("j1")->priority(), 0);  // the first one stays, labels included
+  v1::ListRequest by_label;
+  (*by_label.mutable_labels())["a"] = "1";
+  EXPECT_EQ(store.list_jobs(by_label).size(), 1u);
+
+  message = message_of<StoreError>([&] { store.update_job(make_job("ghost")); });
+  EXPECT_TRUE(contains(message, "ghost")) << message;
+  EXPECT_FALSE(store.job("ghost").has_value());
+}
+
+TEST(StoreJobs, QueueOrderIsPriorityThenSubmission) {
+  TempDb db;
+  Store store(db.path());
+  store.insert_job(make_job("low-1", 0));
+  store.insert_job(make_job("high-1", 10));
+  store.insert_job(make_job("running", 50, v1::JobState::RUNNING));
+  store.insert_job(make_job("low-2", 0));
+  store.insert_job(make_job("mid", 5));
+  store.insert_job(make_job("high-2", 10));
+  store.insert_job(make_job("negative", -3));
+  store.insert_job(make_job("done", 99, v1::JobState::SUCCEEDED));
+  EXPECT_EQ(ids(store.jobs_in_states({v1::JobState::QUEUED})),
+            (std::vector<std::string>{"high-1", "high-2", "mid", "low-1", "low-2", "negative"}));
+  EXPECT_EQ(ids(store.jobs_in_states({v1::JobState::QUEUED, v1::JobState::RUNNING})),
+            (std::vector<std::string>{"running", "high-1", "high-2", "mid", "low-1", "low-2", "negative"}));
+  EXPECT_TRUE(store.jobs_in_states({}).empty());
+  EXPECT_TRUE(store.jobs_in_states({v1::JobState::CANCELLED}).empty());
+
+  // A change of priority reorders; the submission order is kept.
+  v1::Job low1 = *store.job("low-1");
+  low1.set_priority(10);
+  store.update_job(low1);
+  EXPECT_EQ(ids(store.jobs_in_states({v1::JobState::QUEUED})),
+            (std::vector<std::string>{"low-1", "high-1", "high-2", "mid", "low-2", "negative"}));
+}
+
+TEST(StoreJobs, ListFiltersByStateAndEveryLabelNewestFirst) {
+  TempDb db;
+  Store store(db.path());
+  store.insert_job(make_job("a", 0, v1::JobState::SUCCEEDED, {{"study", "speed"}, {"who", "ana"}}));
+  store.insert_job(make_job("b", 9, v1::JobState::QUEUED, {{"study", "speed"}, {"who", "bo"}}));
+  store.insert_job(make_job("c", 0, v1::JobState::FAILED, {{"study", "pressure"}, {"who", "ana"}}));
+  store.insert_job(make_job("d", 0, v1::JobState::QUEUED));
+
+  EXPECT_EQ(ids(store.list_jobs({})), (std::vector<std::string>{"d", "c", "b", "a"}));
+  v1::ListRequest done;
+  done.add_states(v1::JobState::SUCCEEDED);
+  done.add_states(v1::JobState::FAILED);
+  EXPECT_EQ(ids(store.list_jobs(done)), (std::vector<std::string>{"c", "a"}));
+
+  v1::ListRequest ana;
+  (*ana.mutable_labels())["who"] = "ana";
+  EXPECT_EQ(ids(store.list_jobs(ana)), (std::vector<std::string>{"c", "a"}));
+  (*ana.mutable_labels())["study"] = "speed";  // both must match
+  EXPECT_EQ(ids(store.list_jobs(ana)), (std::vector<std::string>{"a"}));
+  ana.add_states(v1::JobState::QUEUED);
+  EXPECT_TRUE(store.list_jobs(ana).empty());
+
+  v1::ListRequest wrong_value;
+  (*wrong_value.mutable_labels())["who"] = "nobody";
+  EXPECT_TRUE(store.list_jobs(wrong_value).empty());
+
+  v1::ListRequest two;
+  two.set_limit(2);
+  EXPECT_EQ(ids(store.list_jobs(two)), (std::vector<std::string>{"d", "c"}));
+}
+
+TEST(StoreJobs, ListLimitDefaultsTo100) {
+  TempDb db;
+  Store store(db.path());
+  for (int k = 0; k < 120; ++k) store.insert_job(make_job(numbered("j", k)));
+  const std::vector<v1::Job> jobs = store.list_jobs({});
+  ASSERT_EQ(jobs.size(), 100u);
+  EXPECT_EQ(jobs.front().job_id(), "j119");
+  EXPECT_EQ(jobs.back().job_id(), "j20");
+  v1::ListRequest all;
+  all.set_limit(1000);
+  EXPECT_EQ(store.list_jobs(all).size(), 120u);
+}
+
+// --- Results ---
+
+TEST(StoreResults, RoundTripOfEveryField) {
+  TempDb db;
+  Store store(db.path());
+  const ResultRecord r = make_result("h1", {"wire.speed_m_per_s=12.5", "grains.grit=F600", "seed=18446744073709551615"});
+  store.put_result(r);
+  const std::optional<ResultRecord> back = store.cached_result("h1");
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->hash, r.hash);
+  EXPECT_EQ(back->model_version, r.model_version);
+  EXPECT_EQ(back->job_id, r.job_id);
+  EXPECT_TRUE(MessageDifferencer::Equals(back->scene, r.scene));
+  EXPECT_TRUE(MessageDifferencer::Equals(back->result, r.result));
+  EXPECT_EQ(back->result.json(), r.result.json());
+  EXPECT_TRUE(back->succeeded);
+  EXPECT_EQ(back->error, "");
+  EXPECT_EQ(back->artifact_path, r.artifact_path);
+  EXPECT_EQ(back->artifact_bytes, r.artifact_bytes);
+  EXPECT_EQ(back->host, r.host);
+  EXPECT_EQ(back->started_unix_s, r.started_unix_s);
+  EXPECT_EQ(back->finished_unix_s, r.finished_unix_s);
+  EXPECT_FALSE(store.cached_result("h2").has_value());
+
+  // The columns hold what the row says, for other tools reading the database with SQL.
+  RawDb raw(db.path());
+  EXPECT_EQ(raw.text("SELECT wire_speed_m_per_s FROM results"), "12.5");
+  EXPECT_EQ(raw.text("SELECT grains_grit FROM results"), "F600");
+  EXPECT_EQ(raw.text("SELECT numerics_integrator FROM results"), "velocity_verlet");
+  EXPECT_EQ(raw.text("SELECT steps FROM results"), "123456");
+  EXPECT_EQ(raw.text("SELECT result_json FROM results"), r.result.json());
+  EXPECT_EQ(raw.text("SELECT substr(scene_json, 1, 11) FROM results"), R"({"contact":)");
+}
+
+TEST(StoreResults, FailedRunIsKeptButNeverServedNorReplacesASuccess) {
+  TempDb db;
+  Store store(db.path());
+  ResultRecord failed = make_result("h1");
+  failed.succeeded = false;
+  failed.error = "unstable: energy grew by 40%";
+  store.put_result(failed);
+  EXPECT_FALSE(store.cached_result("h1").has_value());
+  EXPECT_TRUE(store.query({}, "m1").empty());
+  RawDb raw(db.path());
+  EXPECT_EQ(raw.text("SELECT error FROM results WHERE hash = 'h1'"), failed.error);
+
+  // A later failure replaces the earlier one.
+  failed.error = "stopped: piece capacity";
+  store.put_result(failed);
+  EXPECT_EQ(raw.text("SELECT error FROM results WHERE hash = 'h1'"), failed.error);
+
+  // A success replaces the failure...
+  const ResultRecord ok = make_result("h1", {}, 2e-9);
+  store.put_result(ok);
+  ASSERT_TRUE(store.cached_result("h1").has_value());
+  EXPECT_EQ(store.cached_result("h1")->result.removal_rate_m_per_s(), 2e-9);
+
+  // ...and no failure replaces it.
+  failed.error = "a rerun that failed";
+  store.put_result(failed);
+  ASSERT_TRUE(store.cached_result("h1").has_value());
+  EXPECT_EQ(store.cached_result("h1")->job_id, ok.job_id);
+  EXPECT_EQ(store.query({}, "m1").size(), 1u);
+  EXPECT_EQ(raw.text("SELECT succeeded || ':' || error FROM results WHERE hash = 'h1'"), "1:");
+
+  // A new success replaces the old one (a --no-cache rerun).
+  store.put_result(make_result("h1", {}, 3e-9));
+  EXPECT_EQ(store.cached_result("h1")->result.removal_rate_m_per_s(), 3e-9);
+  EXPECT_EQ(raw.text("SELECT count(*) FROM results"), "1");
+}
+
+// A small result database: speeds 5, 10, 15, 20 m/s; F500 and F600; two model versions.
+class StoreQuery : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    store_.put_result(make_result("s5", {"wire.speed_m_per_s=5", "grains.grit=F500"}, 1e-9, 100));
+    store_.put_result(make_result("s10", {"wire.speed_m_per_s=10", "grains.grit=F600"}, 2e-9, 400));
+    store_.put_result(make_result("s15", {"wire.speed_m_per_s=15", "grains.grit=F500", "slurry.enabled=false"}, 3e-9,
+                                  300));
+    store_.put_result(make_result("s20", {"wire.speed_m_per_s=20", "grains.grit=F600", "run.sim_time_s=2e-4"}, 4e-9,
+                                  200));
+    store_.put_result(make_result("old", {"wire.speed_m_per_s=10"}, 9e-9, 500, "m0"));
+    ResultRecord failed = make_result("bad", {"wire.speed_m_per_s=10"}, 2e-9, 600);
+    failed.succeeded = false;
+    store_.put_result(failed);
+  }
+
+  std::vector<std::string> query(const std::vector<v1::Range>& ranges, const std::vector<std::string>& grits = {},
+                                 const std::string& version = "", int limit = 0) {
+    v1::QueryResultsRequest request;
+    for (const v1::Range& r : ranges) *request.add_ranges() = r;
+    for (const std::string& g : grits) request.add_grits(g);
+    request.set_model_version(version);
+    request.set_limit(limit);
+    return hashes(store_.query(request, "m1"));
+  }
+
+  TempDb db_;
+  Store store_{db_.path()};
+};
+
+using Hashes = std::vector<std::string>;
+
+TEST_F(StoreQuery, NoFilterIsEverySuccessOfOwnVersionNewestFirst) {
+  EXPECT_EQ(query({}), (Hashes{"s10", "s15", "s20", "s5"}));
+  EXPECT_EQ(query({}, {}, "", 2), (Hashes{"s10", "s15"}));
+}
+
+TEST_F(StoreQuery, ModelVersionOwnEveryOrNamed) {
+  EXPECT_EQ(query({}, {}, "*"), (Hashes{"old", "s10", "s15", "s20", "s5"}));
+  EXPECT_EQ(query({}, {}, "m0"), (Hashes{"old"}));
+  EXPECT_EQ(query({}, {}, "m1"), query({}));
+  EXPECT_TRUE(query({}, {}, "m9").empty());
+}
+
+TEST_F(StoreQuery, SceneRangesAreInclusiveAndMayBeOpen) {
+  EXPECT_EQ(query({range("wire.speed_m_per_s", 10, 15)}), (Hashes{"s10", "s15"}));
+  EXPECT_EQ(query({range("wire.speed_m_per_s", 10, 10)}), (Hashes{"s10"}));
+  EXPECT_EQ(query({range("wire.speed_m_per_s", 10.000001, 14.999999)}), Hashes{});
+  EXPECT_EQ(query({range("wire.speed_m_per_s", 15, std::nullopt)}), (Hashes{"s15", "s20"}));
+  EXPECT_EQ(query({range("wire.speed_m_per_s", std::nullopt, 5)}), (Hashes{"s5"}));
+  EXPECT_EQ(query({range("wire.speed_m_per_s", std::nullopt, std::nullopt)}).size(), 4u);
+  EXPECT_EQ(query({range("slurry.enabled", 0, 0)}), (Hashes{"s15"}));
+  EXPECT_EQ(query({range("run.sim_time_s", 1.5e-4, std::nullopt)}), (Hashes{"s20"}));
+  EXPECT_EQ(query({range("grains.count", 40, 40)}).size(), 4u);
+  EXPECT_EQ(query({range("seed", 2, std::nullopt)}), Hashes{});
+}
+
+TEST_F(StoreQuery, MetricRangesAndSeveralRangesTogether) {
+  EXPECT_EQ(query({range("removal_rate_m_per_s", 2e-9, 3e-9)}), (Hashes{"s10", "s15"}));
+  // The metric sim_time_s is its own column, apart from the scene's run.sim_time_s.
+  EXPECT_EQ(query({range("sim_time_s", 2e-4, 2e-4)}), (Hashes{"s20"}));
+  EXPECT_EQ(query({range("steps", 123456, 123456), range("removal_events", std::nullopt, 41)}), Hashes{});
+  EXPECT_EQ(query({range("wire.speed_m_per_s", 10, std::nullopt), range("removal_rate_m_per_s", std::nullopt, 3e-9)}),
+            (Hashes{"s10", "s15"}));
+}
+
+TEST_F(StoreQuery, GritsAreAnyOf) {
+  EXPECT_EQ(query({}, {"F600"}), (Hashes{"s10", "s20"}));
+  EXPECT_EQ(query({}, {"F500", "F600"}).size(), 4u);
+  EXPECT_EQ(query({}, {"F800"}), Hashes{});
+  EXPECT_EQ(query({range("wire.speed_m_per_s", 12, std::nullopt)}, {"F500"}), (Hashes{"s15"}));
+}
+
+TEST_F(StoreQuery, RowsCarryTheStoredRecord) {
+  v1::QueryResultsRequest request;
+  *request.add_ranges() = range("wire.speed_m_per_s", 20, 20);
+  const std::vector<v1::ResultRow> rows = store_.query(request, "m1");
+  ASSERT_EQ(rows.size(), 1u);
+  const ResultRecord expected = make_result("s20", {"wire.speed_m_per_s=20", "grains.grit=F600", "run.sim_time_s=2e-4"},
+                                            4e-9, 200);
+  EXPECT_EQ(rows[0].hash(), "s20");
+  EXPECT_EQ(rows[0].model_version(), "m1");
+  EXPECT_EQ(rows[0].job_id(), expected.job_id);
+  EXPECT_TRUE(MessageDifferencer::Equals(rows[0].scene(), expected.scene));
+  EXPECT_TRUE(MessageDifferencer::Equals(rows[0].result(), expected.result));
+  EXPECT_EQ(rows[0].host(), expected.host);
+  EXPECT_EQ(rows[0].finished_unix_s(), 200);
+  EXPECT_EQ(rows[0].artifact_bytes(), expected.artifact_bytes);
+}
+
+TEST_F(StoreQuery, UnknownFieldOrEmptyRangeNamesTheFieldAndListsTheFields) {
+  v1::QueryResultsRequest request;
+  *request.add_ranges() = range("wire.sped_m_per_s", 1, 2);
+  std::string message = message_of<QueryError>([&] { store_.query(request, "m1"); });
+  EXPECT_TRUE(contains(message, "wire.sped_m_per_s")) << message;
+  EXPECT_TRUE(contains(message, "wire.speed_m_per_s")) << message;  // the list of fields
+  EXPECT_TRUE(contains(message, "removal_rate_m_per_s")) << message;
+
+  // Text columns are not ranges (grits have their own filter), and columns are not fields.
+  for (const char* field : {"grains.grit", "numerics.integrator", "wire_speed_m_per_s", "hash", ""}) {
+    request.mutable_ranges(0)->set_field(field);
+    EXPECT_NE(message_of<QueryError>([&] { store_.query(request, "m1"); }), "") << field;
+  }
+
+  request.clear_ranges();
+  *request.add_ranges() = range("wire.pressure_pa", 2e5, 1e5);
+  message = message_of<QueryError>([&] { store_.query(request, "m1"); });
+  EXPECT_TRUE(contains(message, "wire.pressure_pa")) << message;
+  EXPECT_TRUE(contains(message, "2e+05")) << message;  // format_number's shortest spelling
+  EXPECT_TRUE(contains(message, "1e+05")) << message;
+}
+
+TEST(StoreFields, QueryableFieldsAreTheSceneNumbersAndEveryMetric) {
+  EXPECT_EQ(Store::queryable_fields(),
+            (std::vector<std::string>{"seed", "window.length_um", "grains.count", "wire.speed_m_per_s",
+                                      "wire.pressure_pa", "slurry.enabled", "slurry.viscosity_pa_s",
+                                      "fracture.enabled", "fracture.critical_force_n", "run.sim_time_s",
+                                      "removal_rate_m_per_s", "removal_rate_stderr_m_per_s", "rz_m",
+                                      "preston_m2_per_n", "sim_time_s", "steps", "wall_s", "removal_events",
+                                      "energy_relative_residual", "median_crack_depth_mean_m",
+                                      "median_crack_depth_max_m"}));
+}
+
+TEST(StoreFields, EveryQueryableFieldFiltersItsOwnColumn) {
+  // One row; a range that excludes its value must exclude it, field by field.
+  TempDb db;
+  Store store(db.path());
+  store.put_result(make_result("h"));
+  for (const std::string& field : Store::queryable_fields()) {
+    v1::QueryResultsRequest wide;
+    *wide.add_ranges() = range(field, -1e300, 1e300);
+    EXPECT_EQ(store.query(wide, "m1").size(), 1u) << field;
+    v1::QueryResultsRequest above;
+    *above.add_ranges() = range(field, 1e300, std::nullopt);
+    EXPECT_TRUE(store.query(above, "m1").empty()) << field;
+  }
+}
+
+// --- Concurrency ---
+
+TEST(StoreConcurrency, FourThreadsOfWritersAllLand) {
+  TempDb db;
+  Store store(db.path());
+  constexpr int kThreads = 4;
+  constexpr int kJobsEach = 200;
+  std::vector<std::thread> threads;
+  for (int t = 0; t < kThreads; ++t) {
+    threads.emplace_back([&store, t] {
+      for (int k = 0; k < kJobsEach; ++k) {
+        const std::string id = numbered("t", t, k);
+        store.insert_job(make_job(id, 0, v1::JobState::QUEUED, {{"thread", std::to_string(t)}}));
+        if (k % 20 == 0) store.put_result(make_result("r-" + id));
+        if (k % 50 == 0) store.jobs_in_states({v1::JobState::QUEUED});
+      }
+    });
+  }
+  for (std::thread& t : threads) t.join();
+
+  const std::vector<v1::Job> queued = store.jobs_in_states({v1::JobState::QUEUED});
+  ASSERT_EQ(queued.size(), static_cast<std::size_t>(kThreads * kJobsEach));
+  const std::vector<std::string> queued_ids = ids(queued);
+  EXPECT_EQ(std::set<std::string>(queued_ids.begin(), queued_ids.end()).size(), queued.size());
+  // Each thread's jobs keep the order it submitted them in.
+  std::map<std::string, int> next;
+  for (const v1::Job& job : queued) {
+    const std::string thread = job.labels().at("thread");
+    EXPECT_EQ(job.job_id(), numbered("t", std::stoi(thread), next[thread]++));
+  }
+  v1::QueryResultsRequest every;
+  every.set_model_version("*");
+  EXPECT_EQ(store.query(every, "m1").size(), static_cast<std::size_t>(kThreads * kJobsEach / 20));
+}
+
+TEST(StoreConcurrency, TwoConnectionsOnOneFileWaitForEachOther) {
+  // As two server processes would: separate connections, so SQLite's locks and the busy
+  // timeout, not the store's mutex, keep them apart.
+  TempDb db;
+  Store first(db.path());
+  Store second(db.path());
+  constexpr int kJobsEach = 200;
+  auto writer = [](Store& store, const std::string& prefix) {
+    for (int k = 0; k < kJobsEach; ++k) store.insert_job(make_job(numbered(prefix, k)));
+  };
+  std::thread a(writer, std::ref(first), "a");
+  std::thread b(writer, std::ref(second), "b");
+  a.join();
+  b.join();
+  EXPECT_EQ(first.jobs_in_states({v1::JobState::QUEUED}).size(), 2u * kJobsEach);
+  EXPECT_EQ(second.jobs_in_states({v1::JobState::QUEUED}).size(), 2u * kJobsEach);
+}
+
+}  // namespace
+}  // namespace kerf::store
