@@ -10,6 +10,12 @@ if(KERF_BUILD_TESTS)
   add_test(NAME cli.kerf_sim
            COMMAND ${KERF_PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/cli)
   set_tests_properties(cli.kerf_sim PROPERTIES ENVIRONMENT "KERF_SIM=$<TARGET_FILE:kerf-sim>")
+  # The service end to end: a real kerf-server on loopback, driven by the real kerf CLI.
+  add_test(NAME service.kerf_server
+           COMMAND ${KERF_PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/service)
+  set_tests_properties(service.kerf_server PROPERTIES
+    ENVIRONMENT "KERF_SERVER_BIN=$<TARGET_FILE:kerf-server>;KERF_CLI=$<TARGET_FILE:kerf>;KERF_SIM=$<TARGET_FILE:kerf-sim>"
+    TIMEOUT 1200)
 endif()
 
 if(KERF_BUILD_BENCH)

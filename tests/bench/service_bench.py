@@ -1,0 +1,137 @@
+"""The service benchmark (issue 5, section 7): run by hand, not by ctest, on a quiet machine.
+
+    /usr/bin/python3 tests/bench/service_bench.py build/release/bin [--out FILE]
+
+It starts a real kerf-server on loopback (one worker) and measures, from a Python client:
+  1. submit-to-answer latency of a cache hit (1000 submits of a scene already in the store),
+     p50 / p99 / max; the Python client's own cost is included, so this is an upper bound;
+  2. the server's overhead on a running job against kerf-sim alone: the same scene run
+     alternately by kerf-sim and by the server (with a watcher attached, snapshots streamed),
+     5 times each, medians of the engine's wall time and of submit-to-result;
+  3. the server's memory (VmRSS) with 100 watchers on one job that do not read their streams.
+Uses Debian's /usr/bin/python3 (grpcio, protobuf).
+"""
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "clients", "python"))
+import grpc  # noqa: E402
+from google.protobuf import json_format  # noqa: E402
+from kerf.v1 import scene_pb2, service_pb2, service_pb2_grpc  # noqa: E402
+
+SCENES = os.path.join(os.path.dirname(__file__), "..", "..", "engine", "scenes")
+
+
+def rss_kib(pid):
+    with open(f"/proc/{pid}/status") as f:
+        for line in f:
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1])
+    raise RuntimeError("no VmRSS")
+
+
+def start_server(bin_dir, work):
+    proc = subprocess.Popen([os.path.join(bin_dir, "kerf-server"), "--listen", "127.0.0.1:0", "--db",
+                             os.path.join(work, "kerf.db"), "--data-dir", os.path.join(work, "data"),
+                             "--workers", "1"], stdout=subprocess.PIPE, text=True)
+    line = proc.stdout.readline()
+    address = line.split("listening on ")[1].split(",")[0]
+    return proc, address
+
+
+def scene(name):
+    with open(os.path.join(SCENES, name)) as f:
+        return json_format.Parse(f.read(), scene_pb2.Scene())
+
+
+def wait_done(stub, job_id):
+    for event in stub.Watch(service_pb2.WatchRequest(job_id=job_id)):
+        if event.HasField("result"):
+            return event.result
+        if event.HasField("job") and event.job.state in (service_pb2.JobState.FAILED, service_pb2.JobState.CANCELLED):
+            raise RuntimeError(event.job.error)
+    return stub.GetResult(service_pb2.GetResultRequest(job_id=job_id)).result
+
+
+def cache_hit_latency(stub):
+    request = service_pb2.SubmitRequest(scene=scene("fluid_only.json"), overrides=["run.sim_time_s=2e-7"])
+    wait_done(stub, stub.Submit(request).job_id)
+    for _ in range(50):  # warm the channel
+        stub.Submit(request)
+    times = []
+    for _ in range(1000):
+        t = time.perf_counter()
+        job = stub.Submit(request)
+        times.append((time.perf_counter() - t) * 1e3)
+        assert job.cached
+    times.sort()
+    return {"p50_ms": times[499], "p99_ms": times[989], "max_ms": times[-1]}
+
+
+def overhead(stub, bin_dir, work, sets):
+    sim, served, end_to_end = [], [], []
+    for k in range(5):
+        out = subprocess.run([os.path.join(bin_dir, "kerf-sim"), "run", os.path.join(SCENES, "fluid_only.json"),
+                              "--json", "--out", os.path.join(work, f"sim{k}.h5")] +
+                             sum((["--set", s] for s in sets), []), capture_output=True, text=True, check=True)
+        sim.append(json.loads(out.stdout)["wall_s"])
+        request = service_pb2.SubmitRequest(scene=scene("fluid_only.json"), overrides=sets, skip_cache=True,
+                                            snapshot_interval_s=1e-6)
+        t = time.perf_counter()
+        result = wait_done(stub, stub.Submit(request).job_id)
+        end_to_end.append(time.perf_counter() - t)
+        served.append(result.wall_s)
+    m_sim, m_served, m_e2e = (statistics.median(x) for x in (sim, served, end_to_end))
+    return {"kerf_sim_wall_s": m_sim, "server_engine_wall_s": m_served, "server_submit_to_result_s": m_e2e,
+            "engine_overhead": m_served / m_sim - 1.0, "end_to_end_overhead": m_e2e / m_sim - 1.0}
+
+
+def watcher_memory(stub, pid):
+    request = service_pb2.SubmitRequest(scene=scene("fluid_only.json"), overrides=["run.sim_time_s=2e-4",
+                                        "output.progress_interval_s=0.1"], skip_cache=True, snapshot_interval_s=2e-8)
+    before = rss_kib(pid)
+    job = stub.Submit(request)
+    time.sleep(1.0)
+    alone = rss_kib(pid)
+    calls = [stub.Watch(service_pb2.WatchRequest(job_id=job.job_id)) for _ in range(100)]
+    for call in calls:
+        next(call)  # the stream is open; from now on nobody reads it
+    time.sleep(4.0)
+    with_watchers = rss_kib(pid)
+    stub.Cancel(service_pb2.CancelRequest(job_id=job.job_id))
+    for call in calls:
+        call.cancel()
+    return {"rss_idle_kib": before, "rss_one_job_kib": alone, "rss_100_stalled_watchers_kib": with_watchers,
+            "per_watcher_kib": (with_watchers - alone) / 100.0}
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("bin_dir")
+    parser.add_argument("--out")
+    args = parser.parse_args()
+    with tempfile.TemporaryDirectory() as work:
+        proc, address = start_server(args.bin_dir, work)
+        try:
+            stub = service_pb2_grpc.JobServiceStub(grpc.insecure_channel(address))
+            report = {"cache_hit": cache_hit_latency(stub),
+                      "overhead": overhead(stub, args.bin_dir, work, ["run.sim_time_s=1e-4"]),
+                      "memory": watcher_memory(stub, proc.pid)}
+        finally:
+            proc.terminate()
+            proc.wait(timeout=30)
+    text = json.dumps(report, indent=2)
+    print(text)
+    if args.out:
+        with open(args.out, "w") as f:
+            f.write(text + "\n")
+
+
+if __name__ == "__main__":
+    main()
