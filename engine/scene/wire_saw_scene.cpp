@@ -131,7 +131,7 @@ WireSawScene build_wire_saw_scene(const WireSawSpec& spec) {
     scene.observers.push_back(std::move(module));
   }
   if (spec.slurry) {
-    scene.modules.push_back(std::make_unique<SlurryModule>(spec.slurry_properties, FluidModel{}, scene.wire,
+    scene.modules.push_back(std::make_unique<SlurryModule>(spec.slurry_properties, spec.fluid_model, scene.wire,
                                                            0.5 * spec.wire_thickness, scene.surface_top));
   }
   return scene;

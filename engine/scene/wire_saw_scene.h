@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "physics/fluid/couette.h"
+#include "physics/fluid/fluid_forces.h"
 #include "physics/fracture/fracture_module.h"
 #include "scene/grit.h"
 #include "world/world.h"
@@ -32,6 +33,7 @@ struct WireSawSpec {
   const Material* surface_material = nullptr;
   bool slurry = true;
   SlurryProperties slurry_properties;
+  FluidModel fluid_model;         // the choices physics.md leaves open (fluid_forces.h)
   bool fracture = true;
   FractureSettings fracture_settings;
   // Slots for surface pieces: fracture cuts blocks into more pieces than there were.

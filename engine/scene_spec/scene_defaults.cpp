@@ -45,6 +45,7 @@ v1::Scene resolve_defaults(v1::Scene s) {
   if (!slurry->has_viscosity_pa_s()) slurry->set_viscosity_pa_s(0.06);
   if (!slurry->has_density_kg_per_m3()) slurry->set_density_kg_per_m3(1120.0);
   if (!slurry->has_drag_coefficient()) slurry->set_drag_coefficient(1.1);
+  if (!slurry->has_slip_includes_rotation()) slurry->set_slip_includes_rotation(true);
 
   v1::Fracture* f = s.mutable_fracture();
   if (!f->has_enabled()) f->set_enabled(true);

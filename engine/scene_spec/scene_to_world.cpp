@@ -40,6 +40,8 @@ WireSawSpec wire_saw_spec(const kerf::v1::Scene& s) {
   w.slurry_properties.viscosity = s.slurry().viscosity_pa_s();
   w.slurry_properties.density = s.slurry().density_kg_per_m3();
   w.slurry_properties.drag_coefficient = s.slurry().drag_coefficient();
+  w.fluid_model.slip_rotation =
+      s.slurry().slip_includes_rotation() ? SlipRotation::kRigidBody : SlipRotation::kIgnored;
 
   w.fracture = s.fracture().enabled();
   IndentationParameters& ind = w.fracture_settings.indentation;

@@ -25,10 +25,6 @@ using kerf::v1::JobState;
 
 namespace {
 
-bool is_done(JobState::Value state) {
-  return state == JobState::SUCCEEDED || state == JobState::FAILED || state == JobState::CANCELLED;
-}
-
 // Job ids: random, so that ids from servers sharing a database never collide.
 std::string new_job_id() {
   static std::mutex mutex;

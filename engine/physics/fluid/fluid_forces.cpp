@@ -15,7 +15,7 @@ constexpr double kSaffman = 6.46;
 
 // The slow path: names what is wrong. Kept out of line so that the force loop stays small.
 [[noreturn]] [[gnu::cold]] [[gnu::noinline]] void throw_bad_input(
-    Vec2 centroid, Vec2 velocity, double depth, bool vertices_finite, double extent,
+    Vec2 centroid, Vec2 velocity, double angular_velocity, double depth, bool vertices_finite, double extent,
     const CouetteFlow& flow, const SlurryProperties& slurry) {
   validate_slurry_properties(slurry);
   validate_couette_flow(flow);
@@ -24,6 +24,8 @@ constexpr double kSaffman = 6.46;
   if (!is_finite(velocity)) {
     s << "grain velocity = (" << format_number(velocity.x) << ", " << format_number(velocity.y)
       << ") m/s is not finite";
+  } else if (!std::isfinite(angular_velocity)) {
+    s << "grain angular velocity = " << format_number(angular_velocity) << " rad/s is not finite";
   } else if (!(std::isfinite(depth) && depth > 0.0)) {
     s << "depth d_i = " << format_number(depth) << " m is out of range; allowed (0, inf) m";
   } else if (!is_finite(centroid)) {
@@ -72,8 +74,8 @@ SlipIntegrals slip_integrals(double s_lo, double s_hi, double v_lo, double v_hi)
 }  // namespace
 
 FluidLoad fluid_forces(std::span<const Vec2> vertices, Vec2 centroid, Vec2 velocity,
-                       double depth, const CouetteFlow& flow, const SlurryProperties& slurry,
-                       const FluidModel& model) {
+                       double angular_velocity, double depth, const CouetteFlow& flow,
+                       const SlurryProperties& slurry, const FluidModel& model) {
   // One pass: the vertical extent. Comparisons drop NaNs, so finiteness is tracked apart.
   double y_lo = INFINITY, y_hi = -INFINITY;
   bool vertices_finite = true;
@@ -84,14 +86,15 @@ FluidLoad fluid_forces(std::span<const Vec2> vertices, Vec2 centroid, Vec2 veloc
   }
   const double h = flow.gap();
   const bool ok = vertices_finite && y_hi > y_lo && std::isfinite(y_hi - y_lo) &&
-                  is_finite(velocity) && is_finite(centroid) && std::isfinite(depth) &&
+                  is_finite(velocity) && std::isfinite(angular_velocity) && is_finite(centroid) &&
+                  std::isfinite(depth) &&
                   depth > 0.0 && std::isfinite(flow.y_surface) && std::isfinite(flow.y_wire) &&
                   std::isfinite(flow.wire_speed) && std::isfinite(h) && h > 0.0 &&
                   std::isfinite(slurry.viscosity) && slurry.viscosity > 0.0 &&
                   std::isfinite(slurry.density) && slurry.density > 0.0 &&
                   std::isfinite(slurry.drag_coefficient) && slurry.drag_coefficient > 0.0;
   if (!ok) [[unlikely]] {
-    throw_bad_input(centroid, velocity, depth, vertices_finite, y_hi - y_lo, flow, slurry);
+    throw_bad_input(centroid, velocity, angular_velocity, depth, vertices_finite, y_hi - y_lo, flow, slurry);
   }
 
   // Heights relative to the centroid: differences of nearby coordinates, exact to rounding
@@ -99,7 +102,10 @@ FluidLoad fluid_forces(std::span<const Vec2> vertices, Vec2 centroid, Vec2 veloc
   const double g = flow.shear_rate();
   const double v_c = flow.u(centroid.y) - velocity.x;  // v_rel(y_c)
   const double s_lo = y_lo - centroid.y, s_hi = y_hi - centroid.y;
-  const SlipIntegrals in = slip_integrals(s_lo, s_hi, v_c + g * s_lo, v_c + g * s_hi);
+  // The slip's slope in s: the flow's shear, plus the grain's spin when its material's
+  // velocity varies with height (v_x(s) = v_x - omega s).
+  const double slope = model.slip_rotation == SlipRotation::kRigidBody ? g + angular_velocity : g;
+  const SlipIntegrals in = slip_integrals(s_lo, s_hi, v_c + slope * s_lo, v_c + slope * s_hi);
 
   const double k = 0.5 * slurry.density * slurry.drag_coefficient * depth;
   const double radius = 0.5 * depth;

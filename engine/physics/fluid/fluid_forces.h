@@ -6,8 +6,16 @@
 // extent from its lowest to its highest vertex [y_lo, y_hi] (physics.md), a plate of height
 // dy and depth d_i out of plane meets the slip velocity
 //
-//   v_rel(y) = u(y) - v_x                          (u from couette.h, v_x the grain's)
+//   v_rel(y) = u(y) - v_x(y)                       (u from couette.h)
+//   v_x(y)   = v_x - omega (y - y_c)               (the grain's own x-velocity at height y)
 //   dF_x     = 1/2 rho_f c_d d_i v_rel(y) |v_rel(y)| dy
+//
+// v_x(y) is the rigid-body velocity of the grain's material at height y: physics.md writes
+// "v_grain_x", and a rotating grain's x-velocity varies with height. With it the torque brakes
+// a grain spinning faster than the flow turns it (it settles at omega = -du/dy), where the
+// centroid-only reading (SlipRotation::kIgnored, physics.md taken literally) has a torque that
+// does not depend on omega, so a grain in shear spins up without bound until a corner, swept
+// at many m/s, drives into the wire (the reference scene at 20 m/s stopped so at 44 us).
 //
 // Only the extent enters, not the outline between it. The flow has no feedback: it is the
 // same for every grain, whatever the grains do.
@@ -39,8 +47,7 @@
 //   wire and grain velocities flips drag and torque and leaves the lift unchanged.
 //
 // What the model leaves out (physics.md's, kept here): no drag on the grain's y-motion, no
-// drag from the grain's own rotation (the torque does not depend on omega), and u continued
-// linearly outside the gap.
+// lift from the grain's rotation (Magnus), and u continued linearly outside the gap.
 #pragma once
 
 #include <span>
@@ -56,8 +63,14 @@ enum class ShearTorqueSign {
   kAsWrittenInPhysicsMd,   // M = +integral (y - y_c) dF_x: physics.md's formula, literally
 };
 
+enum class SlipRotation {
+  kRigidBody,  // v_rel(y) = u(y) - (v_x - omega (y - y_c)): the default
+  kIgnored,    // v_rel(y) = u(y) - v_x: physics.md literally; the torque ignores omega
+};
+
 struct FluidModel {
   ShearTorqueSign torque_sign = ShearTorqueSign::kRightHanded;
+  SlipRotation slip_rotation = SlipRotation::kRigidBody;
 };
 
 struct FluidLoad {
@@ -73,9 +86,17 @@ struct FluidLoad {
 // and, halved, Saffman's radius a. Throws std::invalid_argument naming the offending input if
 // velocity, depth (> 0), a vertex or the centroid is not finite, the vertices have no
 // vertical extent, or flow or slurry fail validate_couette_flow / validate_slurry_properties.
+// `angular_velocity` (rad/s, counter-clockwise) enters with SlipRotation::kRigidBody only.
 FluidLoad fluid_forces(std::span<const Vec2> vertices, Vec2 centroid, Vec2 velocity,
-                       double depth, const CouetteFlow& flow, const SlurryProperties& slurry,
-                       const FluidModel& model = {});
+                       double angular_velocity, double depth, const CouetteFlow& flow,
+                       const SlurryProperties& slurry, const FluidModel& model = {});
+
+// A grain that does not rotate.
+inline FluidLoad fluid_forces(std::span<const Vec2> vertices, Vec2 centroid, Vec2 velocity,
+                              double depth, const CouetteFlow& flow, const SlurryProperties& slurry,
+                              const FluidModel& model = {}) {
+  return fluid_forces(vertices, centroid, velocity, 0.0, depth, flow, slurry, model);
+}
 
 inline FluidLoad fluid_forces(const ConvexPolygon& polygon, Vec2 centroid, Vec2 velocity,
                               double depth, const CouetteFlow& flow,

@@ -29,12 +29,13 @@ double SlurryModule::add_forces(const ModuleContext& c, std::span<double> force,
     Vec2 vertices[kMaxPolygonVertices];
     for (int k = 0; k < shape.size(); ++k) vertices[k] = shape[k] + centre;
     const Vec2 velocity = c.velocity(i);
-    const FluidLoad load = fluid_forces(std::span<const Vec2>(vertices, shape.size()), centre, velocity,
+    const double spin = c.angular_velocity(i);
+    const FluidLoad load = fluid_forces(std::span<const Vec2>(vertices, shape.size()), centre, velocity, spin,
                                         specs[i].depth, flow, properties_, model_);
     force[i] += load.drag_x;
     force[n + i] += load.lift_y;
     force[2 * n + i] += load.torque;
-    work += fluid_power(load, velocity, c.angular_velocity(i)) * dt;
+    work += fluid_power(load, velocity, spin) * dt;
   }
   return work;
 }
