@@ -52,6 +52,7 @@ kerf_unit_test(test_scene
 )
 kerf_unit_test(test_fluid
   fluid/fluid_forces_test.cpp
+  fluid/spin_test.cpp
 )
 kerf_unit_test(test_fracture
   fracture/indentation_test.cpp
@@ -99,3 +100,7 @@ kerf_unit_test(test_store store/sha256_test.cpp store/cache_key_test.cpp store/s
 find_package(SQLite3 REQUIRED)
 target_link_libraries(test_store PRIVATE kerf_store SQLite::SQLite3)
 target_compile_definitions(test_store PRIVATE KERF_SCENES_DIR="${PROJECT_SOURCE_DIR}/engine/scenes")
+# The server's job manager and watch feeds, without a network.
+kerf_unit_test(test_service service/job_feed_test.cpp service/job_manager_test.cpp)
+target_link_libraries(test_service PRIVATE kerf_service)
+target_compile_definitions(test_service PRIVATE KERF_SCENES_DIR="${PROJECT_SOURCE_DIR}/engine/scenes")
