@@ -104,3 +104,16 @@ target_compile_definitions(test_store PRIVATE KERF_SCENES_DIR="${PROJECT_SOURCE_
 kerf_unit_test(test_service service/job_feed_test.cpp service/job_manager_test.cpp)
 target_link_libraries(test_service PRIVATE kerf_service)
 target_compile_definitions(test_service PRIVATE KERF_SCENES_DIR="${PROJECT_SOURCE_DIR}/engine/scenes")
+# The kerf CLI's pure parts (clients/cpp): options, values, JSON, CSV, tables, exit codes,
+# progress lines, scene files, downloads. No server is needed.
+kerf_unit_test(test_client
+  client/options_test.cpp
+  client/option_values_test.cpp
+  client/json_writer_test.cpp
+  client/output_csv_test.cpp
+  client/output_json_test.cpp
+  client/exit_codes_test.cpp
+  client/progress_bar_test.cpp
+  client/files_test.cpp
+)
+target_link_libraries(test_client PRIVATE kerf_client)

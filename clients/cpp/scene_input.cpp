@@ -1,0 +1,48 @@
+#include "scene_input.h"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <google/protobuf/util/json_util.h>
+
+namespace kerf::client {
+
+kerf::v1::Scene parse_scene_json(std::string_view json, std::string_view source) {
+  google::protobuf::util::JsonParseOptions options;
+  options.ignore_unknown_fields = false;  // a misspelt key must not be silently dropped
+  kerf::v1::Scene scene;
+  const auto status =
+      google::protobuf::util::JsonStringToMessage(std::string(json), &scene, options);
+  if (!status.ok()) {
+    std::string message(source);
+    message.append(": not a valid scene: ").append(std::string(status.message()));
+    throw InputError(message);
+  }
+  return scene;
+}
+
+kerf::v1::Scene read_scene_file(const std::string& path) {
+  std::stringstream text;
+  if (path == "-") {
+    text << std::cin.rdbuf();
+    return parse_scene_json(text.str(), "<stdin>");
+  }
+  std::ifstream file(path, std::ios::binary);
+  if (!file) {
+    std::string message = "cannot read scene file '";
+    message.append(path).append("': ").append(std::strerror(errno));
+    throw InputError(message);
+  }
+  text << file.rdbuf();
+  if (file.bad()) {
+    std::string message = "error reading scene file '";
+    message.append(path).append("'");
+    throw InputError(message);
+  }
+  return parse_scene_json(text.str(), path);
+}
+
+}  // namespace kerf::client
