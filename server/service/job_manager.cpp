@@ -357,13 +357,24 @@ void JobManager::run_job(const std::shared_ptr<Active>& active) {
   };
   // A job run before (the server stopped or died) goes on from the latest readable checkpoint.
   const std::string scene_text = canonical_json(job.scene());
+  double resumed_at = 0.0;
   for (int attempt = job.attempts() - 1; attempt >= 1 && control.resume_from.empty(); --attempt) {
     try {
       RecordedCheckpoint checkpoint = read_recorded_checkpoint(record_path(job, attempt));
-      if (checkpoint.scene == scene_text) control.resume_from = std::move(checkpoint.bytes);
+      if (checkpoint.scene == scene_text) {
+        control.resume_from = std::move(checkpoint.bytes);
+        resumed_at = checkpoint.t;
+      }
     } catch (const std::exception&) {
       // No checkpoint there (the run died before its first one): try an older attempt.
     }
+  }
+  if (!control.resume_from.empty()) {
+    std::fprintf(stderr, "kerf-server: %s: attempt %d resumes from its checkpoint at t = %s s\n",
+                 job.job_id().c_str(), job.attempts(), format_number(resumed_at).c_str());
+  } else if (job.attempts() > 1) {
+    std::fprintf(stderr, "kerf-server: %s: attempt %d starts over (no readable checkpoint)\n",
+                 job.job_id().c_str(), job.attempts());
   }
 
   RunResult result;

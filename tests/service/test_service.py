@@ -200,3 +200,20 @@ def test_health_and_reflection_answer(server):
                                     request_serializer=identity, response_deserializer=identity)
     answer = b"".join(reflect(iter([b"\x3a\x00"]), timeout=10))  # ServerReflectionRequest{list_services: ""}
     assert b"kerf.v1.JobService" in answer
+
+
+def test_a_killed_server_resumes_from_its_last_periodic_checkpoint(kerf, make_server, kerf_sim):
+    first = make_server(extra=["--checkpoint-interval", "0.3"]).start()
+    job = submit(kerf, first, *LONG, "--set", "seed=61")
+    running = wait_for_state(kerf, first, job["job_id"], {"RUNNING"})
+    deadline = time.time() + 60
+    while running["progress"]["wall_s"] < 1.0 and time.time() < deadline:  # past a checkpoint or three
+        running = wait_for_state(kerf, first, job["job_id"], {"RUNNING"})
+    first.kill()  # SIGKILL: no graceful stop, the record was left open
+
+    second = make_server().start()
+    resumed = as_json(kerf(second, "watch", job["job_id"], "--json"))
+    assert resumed["state"] == "SUCCEEDED", resumed
+    assert "resumes from its checkpoint" in (second.work / "server.log").read_text()
+    straight = straight_run(kerf_sim, "run.sim_time_s=1.5e-4", "output.progress_interval_s=0.1", "seed=61")
+    assert resumed["result"]["state_digest"] == straight["state_digest"]
