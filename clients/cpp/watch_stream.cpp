@@ -39,6 +39,7 @@ grpc::Status follow_job(kerf::v1::JobService::Stub& stub, const std::string& job
   grpc::ClientContext context;  // no deadline: a run may last hours
   kerf::v1::WatchRequest request;
   request.set_job_id(job_id);
+  request.set_skip_snapshots(true);  // the CLI shows progress, not geometry
   auto reader = stub.Watch(&context, request);
   kerf::v1::WatchEvent event;
   while (reader->Read(&event)) {

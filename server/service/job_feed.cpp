@@ -63,8 +63,15 @@ void JobFeed::close() {
 
 JobFeed::Next JobFeed::next(Cursor& cursor, kerf::v1::WatchEvent& out) const {
   std::lock_guard lock(mutex_);
-  cursor.states_sent = std::max(cursor.states_sent, states_base_);
   const std::size_t published = states_base_ + states_.size();
+  if (!cursor.attached && published > 0) {
+    // A new watcher: the job as it is now comes first.
+    cursor.attached = true;
+    cursor.states_sent = published;
+    *out.mutable_job() = states_.back();
+    return Next::kEvent;
+  }
+  cursor.states_sent = std::max(cursor.states_sent, states_base_);
   // The final state goes after the last progress, so that a watcher sees the run's end
   // figures before it is told the job is done.
   const std::size_t before_final = finished_ ? published - 1 : published;
@@ -77,7 +84,7 @@ JobFeed::Next JobFeed::next(Cursor& cursor, kerf::v1::WatchEvent& out) const {
     *out.mutable_progress() = *progress_;
     return Next::kEvent;
   }
-  if (snapshot_seq_ > cursor.snapshot_seen) {
+  if (snapshot_seq_ > cursor.snapshot_seen && !cursor.skip_snapshots) {
     cursor.snapshot_seen = snapshot_seq_;
     *out.mutable_snapshot() = *snapshot_;
     return Next::kEvent;

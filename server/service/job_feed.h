@@ -27,6 +27,8 @@ class JobFeed {
   };
 
   struct Cursor {
+    bool attached = false;        // the first call sends the current state only, not the history
+    bool skip_snapshots = false;  // a watcher that asked for no snapshots
     std::size_t states_sent = 0;  // counting every state ever published
     std::uint64_t progress_seen = 0;
     std::uint64_t snapshot_seen = 0;

@@ -30,7 +30,7 @@ grpc::ServerWriteReactor<kerf::v1::WatchEvent>* JobService::Watch(grpc::Callback
     feed = manager_.feed(request->job_id());
   });
   if (!status.ok()) return new RefusedStream<kerf::v1::WatchEvent>(status);
-  return new WatchReactor(std::move(feed));
+  return new WatchReactor(std::move(feed), request->skip_snapshots());
 }
 
 grpc::ServerUnaryReactor* JobService::Get(grpc::CallbackServerContext* context, const kerf::v1::GetRequest* request,

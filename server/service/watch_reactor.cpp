@@ -2,7 +2,9 @@
 
 namespace kerf::server {
 
-WatchReactor::WatchReactor(std::shared_ptr<JobFeed> feed) : feed_(std::move(feed)), link_(std::make_shared<Link>()) {
+WatchReactor::WatchReactor(std::shared_ptr<JobFeed> feed, bool skip_snapshots)
+    : feed_(std::move(feed)), link_(std::make_shared<Link>()) {
+  cursor_.skip_snapshots = skip_snapshots;
   link_->reactor = this;
   feed_->subscribe(link_);  // wakes the link once: the job's current state goes out at once
 }

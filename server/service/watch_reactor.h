@@ -16,7 +16,7 @@ namespace kerf::server {
 
 class WatchReactor final : public grpc::ServerWriteReactor<kerf::v1::WatchEvent> {
  public:
-  explicit WatchReactor(std::shared_ptr<JobFeed> feed);
+  WatchReactor(std::shared_ptr<JobFeed> feed, bool skip_snapshots);
 
   void OnWriteDone(bool ok) override;
   void OnCancel() override;

@@ -96,19 +96,22 @@ def watcher_memory(stub, pid):
     request = service_pb2.SubmitRequest(scene=scene("fluid_only.json"), overrides=["run.sim_time_s=2e-4",
                                         "output.progress_interval_s=0.1"], skip_cache=True, snapshot_interval_s=2e-8)
     before = rss_kib(pid)
-    job = stub.Submit(request)
+    job = stub.Submit(request)  # about 5 s of wall time, a snapshot every 20 ns of it
     time.sleep(1.0)
     alone = rss_kib(pid)
     calls = [stub.Watch(service_pb2.WatchRequest(job_id=job.job_id)) for _ in range(100)]
     for call in calls:
         next(call)  # the stream is open; from now on nobody reads it
-    time.sleep(4.0)
+    time.sleep(2.0)
     with_watchers = rss_kib(pid)
+    time.sleep(4.0)  # the job goes on publishing progress and snapshots nobody reads
+    later = rss_kib(pid)
     stub.Cancel(service_pb2.CancelRequest(job_id=job.job_id))
     for call in calls:
         call.cancel()
     return {"rss_idle_kib": before, "rss_one_job_kib": alone, "rss_100_stalled_watchers_kib": with_watchers,
-            "per_watcher_kib": (with_watchers - alone) / 100.0}
+            "rss_4_s_later_kib": later, "per_watcher_kib": (with_watchers - alone) / 100.0,
+            "growth_while_stalled_kib": later - with_watchers}
 
 
 def main():

@@ -25,7 +25,7 @@ kerf::v1::Progress progress_at(double t) {
   return p;
 }
 
-TEST(JobFeed, SlowWatcherGetsEveryStateButOnlyTheLatestProgress) {
+TEST(JobFeed, SlowWatcherGetsTheCurrentStateThenOnlyTheLatestProgress) {
   JobFeed feed;
   feed.publish_state(job_in(JobState::QUEUED));
   feed.publish_state(job_in(JobState::RUNNING));
@@ -37,10 +37,7 @@ TEST(JobFeed, SlowWatcherGetsEveryStateButOnlyTheLatestProgress) {
   JobFeed::Cursor cursor;
   WatchEvent event;
   ASSERT_EQ(feed.next(cursor, event), JobFeed::Next::kEvent);
-  EXPECT_EQ(event.job().state(), JobState::QUEUED);
-  event.Clear();
-  ASSERT_EQ(feed.next(cursor, event), JobFeed::Next::kEvent);
-  EXPECT_EQ(event.job().state(), JobState::RUNNING);
+  EXPECT_EQ(event.job().state(), JobState::RUNNING);  // the job as it is now, not its history
   event.Clear();
   ASSERT_EQ(feed.next(cursor, event), JobFeed::Next::kEvent);
   EXPECT_DOUBLE_EQ(event.progress().sim_time_s(), 1e-3);  // the 1000th, not the first
@@ -78,11 +75,14 @@ TEST(JobFeed, NothingIsPublishedAfterTheEnd) {
   EXPECT_EQ(feed.next(cursor, event), JobFeed::Next::kEnd);
 }
 
-TEST(JobFeed, KeepsABoundedNumberOfStatesAndALateWatcherSkipsToTheOldestKept) {
+TEST(JobFeed, KeepsABoundedNumberOfStatesAndAWatcherBehindSkipsToTheOldestKept) {
   JobFeed feed;
-  for (int k = 0; k < 100; ++k) feed.publish_state(job_in(k % 2 ? JobState::RUNNING : JobState::QUEUED));
   JobFeed::Cursor cursor;
   WatchEvent event;
+  feed.publish_state(job_in(JobState::QUEUED));
+  ASSERT_EQ(feed.next(cursor, event), JobFeed::Next::kEvent);  // attached, then stalls
+  event.Clear();
+  for (int k = 1; k < 100; ++k) feed.publish_state(job_in(k % 2 ? JobState::RUNNING : JobState::QUEUED));
   int states = 0;
   while (feed.next(cursor, event) == JobFeed::Next::kEvent) {
     ASSERT_TRUE(event.has_job());
@@ -90,6 +90,40 @@ TEST(JobFeed, KeepsABoundedNumberOfStatesAndALateWatcherSkipsToTheOldestKept) {
     event.Clear();
   }
   EXPECT_EQ(states, static_cast<int>(JobFeed::kMaxStates));
+}
+
+TEST(JobFeed, AWatcherOfAFinishedJobGetsItsStateThenItsFiguresThenItsResult) {
+  JobFeed feed;
+  kerf::v1::Job done = job_in(JobState::SUCCEEDED);
+  done.mutable_progress()->set_steps(77);
+  kerf::v1::RunResult result;
+  result.set_steps(77);
+  feed.finish(done, result);
+  JobFeed::Cursor cursor;
+  WatchEvent event;
+  ASSERT_EQ(feed.next(cursor, event), JobFeed::Next::kEvent);
+  EXPECT_EQ(event.job().state(), JobState::SUCCEEDED);
+  event.Clear();
+  ASSERT_EQ(feed.next(cursor, event), JobFeed::Next::kEvent);
+  EXPECT_EQ(event.progress().steps(), 77);
+  event.Clear();
+  ASSERT_EQ(feed.next(cursor, event), JobFeed::Next::kEvent);
+  EXPECT_EQ(event.result().steps(), 77);
+  event.Clear();
+  EXPECT_EQ(feed.next(cursor, event), JobFeed::Next::kEnd);
+}
+
+TEST(JobFeed, AWatcherThatSkipsSnapshotsGetsNone) {
+  JobFeed feed;
+  feed.publish_state(job_in(JobState::RUNNING));
+  feed.publish_snapshot(std::make_shared<kerf::v1::Snapshot>());
+  JobFeed::Cursor cursor;
+  cursor.skip_snapshots = true;
+  WatchEvent event;
+  ASSERT_EQ(feed.next(cursor, event), JobFeed::Next::kEvent);
+  EXPECT_TRUE(event.has_job());
+  event.Clear();
+  EXPECT_EQ(feed.next(cursor, event), JobFeed::Next::kNothing);
 }
 
 TEST(JobFeed, ClosingTellsWatchersToComeBack) {
