@@ -8,19 +8,24 @@ surface position against time (figure 8) as PNG files.
 
     /usr/bin/python3 -m kerf.study --kerf-sim build/release/bin/kerf-sim --out study/ \\
         [--replicas 3] [--sim-time 1e-4] [--jobs 2] [--quick]
+    /usr/bin/python3 -m kerf.study --server HOST:PORT --out study/ [--replicas 3] ...
 
-Runs go to kerf-sim as subprocesses, `--jobs` at a time. Uses Debian's python3-matplotlib
-and, for figure 8, python3-h5py (the runs' HDF5 records).
+With --kerf-sim the runs go to kerf-sim as subprocesses, `--jobs` at a time. With --server
+they go to kerf-server through kerf.sweep: the server's workers run them, and a rerun (or a
+colleague's run of the same points) is answered from its result cache; runs.csv then says
+which runs were cached, and the printed summary counts them. Uses Debian's
+python3-matplotlib and, for figure 8, python3-h5py (the runs' HDF5 records).
 """
 import argparse
 import concurrent.futures
 import csv
 import json
-import math
 import pathlib
 import statistics
 import subprocess
 import sys
+
+from kerf.fit import mean_ci95, through_origin  # the Student t table lives in kerf.fit
 
 REFERENCE = pathlib.Path(__file__).resolve().parents[3] / "engine" / "scenes" / "reference.json"
 
@@ -28,16 +33,6 @@ REFERENCE = pathlib.Path(__file__).resolve().parents[3] / "engine" / "scenes" / 
 SPEEDS = [1, 5, 10, 20, 50]                  # m/s at 1.0e5 Pa
 PRESSURES = [0.1e5, 0.5e5, 1.0e5, 1.5e5, 2.0e5]  # Pa at 10 m/s
 GRITS = ["F400", "F500", "F600", "F800"]
-
-
-def t975(dof):
-    """Student t 97.5 % quantile (for small replica counts), normal beyond 30."""
-    table = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306,
-             9: 2.262, 10: 2.228, 15: 2.131, 20: 2.086, 30: 2.042}
-    if dof <= 0:
-        return math.nan
-    keys = sorted(k for k in table if k <= dof)
-    return table[keys[-1]] if dof < 30 else 1.96
 
 
 def grid(quick):
@@ -63,38 +58,26 @@ def run_one(kerf_sim, overrides, seed, sim_time, record):
     return json.loads(result.stdout)
 
 
-def summarise(values):
-    n = len(values)
-    mean = statistics.fmean(values)
-    half = t975(n - 1) * statistics.stdev(values) / math.sqrt(n) if n > 1 else math.nan
-    return mean, half
-
-
 def preston_fit(rows):
-    """kp from rr = kp p v through the origin, weighted equally, with a 95 % interval."""
-    x = [r["pressure_pa"] * r["speed_m_per_s"] for r in rows]
-    y = [r["removal_rate_m_per_s"] for r in rows]
-    sxx = sum(xi * xi for xi in x)
-    kp = sum(xi * yi for xi, yi in zip(x, y)) / sxx
-    dof = len(x) - 1
-    if dof < 1:
-        return kp, math.nan
-    residual = sum((yi - kp * xi) ** 2 for xi, yi in zip(x, y)) / dof
-    return kp, t975(dof) * math.sqrt(residual / sxx)
+    """kp from rr = kp p v through the origin over every run, weighted equally, with its 95 % interval."""
+    return through_origin([r["pressure_pa"] * r["speed_m_per_s"] for r in rows],
+                          [r["removal_rate_m_per_s"] for r in rows])
 
 
-def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--kerf-sim", required=True)
-    parser.add_argument("--out", required=True)
-    parser.add_argument("--replicas", type=int, default=3)
-    parser.add_argument("--sim-time", type=float, default=1e-4)
-    parser.add_argument("--jobs", type=int, default=2)
-    parser.add_argument("--quick", action="store_true", help="two points per series, F500 only")
-    a = parser.parse_args(argv)
-    out = pathlib.Path(a.out)
-    out.mkdir(parents=True, exist_ok=True)
+def run_row(series, x, seed, result):
+    """One run's line of runs.csv, from its kerf-sim JSON object."""
+    scene = result["scene"]
+    return {"series": series, "x": x, "seed": seed, "speed_m_per_s": scene["wire"]["speed_m_per_s"],
+            "pressure_pa": scene["wire"]["pressure_pa"], "grit": scene["grains"]["grit"],
+            "removal_rate_m_per_s": result["removal_rate_m_per_s"],
+            "removal_rate_stderr_m_per_s": result["removal_rate_stderr_m_per_s"],
+            "rz_m": result["rz_m"], "removal_events": result["removal_events"],
+            "peak_surface_force_n": result["peak_surface_force_n"],
+            "stop_reason": result["stop_reason"], "wall_s": result["wall_s"]}
 
+
+def local_runs(a, out):
+    """Every run of the study through kerf-sim subprocesses, a.jobs at a time."""
     jobs = []
     for series, x, overrides in grid(a.quick):
         for seed in range(1, a.replicas + 1):
@@ -106,18 +89,49 @@ def main(argv=None):
                    for s, x, o, seed, rec in jobs}
         for done, future in enumerate(concurrent.futures.as_completed(futures), 1):
             series, x, overrides, seed = futures[future]
-            result = future.result()
-            scene = result["scene"]
-            rows.append({"series": series, "x": x, "seed": seed,
-                         "speed_m_per_s": scene["wire"]["speed_m_per_s"],
-                         "pressure_pa": scene["wire"]["pressure_pa"], "grit": scene["grains"]["grit"],
-                         "removal_rate_m_per_s": result["removal_rate_m_per_s"],
-                         "removal_rate_stderr_m_per_s": result["removal_rate_stderr_m_per_s"],
-                         "rz_m": result["rz_m"], "removal_events": result["removal_events"],
-                         "peak_surface_force_n": result["peak_surface_force_n"],
-                         "stop_reason": result["stop_reason"], "wall_s": result["wall_s"]})
+            rows.append(run_row(series, x, seed, future.result()))
             print(f"\rstudy: {done}/{len(jobs)} runs", end="", file=sys.stderr, flush=True)
     print(file=sys.stderr)
+    return rows
+
+
+def server_runs(a, out):
+    """Every run of the study on kerf-server, through kerf.sweep (seeds 1..replicas, as
+    locally); the record of figure 8 is downloaded. A run the server could not finish (the
+    stability guard stops it: FAILED) has no result and is left out, as sweep reports."""
+    from kerf.client import Client
+    from kerf.sweep import sweep
+
+    points = grid(a.quick)
+    with Client(a.server) as client:
+        table = sweep(client, REFERENCE, [o for _, _, o in points], replicas=a.replicas,
+                      overrides={"seed": 1, "run.sim_time_s": a.sim_time}, labels={"study": "liedke-kuna-2013"})
+        rows = []
+        for run in table.runs:
+            series, x, _ = points[run.point_index]
+            if run.result is None:
+                continue
+            rows.append({**run_row(series, x, run.seed, run.result), "job_id": run.job.id, "cached": run.cached})
+            if series == "speed" and x == 10 and run.seed == 1:
+                run.job.download(out / f"speed_{x}_1.h5")
+    return rows
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    where = parser.add_mutually_exclusive_group(required=True)
+    where.add_argument("--kerf-sim", help="run locally with this kerf-sim")
+    where.add_argument("--server", help="run on this kerf-server (HOST:PORT), answered from its cache if run before")
+    parser.add_argument("--out", required=True)
+    parser.add_argument("--replicas", type=int, default=3)
+    parser.add_argument("--sim-time", type=float, default=1e-4)
+    parser.add_argument("--jobs", type=int, default=2, help="kerf-sim runs at a time (the server has its own workers)")
+    parser.add_argument("--quick", action="store_true", help="two points per series, F500 only")
+    a = parser.parse_args(argv)
+    out = pathlib.Path(a.out)
+    out.mkdir(parents=True, exist_ok=True)
+
+    rows = server_runs(a, out) if a.server else local_runs(a, out)
     rows.sort(key=lambda r: (r["series"], str(r["x"]), r["seed"]))
     with open(out / "runs.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
@@ -127,8 +141,8 @@ def main(argv=None):
     table = []
     for series, x, _ in grid(a.quick):
         here = [r for r in rows if r["series"] == series and r["x"] == x]
-        rr, rr_half = summarise([r["removal_rate_m_per_s"] for r in here])
-        rz, rz_half = summarise([r["rz_m"] for r in here])
+        rr, rr_half = mean_ci95([r["removal_rate_m_per_s"] for r in here])
+        rz, rz_half = mean_ci95([r["rz_m"] for r in here])
         table.append({"series": series, "x": x, "replicas": len(here), "removal_rate_m_per_s": rr,
                       "removal_rate_ci95_m_per_s": rr_half, "rz_m": rz, "rz_ci95_m": rz_half,
                       "events_mean": statistics.fmean(r["removal_events"] for r in here)})
@@ -139,6 +153,8 @@ def main(argv=None):
     kp, kp_half = preston_fit([r for r in rows if r["series"] in ("speed", "pressure")])
     summary = {"preston_m2_per_n": kp, "preston_ci95_m2_per_n": kp_half,
                "preston_um2_per_n": kp * 1e12, "paper_preston_um2_per_n": 50.0}
+    if a.server:
+        summary.update(runs=len(rows), cached_runs=sum(1 for r in rows if r["cached"]))
     (out / "preston.json").write_text(json.dumps(summary, indent=1) + "\n")
 
     from kerf.plots import study as study_plots  # matplotlib only from here on

@@ -1,0 +1,81 @@
+"""The statistics of a study: means over replicas with Student-t intervals, and the Preston fit.
+
+Replica counts are small (2-5 seeds a point), so intervals use Student's t, not the normal
+quantile; the table below is the one place kerf keeps it (kerf.study and kerf.sweep use it).
+Standard library only: a table of a few hundred runs needs no numpy.
+"""
+import dataclasses
+import math
+import statistics
+
+# Student t 97.5 % quantiles by degrees of freedom; between entries the next lower one is
+# taken (a slightly wider interval, never a narrower one); beyond 30 the normal 1.96.
+_T975 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306,
+         9: 2.262, 10: 2.228, 15: 2.131, 20: 2.086, 30: 2.042}
+
+
+def t975(dof):
+    """Student t 97.5 % quantile (two-sided 95 %) for dof degrees of freedom; NaN below 1."""
+    if dof <= 0:
+        return math.nan
+    if dof >= 30:
+        return _T975[30] if dof == 30 else 1.96
+    return _T975[max(k for k in _T975 if k <= dof)]
+
+
+def mean_ci95(values):
+    """(mean, half-width of its 95 % interval); the half-width is NaN for a single value."""
+    values = list(values)
+    n = len(values)
+    if n == 0:
+        return math.nan, math.nan
+    mean = statistics.fmean(values)
+    half = t975(n - 1) * statistics.stdev(values) / math.sqrt(n) if n > 1 else math.nan
+    return mean, half
+
+
+def through_origin(x, y):
+    """Unweighted least squares of y = k x: (k, half-width of its 95 % interval). The interval
+    is t975(n-1) times the slope's standard error sqrt(s^2 / sum x^2); NaN for one point."""
+    x, y = list(map(float, x)), list(map(float, y))
+    if len(x) != len(y) or not x:
+        raise ValueError("through_origin needs as many y as x, at least one")
+    sxx = sum(xi * xi for xi in x)
+    if sxx == 0.0:
+        raise ValueError("through_origin: every x is 0, the slope is undetermined")
+    k = sum(xi * yi for xi, yi in zip(x, y)) / sxx
+    dof = len(x) - 1
+    if dof < 1:
+        return k, math.nan
+    s2 = sum((yi - k * xi) ** 2 for xi, yi in zip(x, y)) / dof
+    return k, t975(dof) * math.sqrt(s2 / sxx)
+
+
+@dataclasses.dataclass
+class PrestonFit:
+    """kp of rr = kp p0 v_wire (m^2/N) and the half-width of its 95 % interval."""
+    kp_m2_per_n: float
+    ci95_m2_per_n: float
+    points: int
+
+    @property
+    def interval(self):
+        return self.kp_m2_per_n - self.ci95_m2_per_n, self.kp_m2_per_n + self.ci95_m2_per_n
+
+    def __str__(self):
+        return f"kp = {self.kp_m2_per_n * 1e12:.4g} +- {self.ci95_m2_per_n * 1e12:.2g} um^2/N (95 %, {self.points} points)"
+
+
+def preston(rows, rate="removal_rate_m_per_s"):
+    """Fits rr = kp * p0 * v through the origin over the rows, each weighted EQUALLY.
+
+    rows: a SweepTable (one row per grid point, rr the mean over its replicas) or any iterable
+    of mappings with `wire.pressure_pa`, `wire.speed_m_per_s` and `rate`. Unweighted on purpose:
+    the replica spread of a point, from 2-5 seeds, is too noisy to weight by, and a point
+    without removal has no spread at all (infinite weight). With equal replica counts the
+    estimate equals the fit over every run. The interval comes from the scatter about the
+    line, so it also covers how far the runs are from Preston's law."""
+    rows = [r for r in rows if r.get(rate) is not None and not math.isnan(r[rate])]
+    x = [float(r["wire.pressure_pa"]) * float(r["wire.speed_m_per_s"]) for r in rows]
+    kp, half = through_origin(x, [r[rate] for r in rows])
+    return PrestonFit(kp, half, len(rows))
