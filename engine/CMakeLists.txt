@@ -66,6 +66,7 @@ target_link_libraries(kerf_io PUBLIC kerf_engine PRIVATE HDF5::HDF5)
 add_library(kerf_run STATIC
   run/scene_run.cpp
   run/run_checkpoint.cpp
+  run/checkpoint_file.cpp
   run/result_json.cpp
 )
 target_link_libraries(kerf_run PUBLIC kerf_scene_spec kerf_io)

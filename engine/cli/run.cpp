@@ -6,12 +6,14 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "cli/commands.h"
 #include "io/run_record.h"
+#include "run/checkpoint_file.h"
 #include "run/scene_run.h"
 #include "scene_spec/scene_defaults.h"
 #include "scene_spec/scene_error.h"
@@ -29,12 +31,14 @@ struct Options {
   std::string resume;  // a run record to go on from
   std::vector<std::string> overrides;
   std::string out;
+  double checkpoint_interval_s = 60.0;  // wall time between checkpoints in the record
   bool json = false;
 };
 
 int usage(const char* problem) {
   std::fprintf(stderr,
                "kerf-sim run: %s\nusage: kerf-sim run SCENE.json [--set key=value]... [--out run.h5] [--json]\n"
+               "                    [--checkpoint-interval SECONDS]   (wall time; 0: at the end only; default 60)\n"
                "       kerf-sim run --resume RECORD.h5 [--set run.*=...] [--out next.h5] [--json]\n",
                problem);
   return 2;
@@ -72,6 +76,12 @@ int run_scene(int argc, char** argv) {
       o.overrides.push_back(a.substr(6));
     } else if (a == "--out" && k + 1 < argc) {
       o.out = argv[++k];
+    } else if (a == "--checkpoint-interval" && k + 1 < argc) {
+      char* end = nullptr;
+      o.checkpoint_interval_s = std::strtod(argv[++k], &end);
+      if (*end != '\0' || !(o.checkpoint_interval_s >= 0.0)) {
+        return usage(("--checkpoint-interval " + std::string(argv[k]) + ": not a number of seconds >= 0").c_str());
+      }
     } else if (a == "--resume" && k + 1 < argc) {
       o.resume = argv[++k];
     } else if (!a.empty() && a[0] != '-' && o.scene_path.empty()) {
@@ -90,7 +100,7 @@ int run_scene(int argc, char** argv) {
       given = load_scene_file(o.scene_path);
     } else {
       // The physics comes from the record; only when to stop and what to write may change.
-      RecordedCheckpoint resumed = read_recorded_checkpoint(o.resume);
+      RecordedCheckpoint resumed = read_latest_checkpoint(o.resume);
       given = parse_scene_json(resumed.scene, o.resume);
       control.resume_from = std::move(resumed.bytes);
       for (const std::string& set : o.overrides) {
@@ -111,6 +121,7 @@ int run_scene(int argc, char** argv) {
   }
 
   control.record_path = o.out;
+  control.checkpoint_interval_wall_s = o.checkpoint_interval_s;
   control.stop = &g_interrupted;
   control.on_progress = print_progress;
   std::signal(SIGINT, on_interrupt);

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "io/run_record.h"
 #include "measure/removal_rate.h"
 #include "measure/roughness.h"
+#include "run/checkpoint_file.h"
 #include "run/run_checkpoint.h"
 #include "scene_spec/canonical_json.h"
 #include "scene_spec/scene_to_world.h"
@@ -69,8 +71,8 @@ class SceneRunState {
 class RecordWriter {
  public:
   RecordWriter(const std::string& path, const kerf::v1::Scene& scene)
-      : record_(path), snapshot_every_(scene.output().snapshot_interval_s()) {
-    record_.set_scene(canonical_json(scene));
+      : record_(path), scene_json_(canonical_json(scene)), snapshot_every_(scene.output().snapshot_interval_s()) {
+    record_.set_scene(scene_json_);
   }
 
   bool due(double t) const { return snapshot_every_ > 0.0 && t >= next_snapshot_; }
@@ -98,16 +100,26 @@ class RecordWriter {
     record_.add_snapshot(world.time(), rings_of(surface), rings_of(grains), ring_of(world.polygon(run.built().wire)));
   }
 
+  // A checkpoint while running goes to the side file (run/checkpoint_file.h); the record is
+  // flushed, so that what it has so far is on disk too.
   void checkpoint(SceneRunState& run, const RemovalRateEstimator& rate) {
     write(run, rate, false);
-    record_.set_checkpoint(encode_run_checkpoint(run.world(), rate), run.world().time());
+    write_checkpoint_file(record_.path(), scene_json_, encode_run_checkpoint(run.world(), rate), run.world().time());
+    wrote_side_file_ = true;
     record_.flush();
+  }
+
+  // After the record was closed with its own checkpoint: the side file is superseded.
+  void remove_side_file() {
+    if (wrote_side_file_) std::filesystem::remove(checkpoint_file_path(record_.path()));
   }
 
   RunRecorder& recorder() { return record_; }
 
  private:
   RunRecorder record_;
+  std::string scene_json_;
+  bool wrote_side_file_ = false;
   double snapshot_every_;
   double next_snapshot_ = 0.0;
   double last_sample_ = -1.0;
@@ -250,6 +262,7 @@ RunResult run_scene(const kerf::v1::Scene& scene, const RunControl& control) {
       r.set_checkpoint(encode_run_checkpoint(world, rate_estimator), world.time());
     }
     r.close();
+    record->remove_side_file();
   }
   return result;
 }

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "io/run_record.h"
+#include "run/checkpoint_file.h"
 #include "run/model_version.h"
 #include "run/scene_run.h"
 #include "scene_spec/canonical_json.h"
@@ -360,7 +361,7 @@ void JobManager::run_job(const std::shared_ptr<Active>& active) {
   double resumed_at = 0.0;
   for (int attempt = job.attempts() - 1; attempt >= 1 && control.resume_from.empty(); --attempt) {
     try {
-      RecordedCheckpoint checkpoint = read_recorded_checkpoint(record_path(job, attempt));
+      RecordedCheckpoint checkpoint = read_latest_checkpoint(record_path(job, attempt));
       if (checkpoint.scene == scene_text) {
         control.resume_from = std::move(checkpoint.bytes);
         resumed_at = checkpoint.t;

@@ -164,3 +164,26 @@ def test_resume_from_a_record_is_bit_identical(kerf_sim, tmp_path):
     # The physics of a resumed run is the record's: changing it is refused.
     refused = kerf_sim("run", "--resume", str(part), "--set", "wire.speed_m_per_s=30", check=False)
     assert refused.returncode == 2 and "only run.* and output.*" in refused.stderr
+
+
+def test_a_killed_run_goes_on_from_its_last_periodic_checkpoint(tmp_path):
+    """kerf-sim killed outright (SIGKILL, the record left open) resumes from the checkpoint it
+    wrote while running, to the state of the run that was never interrupted."""
+    import os
+    import signal
+    import subprocess
+    import time
+    binary = os.environ["KERF_SIM"]
+    sets = ["--set", "run.sim_time_s=1.5e-4", "--set", "seed=12"]
+    part = tmp_path / "killed.h5"
+    run = subprocess.Popen([binary, "run", str(SCENES / "fluid_only.json"), *sets, "--out", str(part),
+                            "--checkpoint-interval", "0.2"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    time.sleep(1.0)
+    assert run.poll() is None, "the run finished before it could be killed: make it longer"
+    run.send_signal(signal.SIGKILL)
+    run.wait()
+    resumed = subprocess.run([binary, "run", "--resume", str(part), "--json"], capture_output=True, text=True)
+    assert resumed.returncode == 0, resumed.stderr
+    straight = subprocess.run([binary, "run", str(SCENES / "fluid_only.json"), *sets, "--json"],
+                              capture_output=True, text=True, check=True)
+    assert json.loads(resumed.stdout)["state_digest"] == json.loads(straight.stdout)["state_digest"]
