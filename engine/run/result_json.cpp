@@ -4,29 +4,11 @@
 #include "run/model_version.h"
 #include "run/scene_run.h"
 #include "util/format.h"
+#include "util/json_string.h"
 
 namespace kerf {
 
 namespace {
-
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out.push_back('\\');
-      out.push_back(c);
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      static const char* const hex = "0123456789abcdef";
-      out.append("\\u00");
-      out.push_back(hex[(c >> 4) & 0xf]);
-      out.push_back(hex[c & 0xf]);
-    } else {
-      out.push_back(c);
-    }
-  }
-  out.push_back('"');
-  return out;
-}
 
 // Appends `"key": value, ` pieces; the caller closes the object.
 class ObjectWriter {

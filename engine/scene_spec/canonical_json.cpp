@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "util/format.h"
+#include "util/json_string.h"
 
 namespace kerf {
 
@@ -12,24 +13,6 @@ namespace pb = google::protobuf;
 namespace {
 
 std::string number(double x) { return format_number(x == 0.0 ? 0.0 : x); }  // -0 -> 0
-
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out.push_back('\\');
-      out.push_back(c);
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      static const char* hex = "0123456789abcdef";
-      out += "\\u00";
-      out.push_back(hex[(c >> 4) & 0xf]);
-      out.push_back(hex[c & 0xf]);
-    } else {
-      out.push_back(c);
-    }
-  }
-  return out + "\"";
-}
 
 void write(const pb::Message& m, bool skip_output, std::string& out) {
   const pb::Descriptor* d = m.GetDescriptor();
@@ -47,7 +30,7 @@ void write(const pb::Message& m, bool skip_output, std::string& out) {
   for (size_t k = 0; k < fields.size(); ++k) {
     const pb::FieldDescriptor* f = fields[k];
     if (k) out.push_back(',');
-    out += quoted(f->name());
+    out += json_string(f->name());
     out.push_back(':');
     switch (f->cpp_type()) {
       case pb::FieldDescriptor::CPPTYPE_DOUBLE: out += number(r->GetDouble(m, f)); break;
@@ -57,8 +40,8 @@ void write(const pb::Message& m, bool skip_output, std::string& out) {
       case pb::FieldDescriptor::CPPTYPE_INT32: out += std::to_string(r->GetInt32(m, f)); break;
       case pb::FieldDescriptor::CPPTYPE_INT64: out += std::to_string(r->GetInt64(m, f)); break;
       case pb::FieldDescriptor::CPPTYPE_BOOL: out += r->GetBool(m, f) ? "true" : "false"; break;
-      case pb::FieldDescriptor::CPPTYPE_STRING: out += quoted(r->GetString(m, f)); break;
-      case pb::FieldDescriptor::CPPTYPE_ENUM: out += quoted(r->GetEnum(m, f)->name()); break;
+      case pb::FieldDescriptor::CPPTYPE_STRING: out += json_string(r->GetString(m, f)); break;
+      case pb::FieldDescriptor::CPPTYPE_ENUM: out += json_string(r->GetEnum(m, f)->name()); break;
       case pb::FieldDescriptor::CPPTYPE_MESSAGE: write(r->GetMessage(m, f), false, out); break;
     }
   }

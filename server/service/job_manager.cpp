@@ -77,12 +77,7 @@ void JobManager::start() {
       job.set_state(JobState::QUEUED);
       save(job);
     }
-    auto active = std::make_shared<Active>();
-    active->job = job;
-    active->feed->publish_state(job);
-    in_flight_.emplace(job.hash(), job.job_id());
-    active_[job.job_id()] = active;
-    enqueue_locked(active);
+    admit_locked(job);
   }
   for (int w = 0; w < config_.workers; ++w) threads_.emplace_back([this] { worker_loop(); });
 }
@@ -99,6 +94,15 @@ void JobManager::shutdown() {
   threads_.clear();
   std::lock_guard lock(mutex_);
   for (auto& [id, active] : active_) active->feed->close();
+}
+
+void JobManager::admit_locked(const Job& job) {
+  auto active = std::make_shared<Active>();
+  active->job = job;
+  active->feed->publish_state(job);
+  in_flight_.emplace(job.hash(), job.job_id());
+  active_[job.job_id()] = active;
+  enqueue_locked(active);
 }
 
 void JobManager::enqueue_locked(std::shared_ptr<Active> active) {
@@ -159,12 +163,7 @@ Job JobManager::submit(const kerf::v1::SubmitRequest& request) {
     }
     job.set_state(JobState::QUEUED);
     store_.insert_job(job);
-    auto active = std::make_shared<Active>();
-    active->job = job;
-    active->feed->publish_state(job);
-    in_flight_.emplace(job.hash(), job.job_id());
-    active_[job.job_id()] = active;
-    enqueue_locked(active);
+    admit_locked(job);
   } catch (const store::StoreError& e) {
     throw ServiceError(ErrorKind::kInternal, e.what());
   }

@@ -76,6 +76,8 @@ class JobManager {
 
   void worker_loop();
   void run_job(const std::shared_ptr<Active>& active);
+  // A queued job into memory: its feed, the in-flight map, the queue.
+  void admit_locked(const kerf::v1::Job& job);
   void enqueue_locked(std::shared_ptr<Active> active);
   void save(const kerf::v1::Job& job);
   std::string record_path(const kerf::v1::Job& job, int attempt) const;
