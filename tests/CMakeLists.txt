@@ -8,8 +8,13 @@ endif()
 if(KERF_BUILD_TESTS)
   find_program(KERF_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
   add_test(NAME cli.kerf_sim
-           COMMAND ${KERF_PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+           COMMAND ${KERF_PYTHON3} -m pytest -q -p no:cacheprovider
+                   --ignore=${CMAKE_CURRENT_SOURCE_DIR}/cli/test_study_trends.py ${CMAKE_CURRENT_SOURCE_DIR}/cli)
   set_tests_properties(cli.kerf_sim PROPERTIES ENVIRONMENT "KERF_SIM=$<TARGET_FILE:kerf-sim>")
+  # The study's trends in miniature: 15 runs, apart so that ctest runs it beside the rest.
+  add_test(NAME cli.study_trends
+           COMMAND ${KERF_PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_study_trends.py)
+  set_tests_properties(cli.study_trends PROPERTIES ENVIRONMENT "KERF_SIM=$<TARGET_FILE:kerf-sim>" TIMEOUT 1200)
   # The service end to end: a real kerf-server on loopback, driven by the real kerf CLI.
   add_test(NAME service.kerf_server
            COMMAND ${KERF_PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/service)
