@@ -70,7 +70,9 @@ Gear5Integrator::Gear5Integrator(size_t dofs)
       r2_(dofs, 0.0),
       r3_(dofs, 0.0),
       r4_(dofs, 0.0),
-      r5_(dofs, 0.0) {}
+      r5_(dofs, 0.0) {
+  ranges_.push_back({0, dofs});
+}
 
 void Gear5Integrator::prime(std::span<const double> q, std::span<const double> v,
                             std::span<const double> a) {
@@ -118,11 +120,13 @@ void Gear5Integrator::rescale_to(double dt) {
     f4 = f3 * ratio;
     f5 = f4 * ratio;
   }
-  for (size_t i = 0; i < dofs_; ++i) {
-    r2_[i] *= f2;
-    r3_[i] *= f3;
-    r4_[i] *= f4;
-    r5_[i] *= f5;
+  for (const DofRange& r : ranges_) {
+    for (size_t i = r.begin; i < r.end; ++i) {
+      r2_[i] *= f2;
+      r3_[i] *= f3;
+      r4_[i] *= f4;
+      r5_[i] *= f5;
+    }
   }
   scaled_dt_ = dt;
 }
@@ -133,7 +137,11 @@ void Gear5Integrator::predict(double dt, std::span<double> q, std::span<double> 
   sequence_.check_distinct("predict", q, v);
   sequence_.on_predict(dt);
   rescale_to(dt);
-  predict_step(dofs_, dt, q.data(), v.data(), r2_.data(), r3_.data(), r4_.data(), r5_.data());
+  for (const DofRange& r : ranges_) {
+    const size_t b = r.begin;
+    predict_step(r.end - b, dt, q.data() + b, v.data() + b, r2_.data() + b, r3_.data() + b, r4_.data() + b,
+                 r5_.data() + b);
+  }
 }
 
 void Gear5Integrator::correct(double dt, std::span<const double> a, std::span<double> q,
@@ -143,8 +151,13 @@ void Gear5Integrator::correct(double dt, std::span<const double> a, std::span<do
   sequence_.check_distinct("correct", q, a);
   sequence_.check_distinct("correct", v, a);
   sequence_.on_correct(dt);
-  const double max_abs_delta = correct_step(dofs_, dt, a.data(), q.data(), v.data(),
-                                            r2_.data(), r3_.data(), r4_.data(), r5_.data());
+  double max_abs_delta = 0.0;
+  for (const DofRange& r : ranges_) {
+    const size_t b = r.begin;
+    max_abs_delta = std::max(max_abs_delta, correct_step(r.end - b, dt, a.data() + b, q.data() + b, v.data() + b,
+                                                         r2_.data() + b, r3_.data() + b, r4_.data() + b,
+                                                         r5_.data() + b));
+  }
   // Rounding is monotonic, so these equal the largest |c0 delta| and |c1 delta / dt| exactly.
   last_error_ = {kC0 * max_abs_delta, kC1 / dt * max_abs_delta};
 }

@@ -55,6 +55,7 @@ class Gear5Integrator final : public Integrator {
                std::span<double> v) override;
   // max |c0 delta| (position) and max |c1 delta / dt| (velocity) of the last correct().
   StepErrorEstimate last_error() const override { return last_error_; }
+  void restrict_to(DofRanges ranges) override { ranges_ = std::move(ranges); }
   // [header, dt the r_k are scaled with, last error, r2..., r3..., r4..., r5...].
   std::vector<double> internal_state() const override;
   void restore_internal_state(std::span<const double> state) override;
@@ -64,6 +65,7 @@ class Gear5Integrator final : public Integrator {
   void rescale_to(double dt);
 
   size_t dofs_;
+  DofRanges ranges_;  // what predict and correct step (all by default)
   StepSequence sequence_;
   // Structure of arrays, one contiguous array per derivative, for plain vectorisable loops.
   std::vector<double> r2_, r3_, r4_, r5_;

@@ -16,6 +16,8 @@
 #include <string_view>
 #include <vector>
 
+#include "integrate/dof_ranges.h"
+
 namespace kerf {
 
 enum class IntegratorKind {
@@ -44,6 +46,9 @@ class Integrator {
   virtual void correct(double dt, std::span<const double> a, std::span<double> q,
                        std::span<double> v) = 0;
   virtual StepErrorEstimate last_error() const = 0;
+  // From now on step only these degrees of freedom (all by default). The rest must stay at
+  // rest with zero acceleration (fixed bodies): they are left exactly as they are.
+  virtual void restrict_to(DofRanges ranges) = 0;
   // Everything beyond q and v that the next step depends on (Gear's higher derivatives,
   // Verlet's last acceleration), for checkpoints that resume bit-identically.
   virtual std::vector<double> internal_state() const = 0;

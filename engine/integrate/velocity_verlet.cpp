@@ -17,7 +17,9 @@ VelocityVerletIntegrator::VelocityVerletIntegrator(size_t dofs)
     : dofs_(dofs),
       sequence_(integrator_name(IntegratorKind::kVelocityVerlet), dofs),
       last_acceleration_(dofs, 0.0),
-      half_step_velocity_(dofs, 0.0) {}
+      half_step_velocity_(dofs, 0.0) {
+  ranges_.push_back({0, dofs});
+}
 
 void VelocityVerletIntegrator::prime(std::span<const double> q, std::span<const double> v,
                                      std::span<const double> a) {
@@ -35,12 +37,14 @@ void VelocityVerletIntegrator::predict(double dt, std::span<double> q, std::span
   const double half_dt = 0.5 * dt;
   const double* const a_old = last_acceleration_.data();
   double* const v_half = half_step_velocity_.data();
-  for (size_t i = 0; i < dofs_; ++i) {
-    const double kick = half_dt * a_old[i];
-    const double vh = v[i] + kick;
-    v_half[i] = vh;
-    q[i] += dt * vh;
-    v[i] = vh + kick;  // the explicit estimate of v(t + dt), see velocity_verlet.h
+  for (const DofRange& r : ranges_) {
+    for (size_t i = r.begin; i < r.end; ++i) {
+      const double kick = half_dt * a_old[i];
+      const double vh = v[i] + kick;
+      v_half[i] = vh;
+      q[i] += dt * vh;
+      v[i] = vh + kick;  // the explicit estimate of v(t + dt), see velocity_verlet.h
+    }
   }
 }
 
@@ -55,11 +59,13 @@ void VelocityVerletIntegrator::correct(double dt, std::span<const double> a,
   const double* const v_half = half_step_velocity_.data();
   double* const a_old = last_acceleration_.data();
   double max_dv = 0.0;
-  for (size_t i = 0; i < dofs_; ++i) {
-    const double corrected = v_half[i] + half_dt * a[i];
-    max_dv = std::max(max_dv, std::abs(corrected - v[i]));
-    v[i] = corrected;
-    a_old[i] = a[i];
+  for (const DofRange& r : ranges_) {
+    for (size_t i = r.begin; i < r.end; ++i) {
+      const double corrected = v_half[i] + half_dt * a[i];
+      max_dv = std::max(max_dv, std::abs(corrected - v[i]));
+      v[i] = corrected;
+      a_old[i] = a[i];
+    }
   }
   last_error_ = {0.0, max_dv};
 }

@@ -33,12 +33,14 @@ class VelocityVerletIntegrator final : public Integrator {
   // Position: 0 (Verlet never corrects it). Velocity: max |v_corrected - v_estimate|
   // = max |a_new - a_old| dt/2 of the last correct().
   StepErrorEstimate last_error() const override { return last_error_; }
+  void restrict_to(DofRanges ranges) override { ranges_ = std::move(ranges); }
   // [header, last error, a_old...].
   std::vector<double> internal_state() const override;
   void restore_internal_state(std::span<const double> state) override;
 
  private:
   size_t dofs_;
+  DofRanges ranges_;  // what predict and correct step (all by default)
   StepSequence sequence_;
   std::vector<double> last_acceleration_;
   std::vector<double> half_step_velocity_;  // from predict() to correct() only

@@ -172,6 +172,12 @@ World::World(std::vector<BodySpec> bodies, WorldOptions options,
   rotated_box_.resize(n_);
   update_rotated_shapes();
   integrator_ = make_integrator(options_.integrator, dofs);
+  {
+    // Fixed bodies never move: the integrator steps the movers only (integrate/dof_ranges.h).
+    std::vector<std::uint8_t> moving(dofs, 0);
+    for (int i : movers_) moving[i] = moving[n_ + i] = moving[2 * n_ + i] = 1;
+    integrator_->restrict_to(ranges_of(moving));
+  }
   rebuild_pair_list();
   priming_ = true;
   compute_forces();

@@ -24,6 +24,7 @@ kerf_unit_test(test_integrate
   integrate/integrator_test.cpp
   integrate/convergence_test.cpp
   integrate/checkpoint_test.cpp
+  integrate/dof_ranges_test.cpp
 )
 kerf_unit_test(test_world
   world/broad_phase_test.cpp

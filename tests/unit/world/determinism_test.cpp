@@ -154,14 +154,16 @@ TEST_P(DeterminismTest, ExtraRebuildsDoNotChangeTheDigest) {
 // program's own output. They change whenever the physics, the integrators, the time-step rule,
 // the digest's layout or the scene change: update them deliberately, in the same commit as the
 // change, and say why in its message. Re-pinned when the Coulomb cap's spring reset changed
-// (the spring alone now holds the cap), built with -ffp-contract=off (the project's rule, so that every build type rounds
+// (the spring alone now holds the cap), and when the integrators stopped stepping fixed bodies
+// (every position and velocity the same bits; only the integrators' stored accelerations of
+// fixed bodies, signed zeros, changed), built with -ffp-contract=off (the project's rule, so that every build type rounds
 // the same); libm's sin/cos enter through the scene's vertices, so a different libm may differ.
 TEST(DeterminismPinned, Gear5Digest) {
-  EXPECT_EQ(run(IntegratorKind::kGear5, 0.0).digest, 0x760488475e6978a7ull);
+  EXPECT_EQ(run(IntegratorKind::kGear5, 0.0).digest, 0xeedeaa6ed9416aa7ull);
 }
 
 TEST(DeterminismPinned, VelocityVerletDigest) {
-  EXPECT_EQ(run(IntegratorKind::kVelocityVerlet, 0.0).digest, 0xe0e2d82e757c6c87ull);
+  EXPECT_EQ(run(IntegratorKind::kVelocityVerlet, 0.0).digest, 0x0d0a5d4ffb93d687ull);
 }
 
 INSTANTIATE_TEST_SUITE_P(BothIntegrators, DeterminismTest,
