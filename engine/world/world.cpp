@@ -132,8 +132,12 @@ World::World(std::vector<BodySpec> bodies, WorldOptions options,
     fastest = std::max(fastest, norm(b.velocity) + std::abs(b.angular_velocity) * r);
   }
   if (!std::isfinite(smallest_free_size_)) smallest_free_size_ = 0.0;
+  // The per-step loops run over these lists, not over every body: a wire-saw scene is mostly
+  // fixed surface pieces and spare slots, which never move, turn or feel a drive.
   for (int i = 0; i < n_; ++i) {
     if (specs_[i].kind != BodyKind::kFixed) movers_.push_back(i);
+    if (rotates_[i]) rotating_.push_back(i);
+    if (specs_[i].kind == BodyKind::kPrescribed || specs_[i].kind == BodyKind::kLoadControlled) driven_.push_back(i);
   }
   speed_scale_ = fastest > 0.0 ? fastest : 1.0;
   if (options_.window.periodic()) {
@@ -176,7 +180,8 @@ World::World(std::vector<BodySpec> bodies, WorldOptions options,
     // Fixed bodies never move: the integrator steps the movers only (integrate/dof_ranges.h).
     std::vector<std::uint8_t> moving(dofs, 0);
     for (int i : movers_) moving[i] = moving[n_ + i] = moving[2 * n_ + i] = 1;
-    integrator_->restrict_to(ranges_of(moving));
+    moving_dofs_ = ranges_of(moving);
+    integrator_->restrict_to(moving_dofs_);
   }
   rebuild_pair_list();
   priming_ = true;
@@ -194,12 +199,18 @@ ConvexPolygon World::polygon(int i) const {
 }
 
 void World::update_rotated_shapes() {
-  for (int i = 0; i < n_; ++i) {
-    if (!rotates_[i] && (steps_ > 0 || !specs_[i].active)) continue;  // shapes that cannot turn stay
+  auto rotate = [this](int i) {
     const Rotation r = Rotation::from_angle(q_[2 * n_ + i]);
     ConvexPolygon& out = rotated_shape_[i];
     out = local_shape_[i].transformed({r, {0.0, 0.0}});
     rotated_box_[i] = bounding_box(out.vertices());
+  };
+  if (steps_ > 0) {
+    for (int i : rotating_) rotate(i);  // shapes that cannot turn stay as they are
+    return;
+  }
+  for (int i = 0; i < n_; ++i) {
+    if (rotates_[i] || specs_[i].active) rotate(i);
   }
 }
 
@@ -241,7 +252,7 @@ void World::step() {
   profile_.other_forces += forces - (profile_inside_forces() - inside_before);
   integrator_->correct(dt, a_, q_, v_);
   if (options_.window.periodic()) {
-    for (int i = 0; i < n_; ++i) q_[i] = options_.window.wrap(q_[i]);
+    for (int i : movers_) q_[i] = options_.window.wrap(q_[i]);
   }
   time_ += dt;
   ++steps_;
@@ -380,14 +391,16 @@ void World::compute_forces() {
   }
   tally_prescribed_work();
   // Accelerations, and the guard against non-finite values: one sum, checked once.
+  // Fixed bodies keep a = 0 (they never move; what the contacts push on them is not theirs).
   double sum = 0.0;
-  const size_t dofs = a_.size();
-  for (size_t k = 0; k < dofs; ++k) {
-    a_[k] = force_[k] * inverse_mass_[k];
-    sum += a_[k];
+  for (const DofRange& r : moving_dofs_) {
+    for (size_t k = r.begin; k < r.end; ++k) {
+      a_[k] = force_[k] * inverse_mass_[k];
+      sum += a_[k];
+    }
   }
   if (!std::isfinite(sum) && options_.stability.enabled) {
-    for (size_t k = 0; k < dofs; ++k) {
+    for (size_t k = 0; k < a_.size(); ++k) {
       if (std::isfinite(a_[k]) && std::isfinite(q_[k]) && std::isfinite(v_[k])) continue;
       const int body = static_cast<int>(k % n_);
       const char* dof = k < static_cast<size_t>(n_) ? "x" : k < 2 * static_cast<size_t>(n_) ? "y" : "phi";
@@ -403,8 +416,7 @@ void World::tally_prescribed_work() {
   // forces on it: the drive does work -F v per unit time on the system.
   const double dt = time_step_.dt;
   double work = 0.0;
-  for (int i = 0; i < n_; ++i) {
-    if (specs_[i].kind == BodyKind::kFree || specs_[i].kind == BodyKind::kFixed) continue;
+  for (int i : driven_) {
     for (int d = 0; d < 3; ++d) {
       const size_t k = static_cast<size_t>(d) * n_ + i;
       if (inverse_mass_[k] == 0.0) work -= force_[k] * v_[k] * dt;

@@ -206,6 +206,9 @@ class World {
   std::vector<Aabb> rotated_box_;
   std::vector<char> rotates_;  // whether phi can change (for broad-phase boxes)
   std::vector<int> movers_;    // bodies that can move at all: the only ones the skin watches
+  std::vector<int> rotating_;  // bodies whose phi can change: the only shapes re-rotated per step
+  std::vector<int> driven_;    // prescribed and load-controlled bodies: the drives' work
+  DofRanges moving_dofs_;      // the movers' degrees of freedom, in runs
   double smallest_free_size_ = 0.0;
   double speed_scale_ = 1.0;
 

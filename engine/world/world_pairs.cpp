@@ -34,26 +34,39 @@ PairParameters World::pair_parameters(int i, int j) const {
 }
 
 void World::rebuild_pair_list() {
-  std::vector<BroadBox> boxes(n_);
-  std::vector<char> movable(n_);
-  const double margin = 0.5 * skin_;
+  // Only active bodies go into the broad phase (a surface's spare slots are most of a wire-saw
+  // scene's bodies); `body[k]` maps its indices back. The map is increasing, so the sorted
+  // candidate list maps to a sorted list.
+  std::vector<int> body;
+  body.reserve(n_);
   for (int i = 0; i < n_; ++i) {
+    if (specs_[i].active) body.push_back(i);
+  }
+  std::vector<BroadBox> boxes(body.size());
+  std::vector<char> movable(body.size());
+  const double margin = 0.5 * skin_;
+  for (size_t k = 0; k < body.size(); ++k) {
+    const int i = body[k];
     const Vec2 c = position(i);
     if (rotates_[i]) {
       // A circle around the centroid holds the body at any angle: turning never makes the
       // list stale.
       const double r = circumradius_[i] + margin;
-      boxes[i] = {c.x, c.y, r, r};
+      boxes[k] = {c.x, c.y, r, r};
     } else {
       const Aabb& b = rotated_box_[i];
-      boxes[i] = {c.x + 0.5 * (b.lo.x + b.hi.x), c.y + 0.5 * (b.lo.y + b.hi.y),
+      boxes[k] = {c.x + 0.5 * (b.lo.x + b.hi.x), c.y + 0.5 * (b.lo.y + b.hi.y),
                   0.5 * b.width() + margin, 0.5 * b.height() + margin};
     }
     const BodySpec& s = specs_[i];
-    movable[i] = s.kind == BodyKind::kFree || s.kind == BodyKind::kLoadControlled ||
+    movable[k] = s.kind == BodyKind::kFree || s.kind == BodyKind::kLoadControlled ||
                  (s.kind == BodyKind::kPrescribed && (norm(s.velocity) > 0.0 || s.angular_velocity != 0.0));
   }
   auto candidates = find_candidate_pairs(boxes, movable, options_.window);
+  for (auto& [a, b] : candidates) {
+    a = body[a];
+    b = body[b];
+  }
   // Two walls (no size of their own) have no contact stiffness in the model: they do not
   // interact (physics.md section 2 gives a wall the stiffness of the grain it touches).
   std::erase_if(candidates, [this](const std::pair<int, int>& c) {

@@ -21,8 +21,13 @@ double SlurryModule::add_forces(const ModuleContext& c, std::span<double> force,
   if (!(flow.gap() > 0.0)) return 0.0;  // the wire on the surface: no fluid layer left
   double work = 0.0;
   const std::vector<BodySpec>& specs = *c.specs;
-  for (int i = 0; i < n; ++i) {
-    if (specs[i].kind != BodyKind::kFree) continue;
+  if (!found_free_bodies_) {
+    for (int i = 0; i < n; ++i) {
+      if (specs[i].kind == BodyKind::kFree) free_bodies_.push_back(i);
+    }
+    found_free_bodies_ = true;
+  }
+  for (const int i : free_bodies_) {
     const Vec2 centre = c.position(i);
     const ConvexPolygon& shape = (*c.rotated_shapes)[i];
     // The grain's vertices in the world frame, on the stack.

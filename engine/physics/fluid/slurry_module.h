@@ -31,6 +31,10 @@ class SlurryModule : public ForceModule {
   int wire_;
   double wire_bottom_offset_;
   double surface_line_;
+  // The free bodies (the grains), found on the first call: a body's kind never changes, and
+  // the step loop should not walk the surface's many fixed slots to find them.
+  std::vector<int> free_bodies_;
+  bool found_free_bodies_ = false;
 };
 
 }  // namespace kerf
