@@ -37,7 +37,7 @@ v1::Scene resolve_defaults(v1::Scene s) {
   if (!surface->has_material()) surface->set_material("Si");
   if (!surface->has_piece_capacity()) {
     const double blocks = std::max(1.0, std::round(w->length_um() / surface->block_length_um()));
-    surface->set_piece_capacity(static_cast<uint32_t>(16 * blocks));
+    surface->set_piece_capacity(static_cast<uint32_t>(64 * blocks));
   }
 
   v1::Slurry* slurry = s.mutable_slurry();

@@ -44,7 +44,7 @@ TEST(StoreCacheKey, IsTheDigestOfVersionNewlineAndCanonicalPhysics) {
       R"("numerics":{"integrator":"velocity_verlet","steps_per_collision":50,"time_step_s":0},)"
       R"("run":{"sim_time_s":1e-04,"target_rel_error":0,"wall_time_limit_s":0},"seed":1,)"
       R"("slurry":{"density_kg_per_m3":1120,"drag_coefficient":1.1,"enabled":true,"slip_includes_rotation":true,"viscosity_pa_s":0.06},)"
-      R"("surface":{"block_height_um":25,"block_length_um":25,"material":"Si","piece_capacity":320},)"
+      R"("surface":{"block_height_um":25,"block_length_um":25,"material":"Si","piece_capacity":1280},)"
       R"("window":{"length_um":500},)"
       R"("wire":{"material":"steel","pressure_pa":1e+05,"slice_depth_um":0,"speed_m_per_s":10,"thickness_um":120}})";
   EXPECT_EQ(cache_key(reference(), kVersion), sha256_hex(expected_text));
