@@ -21,7 +21,6 @@ import concurrent.futures
 import csv
 import json
 import pathlib
-import statistics
 import subprocess
 import sys
 
@@ -132,6 +131,14 @@ def main(argv=None):
     out.mkdir(parents=True, exist_ok=True)
 
     rows = server_runs(a, out) if a.server else local_runs(a, out)
+    summary = write_outputs(rows, a.quick, out, server=bool(a.server))
+    print(json.dumps(summary))
+    return 0
+
+
+def write_outputs(rows, quick, out, server=False):
+    """runs.csv, study.csv (means and 95 % intervals per point), preston.json and the figures,
+    from the rows of every run (run_row's fields); returns the Preston summary."""
     rows.sort(key=lambda r: (r["series"], str(r["x"]), r["seed"]))
     with open(out / "runs.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
@@ -139,13 +146,14 @@ def main(argv=None):
         w.writerows(rows)
 
     table = []
-    for series, x, _ in grid(a.quick):
-        here = [r for r in rows if r["series"] == series and r["x"] == x]
+    for series, x, _ in grid(quick):
+        here = [r for r in rows if r["series"] == series and str(r["x"]) == str(x)]
         rr, rr_half = mean_ci95([r["removal_rate_m_per_s"] for r in here])
         rz, rz_half = mean_ci95([r["rz_m"] for r in here])
         table.append({"series": series, "x": x, "replicas": len(here), "removal_rate_m_per_s": rr,
                       "removal_rate_ci95_m_per_s": rr_half, "rz_m": rz, "rz_ci95_m": rz_half,
-                      "events_mean": statistics.fmean(r["removal_events"] for r in here)})
+                      # A point whose every run failed (the guard stopped them) has no mean.
+                      "events_mean": mean_ci95([r["removal_events"] for r in here])[0]})
     with open(out / "study.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(table[0]))
         w.writeheader()
@@ -153,7 +161,7 @@ def main(argv=None):
     kp, kp_half = preston_fit([r for r in rows if r["series"] in ("speed", "pressure")])
     summary = {"preston_m2_per_n": kp, "preston_ci95_m2_per_n": kp_half,
                "preston_um2_per_n": kp * 1e12, "paper_preston_um2_per_n": 50.0}
-    if a.server:
+    if server:
         summary.update(runs=len(rows), cached_runs=sum(1 for r in rows if r["cached"]))
     (out / "preston.json").write_text(json.dumps(summary, indent=1) + "\n")
 
@@ -162,8 +170,7 @@ def main(argv=None):
     records = sorted(out.glob("speed_10_1.h5"))
     if records:
         study_plots.surface_position(records[0], out / "fig8_surface_position.png")
-    print(json.dumps(summary))
-    return 0
+    return summary
 
 
 if __name__ == "__main__":
