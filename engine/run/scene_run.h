@@ -81,8 +81,6 @@ struct RunResult {
   std::string scene_json;  // the resolved scene, canonical
   int grain_count = 0;
   int surface_blocks = 0;
-
-  bool succeeded() const { return stop_reason != "unstable" && stop_reason != "interrupted"; }
 };
 
 // Runs `resolved` (defaults filled in, validated). Throws std::runtime_error when the record

@@ -54,6 +54,16 @@ kerf::v1::Scene resolved_scene(const kerf::v1::SubmitRequest& request) {
   return scene;
 }
 
+// A store call on a request's path: a database failure is the server's (INTERNAL).
+template <class Call>
+auto from_store(Call&& call) {
+  try {
+    return call();
+  } catch (const store::StoreError& e) {
+    throw ServiceError(ErrorKind::kInternal, e.what());
+  }
+}
+
 }  // namespace
 
 bool JobManager::QueueEntry::operator<(const QueueEntry& other) const {
@@ -111,11 +121,11 @@ void JobManager::enqueue_locked(std::shared_ptr<Active> active) {
 }
 
 void JobManager::save(const Job& job) {
-  try {
-    store_.update_job(job);
-  } catch (const store::StoreError& e) {
-    throw ServiceError(ErrorKind::kInternal, e.what());
-  }
+  from_store([&] { store_.update_job(job); });
+}
+
+std::optional<store::ResultRecord> JobManager::stored_result(const Job& job) {
+  return from_store([&] { return store_.cached_result(job.hash()); });
 }
 
 Job JobManager::submit(const kerf::v1::SubmitRequest& request) {
@@ -172,12 +182,7 @@ Job JobManager::submit(const kerf::v1::SubmitRequest& request) {
 }
 
 Job JobManager::finished_job(const std::string& job_id) {
-  std::optional<Job> job;
-  try {
-    job = store_.job(job_id);
-  } catch (const store::StoreError& e) {
-    throw ServiceError(ErrorKind::kInternal, e.what());
-  }
+  const std::optional<Job> job = from_store([&] { return store_.job(job_id); });
   if (!job) throw ServiceError(ErrorKind::kNotFound, "job '" + job_id + "' is not known to this server");
   return *job;
 }
@@ -191,12 +196,7 @@ Job JobManager::get(const std::string& job_id) {
 }
 
 std::vector<Job> JobManager::list(const kerf::v1::ListRequest& request) {
-  std::vector<Job> jobs;
-  try {
-    jobs = store_.list_jobs(request);
-  } catch (const store::StoreError& e) {
-    throw ServiceError(ErrorKind::kInternal, e.what());
-  }
+  std::vector<Job> jobs = from_store([&] { return store_.list_jobs(request); });
   // The store has each state; a running job's progress is fresher in memory.
   std::lock_guard lock(mutex_);
   for (Job& job : jobs) {
@@ -237,24 +237,18 @@ kerf::v1::ResultResponse JobManager::result(const std::string& job_id) {
   kerf::v1::ResultResponse response;
   *response.mutable_job() = get(job_id);
   if (response.job().state() == JobState::SUCCEEDED) {
-    std::optional<store::ResultRecord> record;
-    try {
-      record = store_.cached_result(response.job().hash());
-    } catch (const store::StoreError& e) {
-      throw ServiceError(ErrorKind::kInternal, e.what());
+    if (std::optional<store::ResultRecord> record = stored_result(response.job())) {
+      *response.mutable_result() = record->result;
     }
-    if (record) *response.mutable_result() = record->result;
   }
   return response;
 }
 
 std::vector<kerf::v1::ResultRow> JobManager::query(const kerf::v1::QueryResultsRequest& request) {
   try {
-    return store_.query(request, kModelVersion);
+    return from_store([&] { return store_.query(request, kModelVersion); });
   } catch (const store::QueryError& e) {
     throw ServiceError(ErrorKind::kInvalidArgument, e.what());
-  } catch (const store::StoreError& e) {
-    throw ServiceError(ErrorKind::kInternal, e.what());
   }
 }
 
@@ -278,12 +272,7 @@ std::string JobManager::artifact_path(const std::string& job_id) {
                        "job '" + job_id + "' is " + JobState::Value_Name(job.state()) +
                            ": a run record is served once the job has succeeded");
   }
-  std::optional<store::ResultRecord> record;
-  try {
-    record = store_.cached_result(job.hash());
-  } catch (const store::StoreError& e) {
-    throw ServiceError(ErrorKind::kInternal, e.what());
-  }
+  const std::optional<store::ResultRecord> record = stored_result(job);
   if (!record || record->artifact_path.empty() || !std::filesystem::exists(record->artifact_path)) {
     throw ServiceError(ErrorKind::kNotFound, "job '" + job_id + "' has no run record on this server");
   }

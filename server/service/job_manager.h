@@ -13,6 +13,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -82,6 +83,7 @@ class JobManager {
   void save(const kerf::v1::Job& job);
   std::string record_path(const kerf::v1::Job& job, int attempt) const;
   kerf::v1::Job finished_job(const std::string& job_id);  // from the store; kNotFound
+  std::optional<store::ResultRecord> stored_result(const kerf::v1::Job& job);  // a succeeded one
 
   store::Store& store_;
   JobManagerConfig config_;
