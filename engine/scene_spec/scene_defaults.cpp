@@ -56,6 +56,9 @@ v1::Scene resolve_defaults(v1::Scene s) {
   if (!f->has_indenter_half_angle_deg()) f->set_indenter_half_angle_deg(45.0);
   if (!f->has_vickers_factor()) f->set_vickers_factor(2.0);
   if (!f->has_median_crack_factor()) f->set_median_crack_factor(1.0 / 7.0);
+  if (!f->has_lateral_length_meaning()) f->set_lateral_length_meaning("half_length");
+  if (!f->has_event_hysteresis()) f->set_event_hysteresis(0.01);
+  if (!f->has_event_rule()) f->set_event_rule("rising_peaks");
 
   v1::Contact* c = s.mutable_contact();
   if (!c->has_normal_restitution()) c->set_normal_restitution(0.5);
@@ -179,6 +182,9 @@ void validate_scene(const v1::Scene& s) {
   check("fracture.indenter_half_angle_deg", f.indenter_half_angle_deg(), {0.0, 90.0, true, true, "deg"});
   check("fracture.vickers_factor", f.vickers_factor(), {0.0, 100.0, true, false, ""});
   check("fracture.median_crack_factor", f.median_crack_factor(), {0.0, 10.0, true, false, ""});
+  check_name("fracture.lateral_length_meaning", f.lateral_length_meaning(), {"half_length", "full_length"});
+  check("fracture.event_hysteresis", f.event_hysteresis(), {0.0, 1.0, false, true, ""});
+  check_name("fracture.event_rule", f.event_rule(), {"rising_peaks", "first_peak"});
 
   const v1::Contact& c = s.contact();
   check("contact.normal_restitution", c.normal_restitution(), {0.0, 1.0, true, false, "(0 would be over-damped)"});

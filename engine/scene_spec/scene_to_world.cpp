@@ -53,7 +53,11 @@ WireSawSpec wire_saw_spec(const kerf::v1::Scene& s) {
   ind.psi_deg = s.fracture().indenter_half_angle_deg();
   ind.alpha = s.fracture().vickers_factor();
   ind.eps = s.fracture().median_crack_factor();
-  w.fracture_settings.events = event_rule_parameters_for(ind);
+  ind.lc_meaning = s.fracture().lateral_length_meaning() == "full_length" ? LateralLengthMeaning::kFullLength
+                                                                          : LateralLengthMeaning::kHalfLength;
+  w.fracture_settings.events = event_rule_parameters_for(
+      ind, s.fracture().event_hysteresis(),
+      s.fracture().event_rule() == "first_peak" ? EpisodeRefire::kNever : EpisodeRefire::kHigherPeaks);
 
   ContactRules& c = w.world.contact;
   c.normal_restitution = s.contact().normal_restitution();

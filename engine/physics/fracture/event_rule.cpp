@@ -17,11 +17,16 @@ void validate_event_rule_parameters(const EventRuleParameters& p) {
     throw std::invalid_argument("event rule parameters: hysteresis = " + format_number(p.hysteresis) +
                                 " is out of range; allowed [0, 1)");
   }
+  if (p.refire != EpisodeRefire::kHigherPeaks && p.refire != EpisodeRefire::kNever) {
+    throw std::invalid_argument("event rule parameters: refire = " + std::to_string(static_cast<int>(p.refire)) +
+                                " is not known; allowed: kHigherPeaks, kNever");
+  }
 }
 
-EventRuleParameters event_rule_parameters_for(const IndentationParameters& indentation, double hysteresis) {
+EventRuleParameters event_rule_parameters_for(const IndentationParameters& indentation, double hysteresis,
+                                              EpisodeRefire refire) {
   validate_indentation_parameters(indentation);
-  EventRuleParameters p{indentation.critical_force, hysteresis};
+  EventRuleParameters p{indentation.critical_force, hysteresis, refire};
   validate_event_rule_parameters(p);
   return p;
 }
@@ -32,6 +37,7 @@ FractureEventRule::FractureEventRule(const EventRuleParameters& parameters) : pa
 
 bool FractureEventRule::armed() const {
   // fired_peak_ is 0 before the first event, and the critical force is >= 0.
+  if (parameters_.refire == EpisodeRefire::kNever && events_ > 0) return false;
   return in_contact_ && peak_ > parameters_.critical_force && peak_ > fired_peak_;
 }
 

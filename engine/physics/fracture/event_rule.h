@@ -8,7 +8,8 @@
 //   - fires:  at the first update, while armed, at which FN < (1 - h) P; the event reports P
 //             and the step at which P was reached;
 //   - re-arms: after an event only when the force exceeds the peak that fired (so a later,
-//             higher peak in the same episode fires again; a lower one never does);
+//             higher peak in the same episode fires again; a lower one never does); with
+//             EpisodeRefire::kNever it never re-arms, one event per episode;
 //   - end:    end_contact() fires a pending armed peak (the force has fallen to zero: the
 //             contact ended before the fall reached h) and then resets the episode, so that
 //             the next contact starts with no memory of this one.
@@ -29,9 +30,16 @@ namespace kerf {
 
 inline constexpr double kDefaultEventHysteresis = 0.01;
 
+// Whether an episode that has fired may fire again (physics.md section 4 leaves it open).
+enum class EpisodeRefire {
+  kHigherPeaks,  // a later peak above the one that fired fires again (physics.md's choice)
+  kNever,        // one event per contact episode at most
+};
+
 struct EventRuleParameters {
   double critical_force = 0.03;                    // F_crit, N: a peak must exceed it
   double hysteresis = kDefaultEventHysteresis;     // h, 1: the fall, as a fraction of the peak, that fires
+  EpisodeRefire refire = EpisodeRefire::kHigherPeaks;
 };
 
 // Throws std::invalid_argument naming the field, its value and the allowed range.
@@ -39,7 +47,8 @@ void validate_event_rule_parameters(const EventRuleParameters& p);
 
 // F_crit from the indentation parameters (one source for it: the surface material).
 EventRuleParameters event_rule_parameters_for(const IndentationParameters& indentation,
-                                              double hysteresis = kDefaultEventHysteresis);
+                                              double hysteresis = kDefaultEventHysteresis,
+                                              EpisodeRefire refire = EpisodeRefire::kHigherPeaks);
 
 struct FractureEvent {
   double peak_force = 0.0;  // P, N: the force that sizes the fragment

@@ -88,6 +88,23 @@ TEST(EventRule, SecondHigherPeakFiresAgain) {
   EXPECT_EQ(r.events[1].peak_step, static_cast<int64_t>(forces.size()) - 11);  // 10 falling steps after it
 }
 
+TEST(EventRule, FirstPeakRuleFiresOncePerEpisode) {
+  // The history of SecondHigherPeakFiresAgain: the higher second peak does not fire.
+  std::vector<double> forces = pulse(0.05, 10, 5);
+  forces.pop_back();
+  for (double f : pulse(0.08, 10, 10)) forces.push_back(std::max(f, 0.01));
+  EventRuleParameters p;
+  p.refire = EpisodeRefire::kNever;
+  FractureEventRule rule(p);
+  const EpisodeEvents r = run_episode(rule, forces);
+  ASSERT_EQ(r.events.size(), 1u);
+  EXPECT_EQ(r.events[0].peak_force, 0.05);
+  // The next episode starts fresh and fires again.
+  const EpisodeEvents next = run_episode(rule, pulse(0.06, 5, 5));
+  ASSERT_EQ(next.events.size(), 1u);
+  EXPECT_EQ(next.events[0].peak_force, 0.06);
+}
+
 TEST(EventRule, SecondLowerPeakDoesNotFire) {
   std::vector<double> forces = {0.01, 0.08, 0.02, 0.06, 0.02, 0.079, 0.01};
   FractureEventRule rule;

@@ -7,6 +7,7 @@
 #include "scene_spec/scene_defaults.h"
 #include "scene_spec/scene_error.h"
 #include "scene_spec/scene_file.h"
+#include "scene_spec/scene_to_world.h"
 
 namespace kerf {
 namespace {
@@ -122,6 +123,34 @@ TEST(Validation, NamesAndCombinations) {
   // 400 F500 grains do not fit a 100 um window.
   m = error_of([] { validate_scene(resolved(R"({"window": {"length_um": 100}, "grains": {"count": 400}})")); }, &path);
   EXPECT_EQ(path, "window.length_um") << m;
+}
+
+TEST(Validation, FractureChoicesAreNamed) {
+  std::string path;
+  std::string m = error_of([] { validate_scene(resolved(R"({"fracture": {"event_hysteresis": 1}})")); }, &path);
+  EXPECT_EQ(path, "fracture.event_hysteresis");
+  EXPECT_NE(m.find("[0, 1)"), std::string::npos) << m;
+  m = error_of([] { validate_scene(resolved(R"({"fracture": {"event_rule": "every_step"}})")); }, &path);
+  EXPECT_EQ(path, "fracture.event_rule");
+  EXPECT_NE(m.find("rising_peaks, first_peak"), std::string::npos) << m;
+  m = error_of([] { validate_scene(resolved(R"({"fracture": {"lateral_length_meaning": "quarter"}})")); }, &path);
+  EXPECT_EQ(path, "fracture.lateral_length_meaning");
+  EXPECT_NE(m.find("half_length, full_length"), std::string::npos) << m;
+}
+
+TEST(SceneToEngine, FractureChoicesReachTheEngine) {
+  const WireSawSpec defaults = wire_saw_spec(resolved("{}"));
+  EXPECT_EQ(defaults.fracture_settings.indentation.lc_meaning, LateralLengthMeaning::kHalfLength);
+  EXPECT_EQ(defaults.fracture_settings.events.hysteresis, 0.01);
+  EXPECT_EQ(defaults.fracture_settings.events.refire, EpisodeRefire::kHigherPeaks);
+  const WireSawSpec chosen = wire_saw_spec(resolved(
+      R"({"fracture": {"lateral_length_meaning": "full_length", "event_hysteresis": 0.05, "event_rule": "first_peak"}})"));
+  EXPECT_EQ(chosen.fracture_settings.indentation.lc_meaning, LateralLengthMeaning::kFullLength);
+  EXPECT_EQ(chosen.fracture_settings.events.hysteresis, 0.05);
+  EXPECT_EQ(chosen.fracture_settings.events.refire, EpisodeRefire::kNever);
+  // A full-length lc cuts a fragment half as long at the same force.
+  EXPECT_DOUBLE_EQ(fragment_half_length(0.05, chosen.fracture_settings.indentation),
+                   0.5 * fragment_half_length(0.05, defaults.fracture_settings.indentation));
 }
 
 TEST(CanonicalJson, OneSpellingPerScene) {

@@ -38,7 +38,8 @@ TEST(StoreCacheKey, IsTheDigestOfVersionNewlineAndCanonicalPhysics) {
       R"({"contact":{"clamp_tensile_normal_force":true,"friction_rule":"minimum","normal_restitution":0.5,)"
       R"("stiffness_rule":"series","stiffness_size_fraction":0.1},)"
       R"("fracture":{"crack_length_coefficient_um":13.75,"crack_length_exponent":0.85,"critical_force_n":0.03,)"
-      R"("enabled":true,"indenter_half_angle_deg":45,"median_crack_factor":0.14285714285714285,)"
+      R"("enabled":true,"event_hysteresis":0.01,"event_rule":"rising_peaks","indenter_half_angle_deg":45,)"
+      R"("lateral_length_meaning":"half_length","median_crack_factor":0.14285714285714285,)"
       R"("plastic_zone_factor":2.65,"vickers_factor":2},)"
       R"("grains":{"count":40,"grit":"F500","lloyd_iterations":2,"material":"SiC"},)"
       R"("numerics":{"integrator":"velocity_verlet","steps_per_collision":50,"time_step_s":0},)"
@@ -107,6 +108,9 @@ TEST(StoreCacheKey, EveryPhysicsFieldChangesIt) {
       "fracture.enabled=false",
       "fracture.critical_force_n=0.05",
       "fracture.median_crack_factor=0.2",
+      "fracture.lateral_length_meaning=full_length",
+      "fracture.event_hysteresis=0.05",
+      "fracture.event_rule=first_peak",
       "contact.normal_restitution=0.4",
       "contact.friction_rule=arithmetic_mean",
       "numerics.integrator=gear5",

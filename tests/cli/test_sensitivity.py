@@ -1,0 +1,62 @@
+"""kerf.sensitivity: its pooled event-log rate on synthetic rows, and one short run end to end.
+The package is imported from clients/python (this file puts it on sys.path); the run uses
+the kerf-sim of $KERF_SIM and Debian's python3-h5py, as kerf.sensitivity does."""
+import math
+import os
+import pathlib
+import subprocess
+import sys
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "clients" / "python"))
+
+from kerf import sensitivity  # noqa: E402
+
+
+def row(variant, areas, sim_time=1e-3, window=500e-6):
+    return {"variant": variant, "seed": 1, "sim_time_s": sim_time, "window_m": window, "events": len(areas),
+            "removed_area_m2": sum(areas), "removed_area_sq_m4": sum(a * a for a in areas),
+            "removal_rate_m_per_s": 0.0, "stop_reason": "sim_time"}
+
+
+def test_pooled_rate_is_removed_area_over_window_and_time_with_a_compound_poisson_error():
+    rows = [row("baseline", [1e-12, 3e-12]), row("baseline", [2e-12], sim_time=2e-3)]
+    p = sensitivity.pooled(rows)
+    assert math.isclose(p["rate_m_per_s"], 6e-12 / (500e-6 * 3e-3), rel_tol=1e-12)
+    assert math.isclose(p["log_rate_stderr"], math.sqrt(14e-24) / 6e-12, rel_tol=1e-12)
+    assert math.isclose(p["event_rate_per_s"], 3 / 3e-3, rel_tol=1e-12)
+    assert math.isclose(p["area_per_event_m2"], 2e-12, rel_tol=1e-12)
+
+
+def test_ratio_splits_into_event_rate_and_area_per_event():
+    chosen = [("baseline", "", {}), ("twice the area", "x", {}), ("twice the events", "y", {})]
+    rows = [row("baseline", [1e-12] * 16), row("twice the area", [2e-12] * 16), row("twice the events", [1e-12] * 32)]
+    lines = {l["variant"]: l for l in sensitivity.table(rows, chosen)}
+    area, events = lines["twice the area"], lines["twice the events"]
+    assert math.isclose(area["ratio_to_baseline"], 2.0) and math.isclose(area["area_per_event_ratio"], 2.0)
+    assert math.isclose(area["event_rate_ratio"], 1.0)
+    assert math.isclose(events["ratio_to_baseline"], 2.0) and math.isclose(events["event_rate_ratio"], 2.0)
+    # 16 equal events: the log rate's error is 1/4 for each; their ratio's interval is exp(+-1.96 sqrt(2)/4).
+    assert math.isclose(area["ratio_ci95_high"] / area["ratio_to_baseline"], math.exp(1.96 * math.sqrt(2) / 4))
+    assert lines["baseline"]["ratio_ci95_low"] == lines["baseline"]["ratio_ci95_high"] == 1.0
+
+
+def test_a_full_length_lc_halves_the_first_fragment_of_the_same_run(tmp_path):
+    # Same seed, same trajectory up to the first event: the same time and force, half the area.
+    args = [sys.executable, "-m", "kerf.sensitivity", "--kerf-sim", os.environ["KERF_SIM"], "--out", str(tmp_path),
+            "--seeds", "1", "--sim-time", "5.5e-5", "--set", "wire.speed_m_per_s=20", "--only", "lc full length"]
+    out = subprocess.run(args, capture_output=True, text=True, timeout=600,
+                         env={**os.environ, "PYTHONPATH": str(ROOT / "clients" / "python")})
+    assert out.returncode == 0, out.stderr
+    for name in ("runs.csv", "sensitivity.csv", "sensitivity.json", "sensitivity.png"):
+        assert (tmp_path / name).stat().st_size > 0, name
+
+    import h5py
+    first = {}
+    for variant in ("baseline", "lc_full_length"):
+        with h5py.File(tmp_path / "records" / f"{variant}_1.h5", "r") as f:
+            assert len(f["events/t"]) > 0, f"{variant}: no event in 55 us at 20 m/s"
+            first[variant] = {k: float(f[f"events/{k}"][0]) for k in ("t", "normal_force_n", "removed_area_m2")}
+    base, full = first["baseline"], first["lc_full_length"]
+    assert base["t"] == full["t"] and base["normal_force_n"] == full["normal_force_n"]
+    assert math.isclose(full["removed_area_m2"], 0.5 * base["removed_area_m2"], rel_tol=1e-6)
