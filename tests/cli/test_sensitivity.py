@@ -21,7 +21,9 @@ def row(variant, areas, sim_time=1e-3, window=500e-6):
 
 def test_pooled_rate_is_removed_area_over_window_and_time_with_a_compound_poisson_error():
     rows = [row("baseline", [1e-12, 3e-12]), row("baseline", [2e-12], sim_time=2e-3)]
+    rows[0]["followers"] = 1  # the second event came right after the first, of one grain
     p = sensitivity.pooled(rows)
+    assert math.isclose(p["follower_fraction"], 1 / 3)
     assert math.isclose(p["rate_m_per_s"], 6e-12 / (500e-6 * 3e-3), rel_tol=1e-12)
     assert math.isclose(p["log_rate_stderr"], math.sqrt(14e-24) / 6e-12, rel_tol=1e-12)
     assert math.isclose(p["event_rate_per_s"], 3 / 3e-3, rel_tol=1e-12)

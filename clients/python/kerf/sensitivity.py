@@ -65,22 +65,35 @@ def variants(grit="F500"):
     ]
 
 
+# An event of the grain that made another less than this long before is a follower: the grain
+# is still pressed above F_crit and cuts the fresh edge the last fragment left (a ploughing run).
+CASCADE_GAP_S = 1e-6
+
+
 def event_totals(record):
-    """(events, sum of removed areas m^2, sum of squared areas m^4, mean peak force N) of a record."""
+    """The event log of a record, summed: events, removed area (m^2) and its sum of squares
+    (m^4), the mean peak force (N), and the followers (events within CASCADE_GAP_S of the same
+    grain's previous one)."""
     import h5py  # python3-h5py
     with h5py.File(record, "r") as f:
-        areas = f["events/removed_area_m2"][()]
-        forces = f["events/normal_force_n"][()]
+        areas = [float(a) for a in f["events/removed_area_m2"][()]]
+        forces = [float(x) for x in f["events/normal_force_n"][()]]
+        times = [float(t) for t in f["events/t"][()]]
+        grains = [int(g) for g in f["events/grain"][()]]
     n = len(areas)
-    return n, float(sum(areas)), float(sum(a * a for a in areas)), (float(sum(forces)) / n if n else math.nan)
+    last = {}
+    followers = 0
+    for t, g in sorted(zip(times, grains)):
+        followers += g in last and t - last[g] < CASCADE_GAP_S
+        last[g] = t
+    return {"events": n, "removed_area_m2": sum(areas), "removed_area_sq_m4": sum(a * a for a in areas),
+            "mean_event_force_n": sum(forces) / n if n else math.nan, "followers": followers}
 
 
 def run_row(name, seed, result, record):
-    events, area, area_sq, force = event_totals(record)
     return {"variant": name, "seed": seed, "sim_time_s": result["sim_time_s"],
             "window_m": result["scene"]["window"]["length_um"] * 1e-6,
-            "events": events, "removed_area_m2": area, "removed_area_sq_m4": area_sq,
-            "mean_event_force_n": force, "removal_rate_m_per_s": result["removal_rate_m_per_s"],
+            **event_totals(record), "removal_rate_m_per_s": result["removal_rate_m_per_s"],
             "removal_rate_stderr_m_per_s": result["removal_rate_stderr_m_per_s"],
             "max_overlap_fraction": result["max_overlap_fraction"], "stop_reason": result["stop_reason"],
             "wall_s": result["wall_s"]}
@@ -96,6 +109,7 @@ def pooled(rows):
     events = sum(r["events"] for r in rows)
     return {"runs": len(rows), "stopped_by_guard": sum(1 for r in rows if r["stop_reason"] == "unstable"),
             "events": events, "event_rate_per_s": events / sim_time if sim_time else math.nan,
+            "follower_fraction": sum(r.get("followers", 0) for r in rows) / events if events else math.nan,
             "area_per_event_m2": area / events if events else math.nan,
             "rate_m_per_s": area / time_length if time_length else math.nan,
             "log_rate_stderr": math.sqrt(area_sq) / area if area > 0 else math.inf,
@@ -144,9 +158,46 @@ def draw(lines, path, title):
     plt.close(fig)
 
 
+def record_path(out, name, seed):
+    return out / "records" / f"{name.replace(' ', '_')}_{seed}.h5"
+
+
+def run_all(a, out, base, names, overrides_of):
+    """Every variant's runs through kerf-sim subprocesses, a.jobs at a time."""
+    jobs = [(n, seed) for n in names for seed in range(1, a.seeds + 1)]
+    rows = []
+    (out / "records").mkdir(exist_ok=True)
+    with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
+        futures = {}
+        for name, seed in jobs:
+            record = record_path(out, name, seed)
+            # Snapshots every 10 us: the event log is what is read; output keys are not physics.
+            overrides = {**base, **overrides_of[name], "output.snapshot_interval_s": 1e-5}
+            futures[pool.submit(run_one, a.kerf_sim, overrides, seed, a.sim_time, record)] = (name, seed, record)
+        for done, future in enumerate(concurrent.futures.as_completed(futures), 1):
+            name, seed, record = futures[future]
+            rows.append(run_row(name, seed, future.result(), record))
+            print(f"\rsensitivity: {done}/{len(jobs)} runs", end="", file=sys.stderr, flush=True)
+    print(file=sys.stderr)
+    return rows
+
+
+def reanalysed(out):
+    """The rows of DIR/runs.csv with their event totals read again from DIR/records."""
+    with open(out / "runs.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    for r in rows:
+        for key in ("sim_time_s", "window_m", "removal_rate_m_per_s", "removal_rate_stderr_m_per_s",
+                    "max_overlap_fraction", "wall_s"):
+            r[key] = float(r[key])
+        r["seed"] = int(r["seed"])
+        r.update(event_totals(record_path(out, r["variant"], r["seed"])))
+    return rows
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--kerf-sim", required=True)
+    parser.add_argument("--kerf-sim", help="required unless --reanalyse")
     parser.add_argument("--out", required=True)
     parser.add_argument("--seeds", type=int, default=2)
     parser.add_argument("--sim-time", type=float, default=1e-3)
@@ -154,7 +205,11 @@ def main(argv=None):
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                         help="applied to every variant (the base point), e.g. wire.speed_m_per_s=20")
     parser.add_argument("--only", nargs="*", help="run these variants (and the baseline) only")
+    parser.add_argument("--reanalyse", action="store_true",
+                        help="run nothing: rebuild the tables from DIR/runs.csv and the records in DIR/records")
     a = parser.parse_args(argv)
+    if not a.reanalyse and not a.kerf_sim:
+        parser.error("--kerf-sim is required (or --reanalyse)")
     out = pathlib.Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
     base = dict(s.split("=", 1) for s in a.set)
@@ -165,25 +220,17 @@ def main(argv=None):
         if unknown:
             parser.error(f"--only: unknown variants {unknown}; known: {names}")
         chosen = [v for v in chosen if v[0] == "baseline" or v[0] in a.only]
-        names = [n for n, _, _ in chosen]
-    overrides_of = {n: o for n, _, o in chosen}
-
-    jobs = [(n, seed) for n in names for seed in range(1, a.seeds + 1)]
-    rows = []
-    with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
-        futures = {}
-        for name, seed in jobs:
-            record = out / "records" / f"{name.replace(' ', '_')}_{seed}.h5"
-            record.parent.mkdir(exist_ok=True)
-            # Snapshots every 10 us: the event log is what is read; output keys are not physics.
-            overrides = {**base, **overrides_of[name], "output.snapshot_interval_s": 1e-5}
-            futures[pool.submit(run_one, a.kerf_sim, overrides, seed, a.sim_time, record)] = (name, seed, record)
-        for done, future in enumerate(concurrent.futures.as_completed(futures), 1):
-            name, seed, record = futures[future]
-            rows.append(run_row(name, seed, future.result(), record))
-            print(f"\rsensitivity: {done}/{len(jobs)} runs", end="", file=sys.stderr, flush=True)
-    print(file=sys.stderr)
+    if a.reanalyse:
+        rows = reanalysed(out)
+        present = {r["variant"] for r in rows}
+        chosen = [v for v in chosen if v[0] in present]
+        a.seeds = max(r["seed"] for r in rows)
+        a.sim_time = max(r["sim_time_s"] for r in rows)
+    names = [n for n, _, _ in chosen]
+    if not a.reanalyse:
+        rows = run_all(a, out, base, names, {n: o for n, _, o in chosen})
     rows.sort(key=lambda r: (names.index(r["variant"]), r["seed"]))
+
     with open(out / "runs.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()
@@ -199,7 +246,8 @@ def main(argv=None):
     draw(lines, out / "sensitivity.png", f"{point}; {a.seeds} seeds x {a.sim_time * 1e3:g} ms per variant")
     for l in lines:
         print(f"{l['variant']:18s} ratio {l['ratio_to_baseline']:.2f} [{l['ratio_ci95_low']:.2f}, {l['ratio_ci95_high']:.2f}]"
-              f"  events/s x{l['event_rate_ratio']:.2f}  area/event x{l['area_per_event_ratio']:.2f}", file=sys.stderr)
+              f"  events/s x{l['event_rate_ratio']:.2f}  area/event x{l['area_per_event_ratio']:.2f}"
+              f"  followers {l['follower_fraction']:.2f}", file=sys.stderr)
     return 0
 
 
