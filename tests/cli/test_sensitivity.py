@@ -15,19 +15,29 @@ from kerf import sensitivity  # noqa: E402
 
 def row(variant, areas, sim_time=1e-3, window=500e-6):
     return {"variant": variant, "seed": 1, "sim_time_s": sim_time, "window_m": window, "events": len(areas),
-            "removed_area_m2": sum(areas), "removed_area_sq_m4": sum(a * a for a in areas),
+            "removed_area_m2": sum(areas), "cascade_area_sq_m4": sum(a * a for a in areas),
             "removal_rate_m_per_s": 0.0, "stop_reason": "sim_time"}
 
 
 def test_pooled_rate_is_removed_area_over_window_and_time_with_a_compound_poisson_error():
-    rows = [row("baseline", [1e-12, 3e-12]), row("baseline", [2e-12], sim_time=2e-3)]
+    # Two runs with the same rate (4e-12 m^2 per ms): no scatter, so the cascades set the error.
+    rows = [row("baseline", [1e-12, 3e-12]), row("baseline", [2e-12, 6e-12], sim_time=2e-3)]
     rows[0]["followers"] = 1  # the second event came right after the first, of one grain
     p = sensitivity.pooled(rows)
-    assert math.isclose(p["follower_fraction"], 1 / 3)
-    assert math.isclose(p["rate_m_per_s"], 6e-12 / (500e-6 * 3e-3), rel_tol=1e-12)
-    assert math.isclose(p["log_rate_stderr"], math.sqrt(14e-24) / 6e-12, rel_tol=1e-12)
-    assert math.isclose(p["event_rate_per_s"], 3 / 3e-3, rel_tol=1e-12)
-    assert math.isclose(p["area_per_event_m2"], 2e-12, rel_tol=1e-12)
+    assert math.isclose(p["follower_fraction"], 1 / 4)
+    assert math.isclose(p["rate_m_per_s"], 12e-12 / (500e-6 * 3e-3), rel_tol=1e-12)
+    assert math.isclose(p["log_rate_stderr"], math.sqrt(50e-24) / 12e-12, rel_tol=1e-12)
+    assert sensitivity.between_runs_log_stderr(rows) < 1e-12
+    assert math.isclose(p["event_rate_per_s"], 4 / 3e-3, rel_tol=1e-12)
+    assert math.isclose(p["area_per_event_m2"], 3e-12, rel_tol=1e-12)
+
+
+def test_scatter_between_runs_sets_the_error_when_it_is_larger():
+    # 1 and 9 events of 1e-12 m^2 in equal times: rates 1 and 9, mean 5, and the standard
+    # error of the mean of two is |9 - 1| / 2 = 4, a log error of 0.8 (Poisson: sqrt(10) / 10).
+    rows = [row("baseline", [1e-12]), row("baseline", [1e-12] * 9)]
+    assert math.isclose(sensitivity.between_runs_log_stderr(rows), 0.8, rel_tol=1e-12)
+    assert math.isclose(sensitivity.pooled(rows)["log_rate_stderr"], 0.8, rel_tol=1e-12)
 
 
 def test_ratio_splits_into_event_rate_and_area_per_event():
@@ -35,6 +45,7 @@ def test_ratio_splits_into_event_rate_and_area_per_event():
     rows = [row("baseline", [1e-12] * 16), row("twice the area", [2e-12] * 16), row("twice the events", [1e-12] * 32)]
     lines = {l["variant"]: l for l in sensitivity.table(rows, chosen)}
     area, events = lines["twice the area"], lines["twice the events"]
+    # (one run each: no scatter between runs, the cascades set the error)
     assert math.isclose(area["ratio_to_baseline"], 2.0) and math.isclose(area["area_per_event_ratio"], 2.0)
     assert math.isclose(area["event_rate_ratio"], 1.0)
     assert math.isclose(events["ratio_to_baseline"], 2.0) and math.isclose(events["event_rate_ratio"], 2.0)
@@ -62,3 +73,13 @@ def test_a_full_length_lc_halves_the_first_fragment_of_the_same_run(tmp_path):
     base, full = first["baseline"], first["lc_full_length"]
     assert base["t"] == full["t"] and base["normal_force_n"] == full["normal_force_n"]
     assert math.isclose(full["removed_area_m2"], 0.5 * base["removed_area_m2"], rel_tol=1e-6)
+
+    # Run again: the runs in runs.csv are not run twice; the table is rebuilt from them.
+    records = sorted((tmp_path / "records").glob("*.h5"))
+    stamps = [r.stat().st_mtime_ns for r in records]
+    table = (tmp_path / "sensitivity.csv").read_text()
+    again = subprocess.run(args, capture_output=True, text=True, timeout=60,
+                           env={**os.environ, "PYTHONPATH": str(ROOT / "clients" / "python")})
+    assert again.returncode == 0, again.stderr
+    assert [r.stat().st_mtime_ns for r in records] == stamps
+    assert (tmp_path / "sensitivity.csv").read_text() == table

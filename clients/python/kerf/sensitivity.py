@@ -7,11 +7,12 @@ removal rate of a variant is measured from its event log, pooled over the seeds:
     rate = (sum of removed areas) / (L * total simulated time)
 
 the mean surface position's slope in expectation, with a smaller error at a given run time
-than the slope's batch means, because it needs no fit. Its error treats the events as a
-compound Poisson process (var = sum of squared areas); events of one grain in quick
-succession are correlated, so the interval is a lower bound, and the per-seed batch-means
-rates are reported beside it as a check. Each variant's rate is split into its event rate
-and its mean area per event: which of the two a choice moves says how it acts.
+than the slope's batch means, because it needs no fit. Its error is the larger of two:
+the cascades (runs of events of one grain, each within 1 us of the last) as a compound
+Poisson process, var = sum of squared cascade areas, since the events of a cascade are not
+independent; and the scatter between the runs (seeds), time-weighted. Each variant's rate
+is split into its event rate and its mean area per event: which of the two a choice moves
+says how it acts.
 
     /usr/bin/python3 -m kerf.sensitivity --kerf-sim build/release/bin/kerf-sim --out DIR \\
         [--seeds 2] [--sim-time 1e-3] [--jobs 2] [--set wire.speed_m_per_s=20] [--only NAME...]
@@ -81,13 +82,23 @@ def event_totals(record):
         times = [float(t) for t in f["events/t"][()]]
         grains = [int(g) for g in f["events/grain"][()]]
     n = len(areas)
-    last = {}
+    last = {}        # grain -> time of its last event
+    cascade = {}     # grain -> area of its running cascade
+    finished = []    # areas of the cascades that ended
     followers = 0
-    for t, g in sorted(zip(times, grains)):
-        followers += g in last and t - last[g] < CASCADE_GAP_S
+    for t, g, a in sorted(zip(times, grains, areas)):
+        if g in last and t - last[g] < CASCADE_GAP_S:
+            followers += 1
+            cascade[g] += a
+        else:
+            if g in cascade:
+                finished.append(cascade[g])
+            cascade[g] = a
         last[g] = t
-    return {"events": n, "removed_area_m2": sum(areas), "removed_area_sq_m4": sum(a * a for a in areas),
-            "mean_event_force_n": sum(forces) / n if n else math.nan, "followers": followers}
+    finished += cascade.values()
+    return {"events": n, "removed_area_m2": sum(areas), "cascade_area_sq_m4": sum(c * c for c in finished),
+            "cascades": len(finished), "mean_event_force_n": sum(forces) / n if n else math.nan,
+            "followers": followers}
 
 
 def run_row(name, seed, result, record):
@@ -99,20 +110,34 @@ def run_row(name, seed, result, record):
             "wall_s": result["wall_s"]}
 
 
+def between_runs_log_stderr(rows):
+    """The standard error of log(pooled rate) from the scatter of the runs' own rates, each
+    weighted by its simulated time (the pooled rate is their time-weighted mean); 0 for one run."""
+    if len(rows) < 2:
+        return 0.0
+    total = sum(r["sim_time_s"] for r in rows)
+    rates = [r["removed_area_m2"] / (r["window_m"] * r["sim_time_s"]) for r in rows]
+    mean = sum(r["sim_time_s"] * x for r, x in zip(rows, rates)) / total
+    if mean <= 0:
+        return math.inf
+    var = len(rows) / (len(rows) - 1) * sum((r["sim_time_s"] / total) ** 2 * (x - mean) ** 2 for r, x in zip(rows, rates))
+    return math.sqrt(var) / mean
+
+
 def pooled(rows):
     """The event-log rate of the runs of one variant, pooled: rate, the standard error of its
     logarithm, events per second, mean area per event, and the mean of the batch-means rates."""
     time_length = sum(r["sim_time_s"] * r["window_m"] for r in rows)
     sim_time = sum(r["sim_time_s"] for r in rows)
     area = sum(r["removed_area_m2"] for r in rows)
-    area_sq = sum(r["removed_area_sq_m4"] for r in rows)
+    cascade_sq = sum(r["cascade_area_sq_m4"] for r in rows)
     events = sum(r["events"] for r in rows)
     return {"runs": len(rows), "stopped_by_guard": sum(1 for r in rows if r["stop_reason"] == "unstable"),
             "events": events, "event_rate_per_s": events / sim_time if sim_time else math.nan,
             "follower_fraction": sum(r.get("followers", 0) for r in rows) / events if events else math.nan,
             "area_per_event_m2": area / events if events else math.nan,
             "rate_m_per_s": area / time_length if time_length else math.nan,
-            "log_rate_stderr": math.sqrt(area_sq) / area if area > 0 else math.inf,
+            "log_rate_stderr": max(math.sqrt(cascade_sq) / area if area > 0 else math.inf, between_runs_log_stderr(rows)),
             "batch_means_rate_m_per_s": sum(r["removal_rate_m_per_s"] for r in rows) / len(rows) if rows else math.nan}
 
 
@@ -162,10 +187,21 @@ def record_path(out, name, seed):
     return out / "records" / f"{name.replace(' ', '_')}_{seed}.h5"
 
 
+def write_runs(out, rows):
+    with open(out / "runs.csv.tmp", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    (out / "runs.csv.tmp").replace(out / "runs.csv")
+
+
 def run_all(a, out, base, names, overrides_of):
-    """Every variant's runs through kerf-sim subprocesses, a.jobs at a time."""
-    jobs = [(n, seed) for n in names for seed in range(1, a.seeds + 1)]
-    rows = []
+    """Every variant's runs through kerf-sim subprocesses, a.jobs at a time. The runs already
+    in DIR/runs.csv are kept and not run again, and runs.csv is rewritten after every run: a
+    stopped study goes on where it stopped, and a larger --seeds adds seeds."""
+    rows = reanalysed(out) if (out / "runs.csv").exists() else []
+    done_before = {(r["variant"], r["seed"]) for r in rows}
+    jobs = [(n, seed) for n in names for seed in range(1, a.seeds + 1) if (n, seed) not in done_before]
     (out / "records").mkdir(exist_ok=True)
     with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
         futures = {}
@@ -177,6 +213,7 @@ def run_all(a, out, base, names, overrides_of):
         for done, future in enumerate(concurrent.futures.as_completed(futures), 1):
             name, seed, record = futures[future]
             rows.append(run_row(name, seed, future.result(), record))
+            write_runs(out, rows)
             print(f"\rsensitivity: {done}/{len(jobs)} runs", end="", file=sys.stderr, flush=True)
     print(file=sys.stderr)
     return rows
@@ -185,13 +222,17 @@ def run_all(a, out, base, names, overrides_of):
 def reanalysed(out):
     """The rows of DIR/runs.csv with their event totals read again from DIR/records."""
     with open(out / "runs.csv", newline="") as f:
-        rows = list(csv.DictReader(f))
-    for r in rows:
-        for key in ("sim_time_s", "window_m", "removal_rate_m_per_s", "removal_rate_stderr_m_per_s",
-                    "max_overlap_fraction", "wall_s"):
-            r[key] = float(r[key])
-        r["seed"] = int(r["seed"])
+        kept = list(csv.DictReader(f))
+    rows = []
+    for k in kept:
+        r = {"variant": k["variant"], "seed": int(k["seed"]), "sim_time_s": float(k["sim_time_s"]),
+             "window_m": float(k["window_m"])}
         r.update(event_totals(record_path(out, r["variant"], r["seed"])))
+        for key in ("removal_rate_m_per_s", "removal_rate_stderr_m_per_s", "max_overlap_fraction"):
+            r[key] = float(k[key])
+        r["stop_reason"] = k["stop_reason"]
+        r["wall_s"] = float(k["wall_s"])
+        rows.append(r)
     return rows
 
 
@@ -231,10 +272,7 @@ def main(argv=None):
         rows = run_all(a, out, base, names, {n: o for n, _, o in chosen})
     rows.sort(key=lambda r: (names.index(r["variant"]), r["seed"]))
 
-    with open(out / "runs.csv", "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
+    write_runs(out, rows)
     lines = table(rows, chosen)
     with open(out / "sensitivity.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(lines[0]))
