@@ -107,7 +107,7 @@ def run_row(name, seed, result, record):
             **event_totals(record), "removal_rate_m_per_s": result["removal_rate_m_per_s"],
             "removal_rate_stderr_m_per_s": result["removal_rate_stderr_m_per_s"],
             "max_overlap_fraction": result["max_overlap_fraction"], "stop_reason": result["stop_reason"],
-            "wall_s": result["wall_s"]}
+            "wall_s": result["wall_s"], "error": result["error"] or ""}
 
 
 def between_runs_log_stderr(rows):
@@ -232,6 +232,7 @@ def reanalysed(out):
             r[key] = float(k[key])
         r["stop_reason"] = k["stop_reason"]
         r["wall_s"] = float(k["wall_s"])
+        r["error"] = k.get("error", "")
         rows.append(r)
     return rows
 
