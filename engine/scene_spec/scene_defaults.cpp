@@ -59,6 +59,7 @@ v1::Scene resolve_defaults(v1::Scene s) {
   if (!f->has_lateral_length_meaning()) f->set_lateral_length_meaning("half_length");
   if (!f->has_event_hysteresis()) f->set_event_hysteresis(0.01);
   if (!f->has_event_rule()) f->set_event_rule("rising_peaks");
+  if (!f->has_event_force()) f->set_event_force("total");
 
   v1::Contact* c = s.mutable_contact();
   if (!c->has_normal_restitution()) c->set_normal_restitution(0.5);
@@ -185,6 +186,7 @@ void validate_scene(const v1::Scene& s) {
   check_name("fracture.lateral_length_meaning", f.lateral_length_meaning(), {"half_length", "full_length"});
   check("fracture.event_hysteresis", f.event_hysteresis(), {0.0, 1.0, false, true, ""});
   check_name("fracture.event_rule", f.event_rule(), {"rising_peaks", "first_peak"});
+  check_name("fracture.event_force", f.event_force(), {"total", "elastic"});
 
   const v1::Contact& c = s.contact();
   check("contact.normal_restitution", c.normal_restitution(), {0.0, 1.0, true, false, "(0 would be over-damped)"});

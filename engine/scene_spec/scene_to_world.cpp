@@ -58,6 +58,7 @@ WireSawSpec wire_saw_spec(const kerf::v1::Scene& s) {
   w.fracture_settings.events = event_rule_parameters_for(
       ind, s.fracture().event_hysteresis(),
       s.fracture().event_rule() == "first_peak" ? EpisodeRefire::kNever : EpisodeRefire::kHigherPeaks);
+  w.fracture_settings.event_force = s.fracture().event_force() == "elastic" ? EventForce::kElastic : EventForce::kTotal;
 
   ContactRules& c = w.world.contact;
   c.normal_restitution = s.contact().normal_restitution();

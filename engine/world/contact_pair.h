@@ -22,6 +22,7 @@ struct ContactPair {
   Vec2 last_point;
   Vec2 last_normal;
   double last_normal_force = 0.0;
+  double last_normal_elastic = 0.0;  // its elastic part, k_n A0 / (a_i + a_j)
   double last_tangential_force = 0.0;
   bool last_sliding = false;
 

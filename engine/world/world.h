@@ -140,12 +140,15 @@ class World {
   const StepProfile& profile() const { return profile_; }
 
   std::vector<ContactReport> contacts() const;
-  // Calls f(i, j, normal_force, point, normal) for every live contact (point and normal in the
-  // world frame, the normal from i to j), without allocating.
+  // Calls f(i, j, normal_force, normal_elastic, point, normal) for every live contact (the
+  // force with and without its damping; point and normal in the world frame, the normal from
+  // i to j), without allocating.
   template <class F>
   void for_each_contact(F&& f) const {
     for (const ContactPair& p : pairs_) {
-      if (p.active) f(p.i, p.j, p.last_normal_force, position(p.i) + p.last_point, p.last_normal);
+      if (p.active) {
+        f(p.i, p.j, p.last_normal_force, p.last_normal_elastic, position(p.i) + p.last_point, p.last_normal);
+      }
     }
   }
 

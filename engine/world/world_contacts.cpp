@@ -91,6 +91,7 @@ void World::compute_contact_forces() {
     p.last_point = o.centroid - ci;
     p.last_normal = o.normal;
     p.last_normal_force = f.normal_force;
+    p.last_normal_elastic = f.normal_elastic;
     p.last_tangential_force = f.tangential_force;
     p.last_sliding = f.sliding;
   }

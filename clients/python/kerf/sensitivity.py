@@ -33,7 +33,8 @@ from kerf.study import run_one
 
 # Every variant: (name, the choice it moves, {key: value}). physics.md's defaults: wire strip
 # 120 um thick, slice depth D = ds50 (12.8 um for F500), k = Y d 0.1, restitution 0.5,
-# hysteresis 0.01, lc a half-length, a higher peak of the same episode fires again.
+# hysteresis 0.01, lc a half-length, a higher peak of the same episode fires again, and the
+# event rule follows the contact's whole normal force, damping included.
 DS50_UM = {"F400": 17.3, "F500": 12.8, "F600": 9.3, "F800": 6.5}  # physics.md Table 1
 
 
@@ -61,6 +62,7 @@ def variants(grit="F500"):
         ("damping x2", "contact damping", {"contact.normal_restitution": round(restitution(2 * zeta), 4)}),
         ("lc full length", "lc half or full length", {"fracture.lateral_length_meaning": "full_length"}),
         ("first peak only", "event rule", {"fracture.event_rule": "first_peak"}),
+        ("event force elastic", "event force", {"fracture.event_force": "elastic"}),
         ("hysteresis x0.5", "event rule", {"fracture.event_hysteresis": 0.005}),
         ("hysteresis x2", "event rule", {"fracture.event_hysteresis": 0.02}),
     ]
@@ -271,9 +273,11 @@ def main(argv=None):
     names = [n for n, _, _ in chosen]
     if not a.reanalyse:
         rows = run_all(a, out, base, names, {n: o for n, _, o in chosen})
-    rows.sort(key=lambda r: (names.index(r["variant"]), r["seed"]))
-
+    # runs.csv keeps every run, also of variants left out by --only; the tables show the chosen.
+    every = [n for n, _, _ in variants(base.get("grains.grit", "F500"))]
+    rows.sort(key=lambda r: (every.index(r["variant"]), r["seed"]))
     write_runs(out, rows)
+    rows = [r for r in rows if r["variant"] in names]
     lines = table(rows, chosen)
     with open(out / "sensitivity.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(lines[0]))

@@ -29,7 +29,9 @@ FractureModule::FractureModule(FractureSettings settings, int first_slot, int sl
 void FractureModule::after_step(World& world) {
   const int64_t step = world.steps();
   pending_.clear();
-  world.for_each_contact([&](int i, int j, double force, Vec2 point, Vec2 normal) {
+  const bool elastic_only = settings_.event_force == EventForce::kElastic;
+  world.for_each_contact([&](int i, int j, double total, double elastic, Vec2 point, Vec2 normal) {
+    const double force = elastic_only ? std::max(0.0, elastic) : total;
     // Surface slots come before the grains, so i is the surface and the normal points from
     // the surface into the grain: out of the surface.
     if (!is_slot(i) || world.spec(j).kind != BodyKind::kFree) return;

@@ -29,9 +29,17 @@ struct RemovalEvent {
   int grain = 0;
 };
 
+// Which normal force of a grain-surface contact the event rule follows and sizes the fragment
+// by (physics.md does not say; a choice).
+enum class EventForce {
+  kTotal,    // the contact law's normal force, elastic plus damping, clamped at 0 (default)
+  kElastic,  // its elastic part k_n A0 / (a_i + a_j) alone: the dashpot does not break silicon
+};
+
 struct FractureSettings {
   IndentationParameters indentation;
   EventRuleParameters events;
+  EventForce event_force = EventForce::kTotal;
   FragmentParameters fragment;
   SurfaceCutParameters cut;
 };

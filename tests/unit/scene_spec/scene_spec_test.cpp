@@ -136,6 +136,9 @@ TEST(Validation, FractureChoicesAreNamed) {
   m = error_of([] { validate_scene(resolved(R"({"fracture": {"lateral_length_meaning": "quarter"}})")); }, &path);
   EXPECT_EQ(path, "fracture.lateral_length_meaning");
   EXPECT_NE(m.find("half_length, full_length"), std::string::npos) << m;
+  m = error_of([] { validate_scene(resolved(R"({"fracture": {"event_force": "viscous"}})")); }, &path);
+  EXPECT_EQ(path, "fracture.event_force");
+  EXPECT_NE(m.find("total, elastic"), std::string::npos) << m;
 }
 
 TEST(SceneToEngine, FractureChoicesReachTheEngine) {
@@ -143,8 +146,11 @@ TEST(SceneToEngine, FractureChoicesReachTheEngine) {
   EXPECT_EQ(defaults.fracture_settings.indentation.lc_meaning, LateralLengthMeaning::kHalfLength);
   EXPECT_EQ(defaults.fracture_settings.events.hysteresis, 0.01);
   EXPECT_EQ(defaults.fracture_settings.events.refire, EpisodeRefire::kHigherPeaks);
+  EXPECT_EQ(defaults.fracture_settings.event_force, EventForce::kTotal);
   const WireSawSpec chosen = wire_saw_spec(resolved(
-      R"({"fracture": {"lateral_length_meaning": "full_length", "event_hysteresis": 0.05, "event_rule": "first_peak"}})"));
+      R"({"fracture": {"lateral_length_meaning": "full_length", "event_hysteresis": 0.05, "event_rule": "first_peak",)"
+      R"( "event_force": "elastic"}})"));
+  EXPECT_EQ(chosen.fracture_settings.event_force, EventForce::kElastic);
   EXPECT_EQ(chosen.fracture_settings.indentation.lc_meaning, LateralLengthMeaning::kFullLength);
   EXPECT_EQ(chosen.fracture_settings.events.hysteresis, 0.05);
   EXPECT_EQ(chosen.fracture_settings.events.refire, EpisodeRefire::kNever);

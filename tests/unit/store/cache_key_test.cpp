@@ -38,7 +38,7 @@ TEST(StoreCacheKey, IsTheDigestOfVersionNewlineAndCanonicalPhysics) {
       R"({"contact":{"clamp_tensile_normal_force":true,"friction_rule":"minimum","normal_restitution":0.5,)"
       R"("stiffness_rule":"series","stiffness_size_fraction":0.1},)"
       R"("fracture":{"crack_length_coefficient_um":13.75,"crack_length_exponent":0.85,"critical_force_n":0.03,)"
-      R"("enabled":true,"event_hysteresis":0.01,"event_rule":"rising_peaks","indenter_half_angle_deg":45,)"
+      R"("enabled":true,"event_force":"total","event_hysteresis":0.01,"event_rule":"rising_peaks","indenter_half_angle_deg":45,)"
       R"("lateral_length_meaning":"half_length","median_crack_factor":0.14285714285714285,)"
       R"("plastic_zone_factor":2.65,"vickers_factor":2},)"
       R"("grains":{"count":40,"grit":"F500","lloyd_iterations":2,"material":"SiC"},)"
@@ -111,6 +111,7 @@ TEST(StoreCacheKey, EveryPhysicsFieldChangesIt) {
       "fracture.lateral_length_meaning=full_length",
       "fracture.event_hysteresis=0.05",
       "fracture.event_rule=first_peak",
+      "fracture.event_force=elastic",
       "contact.normal_restitution=0.4",
       "contact.friction_rule=arithmetic_mean",
       "numerics.integrator=gear5",

@@ -2,7 +2,9 @@
 // grain in contact when material goes does not explode.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "harsh_kerf.h"
 
@@ -60,6 +62,51 @@ TEST(FractureRun, AGrainInContactWhenMaterialGoesDoesNotExplode) {
   }
   ASSERT_GE(seen, 5u);
   EXPECT_LT(std::abs(k.world->energy().relative_residual()), 1e-2);
+}
+
+// The largest elastic part of any grain-surface contact force each grain has felt so far,
+// and how many events came with a peak above it (which only the dashpot can add).
+struct EventForces {
+  size_t events = 0;
+  size_t above_elastic = 0;
+  bool all_above_critical = true;
+};
+
+EventForces run_with(EventForce event_force) {
+  WireSawSpec spec = testing::harsh_kerf_spec();
+  spec.fracture_settings.event_force = event_force;
+  testing::BuiltKerf k = testing::build_kerf(spec);
+  std::map<int, double> max_elastic;
+  EventForces r;
+  while (k.world->time() < 4e-5 && k.fracture->events().size() < 30) {
+    k.world->step();
+    // Before the events of this step are read: the forces the rule saw this step.
+    k.world->for_each_contact([&](int i, int j, double, double elastic, Vec2, Vec2) {
+      if (i >= k.scene.first_surface && i < k.scene.first_surface + k.scene.surface_count) {
+        max_elastic[j] = std::max(max_elastic[j], elastic);
+      }
+    });
+    const auto& events = k.fracture->events();
+    for (; r.events < events.size(); ++r.events) {
+      const RemovalEvent& e = events[r.events];
+      r.above_elastic += e.normal_force > max_elastic[e.grain];
+      r.all_above_critical &= e.normal_force > 0.03;
+    }
+  }
+  return r;
+}
+
+TEST(FractureRun, TheElasticEventForceLeavesTheDashpotOut) {
+  // "elastic": every event's peak is one of the elastic forces the grain felt; "total" (the
+  // default) also fires on peaks that the damping lifts above them, in this harsh kerf.
+  // Each run stops at 30 events or 40 us.
+  const EventForces elastic = run_with(EventForce::kElastic);
+  const EventForces total = run_with(EventForce::kTotal);
+  ASSERT_GE(elastic.events, 5u);
+  ASSERT_GE(total.events, 5u);
+  EXPECT_EQ(elastic.above_elastic, 0u);
+  EXPECT_GT(total.above_elastic, 0u);  // here: all 30 of 30 (and 11 events with "elastic" in 40 us)
+  EXPECT_TRUE(elastic.all_above_critical && total.all_above_critical);
 }
 
 }  // namespace
