@@ -1,5 +1,6 @@
 #include "geometry/polygon.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -25,6 +26,22 @@ ConvexPolygon ConvexPolygon::transformed(const RigidTransform& t) const {
   ConvexPolygon p;
   for (Vec2 v : v_) p.v_.push_back(t.apply(v));
   return p;
+}
+
+Aabb ConvexPolygon::assign_rotated(const ConvexPolygon& local, Rotation r) {
+  v_.clear();
+  const Vec2 first = r.apply(local[0]);
+  Aabb box{first, first};
+  v_.push_back(first);
+  for (int i = 1; i < local.size(); ++i) {
+    const Vec2 p = r.apply(local[i]);
+    v_.push_back(p);
+    box.lo.x = std::min(box.lo.x, p.x);
+    box.lo.y = std::min(box.lo.y, p.y);
+    box.hi.x = std::max(box.hi.x, p.x);
+    box.hi.y = std::max(box.hi.y, p.y);
+  }
+  return box;
 }
 
 ConvexPolygon ConvexPolygon::translated(Vec2 offset) const {

@@ -80,6 +80,10 @@ class ConvexPolygon {
   // The same polygon with every vertex mapped by `t` (rigid maps keep it convex and CCW).
   ConvexPolygon transformed(const RigidTransform& t) const;
   ConvexPolygon translated(Vec2 offset) const;
+  // This polygon becomes `local` turned by `r`, in place, and returns its bounding box: the
+  // step's one pass over each turning body's vertices (what transformed() and bounding_box()
+  // give, to the bit, without the temporary and the second pass).
+  Aabb assign_rotated(const ConvexPolygon& local, Rotation r);
 
  private:
   VertexList<kMaxPolygonVertices> v_;

@@ -200,10 +200,7 @@ ConvexPolygon World::polygon(int i) const {
 
 void World::update_rotated_shapes() {
   auto rotate = [this](int i) {
-    const Rotation r = Rotation::from_angle(q_[2 * n_ + i]);
-    ConvexPolygon& out = rotated_shape_[i];
-    out = local_shape_[i].transformed({r, {0.0, 0.0}});
-    rotated_box_[i] = bounding_box(out.vertices());
+    rotated_box_[i] = rotated_shape_[i].assign_rotated(local_shape_[i], Rotation::from_angle(q_[2 * n_ + i]));
   };
   if (steps_ > 0) {
     for (int i : rotating_) rotate(i);  // shapes that cannot turn stay as they are
