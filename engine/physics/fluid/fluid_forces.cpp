@@ -73,9 +73,21 @@ SlipIntegrals slip_integrals(double s_lo, double s_hi, double v_lo, double v_hi)
 
 }  // namespace
 
+FlowFactors flow_factors(const CouetteFlow& flow, const SlurryProperties& slurry) {
+  const double g = flow.shear_rate();
+  return {g, std::copysign(std::sqrt(std::abs(g) / slurry.kinematic_viscosity()), g)};
+}
+
 FluidLoad fluid_forces(std::span<const Vec2> vertices, Vec2 centroid, Vec2 velocity,
                        double angular_velocity, double depth, const CouetteFlow& flow,
                        const SlurryProperties& slurry, const FluidModel& model) {
+  return fluid_forces(vertices, centroid, velocity, angular_velocity, depth, flow, slurry, model,
+                      flow_factors(flow, slurry));
+}
+
+FluidLoad fluid_forces(std::span<const Vec2> vertices, Vec2 centroid, Vec2 velocity,
+                       double angular_velocity, double depth, const CouetteFlow& flow,
+                       const SlurryProperties& slurry, const FluidModel& model, const FlowFactors& factors) {
   // One pass: the vertical extent. Comparisons drop NaNs, so finiteness is tracked apart.
   double y_lo = INFINITY, y_hi = -INFINITY;
   bool vertices_finite = true;
@@ -99,7 +111,7 @@ FluidLoad fluid_forces(std::span<const Vec2> vertices, Vec2 centroid, Vec2 veloc
 
   // Heights relative to the centroid: differences of nearby coordinates, exact to rounding
   // even far from the origin.
-  const double g = flow.shear_rate();
+  const double g = factors.shear_rate;
   const double v_c = flow.u(centroid.y) - velocity.x;  // v_rel(y_c)
   const double s_lo = y_lo - centroid.y, s_hi = y_hi - centroid.y;
   // The slip's slope in s: the flow's shear, plus the grain's spin when its material's
@@ -113,8 +125,7 @@ FluidLoad fluid_forces(std::span<const Vec2> vertices, Vec2 centroid, Vec2 veloc
   FluidLoad load;
   load.drag_x = k * in.i0;
   load.torque = torque_sign * k * in.i1;
-  load.lift_y = kSaffman * slurry.viscosity * radius * radius * v_c *
-                std::copysign(std::sqrt(std::abs(g) / slurry.kinematic_viscosity()), g);
+  load.lift_y = kSaffman * slurry.viscosity * radius * radius * v_c * factors.lift_factor;
   return load;
 }
 

@@ -91,6 +91,19 @@ FluidLoad fluid_forces(std::span<const Vec2> vertices, Vec2 centroid, Vec2 veloc
                        double angular_velocity, double depth, const CouetteFlow& flow,
                        const SlurryProperties& slurry, const FluidModel& model = {});
 
+// What the flow gives every grain alike in one step: its shear rate g and the lift's
+// copysign(sqrt(|g| / nu_f), g). Computed once per step for all grains (two divisions and a
+// square root fewer per grain; the same values, so the same forces to the bit).
+struct FlowFactors {
+  double shear_rate = 0.0;    // g, 1/s
+  double lift_factor = 0.0;   // 1/m
+};
+FlowFactors flow_factors(const CouetteFlow& flow, const SlurryProperties& slurry);
+// fluid_forces with the factors of flow_factors(flow, slurry) given.
+FluidLoad fluid_forces(std::span<const Vec2> vertices, Vec2 centroid, Vec2 velocity,
+                       double angular_velocity, double depth, const CouetteFlow& flow,
+                       const SlurryProperties& slurry, const FluidModel& model, const FlowFactors& factors);
+
 // A grain that does not rotate.
 inline FluidLoad fluid_forces(std::span<const Vec2> vertices, Vec2 centroid, Vec2 velocity,
                               double depth, const CouetteFlow& flow, const SlurryProperties& slurry,

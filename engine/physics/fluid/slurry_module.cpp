@@ -20,6 +20,7 @@ double SlurryModule::add_forces(const ModuleContext& c, std::span<double> force,
   flow.wire_speed = c.velocity(wire_).x;
   if (!(flow.gap() > 0.0)) return 0.0;  // the wire on the surface: no fluid layer left
   double work = 0.0;
+  const FlowFactors factors = flow_factors(flow, properties_);
   const std::vector<BodySpec>& specs = *c.specs;
   if (!found_free_bodies_) {
     for (int i = 0; i < n; ++i) {
@@ -36,7 +37,7 @@ double SlurryModule::add_forces(const ModuleContext& c, std::span<double> force,
     const Vec2 velocity = c.velocity(i);
     const double spin = c.angular_velocity(i);
     const FluidLoad load = fluid_forces(std::span<const Vec2>(vertices, shape.size()), centre, velocity, spin,
-                                        specs[i].depth, flow, properties_, model_);
+                                        specs[i].depth, flow, properties_, model_, factors);
     force[i] += load.drag_x;
     force[n + i] += load.lift_y;
     force[2 * n + i] += load.torque;
