@@ -83,3 +83,11 @@ def test_a_full_length_lc_halves_the_first_fragment_of_the_same_run(tmp_path):
     assert again.returncode == 0, again.stderr
     assert [r.stat().st_mtime_ns for r in records] == stamps
     assert (tmp_path / "sensitivity.csv").read_text() == table
+
+    # --compare: the pooled rate of each variant, with the base point it ran at.
+    lines = sensitivity.compare([tmp_path], tmp_path / "compare.csv")
+    assert [l["variant"] for l in lines] == ["baseline", "lc full length"]
+    assert all(l["wire.speed_m_per_s"] == "20" for l in lines)
+    for l in lines:
+        assert l["rate_ci95_low"] < l["rate_m_per_s"] < l["rate_ci95_high"]
+    assert (tmp_path / "compare.csv").read_text().count("\n") == 3

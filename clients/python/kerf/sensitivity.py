@@ -19,6 +19,9 @@ says how it acts.
 
 Writes DIR/runs.csv (one line per run), DIR/sensitivity.csv (one line per variant, with the
 ratio to the baseline and its 95 % interval), DIR/sensitivity.json and DIR/sensitivity.png.
+A rerun keeps the runs in DIR/runs.csv (a larger --seeds adds seeds). `--reanalyse` rebuilds
+the tables from DIR without running; `--compare DIR... --out FILE.csv` puts the pooled rates
+of several such studies (for example one per wire speed) side by side.
 Uses Debian's python3-h5py and python3-matplotlib.
 """
 import argparse
@@ -239,6 +242,30 @@ def reanalysed(out):
     return rows
 
 
+def compare(dirs, path):
+    """Pooled rates of the same variants at several base points (each DIR a finished study,
+    e.g. one per wire speed): one line per (DIR, variant) with the rate and its 95 % interval,
+    the base point read from DIR/sensitivity.json. Written to `path` as CSV; returns the lines."""
+    lines = []
+    for d in map(pathlib.Path, dirs):
+        base = json.loads((d / "sensitivity.json").read_text())["base"]
+        rows = reanalysed(d)
+        for name in dict.fromkeys(r["variant"] for r in rows):
+            p = pooled([r for r in rows if r["variant"] == name])
+            lines.append({"dir": d.name, **base, "variant": name, "runs": p["runs"],
+                          "stopped_by_guard": p["stopped_by_guard"], "events": p["events"],
+                          "rate_m_per_s": p["rate_m_per_s"],
+                          "rate_ci95_low": p["rate_m_per_s"] * math.exp(-1.96 * p["log_rate_stderr"]),
+                          "rate_ci95_high": p["rate_m_per_s"] * math.exp(1.96 * p["log_rate_stderr"]),
+                          "log_rate_stderr": p["log_rate_stderr"]})
+    keys = list(dict.fromkeys(k for l in lines for k in l))
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=keys)
+        w.writeheader()
+        w.writerows(lines)
+    return lines
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--kerf-sim", help="required unless --reanalyse")
@@ -251,7 +278,15 @@ def main(argv=None):
     parser.add_argument("--only", nargs="*", help="run these variants (and the baseline) only")
     parser.add_argument("--reanalyse", action="store_true",
                         help="run nothing: rebuild the tables from DIR/runs.csv and the records in DIR/records")
+    parser.add_argument("--compare", nargs="+", metavar="DIR",
+                        help="run nothing: the pooled rates of the studies in these DIRs, side by side, to --out (a CSV file)")
     a = parser.parse_args(argv)
+    if a.compare:
+        for l in compare(a.compare, a.out):
+            print(f"{l['dir']:8s} {l['variant']:20s} {l['rate_m_per_s']:.3g} m/s [{l['rate_ci95_low']:.3g}, "
+                  f"{l['rate_ci95_high']:.3g}]  {l['events']} events, {l['stopped_by_guard']} of {l['runs']} runs stopped",
+                  file=sys.stderr)
+        return 0
     if not a.reanalyse and not a.kerf_sim:
         parser.error("--kerf-sim is required (or --reanalyse)")
     out = pathlib.Path(a.out)
