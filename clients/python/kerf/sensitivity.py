@@ -34,10 +34,6 @@ import sys
 
 from kerf.study import run_one
 
-# Every variant: (name, the choice it moves, {key: value}). physics.md's defaults: wire strip
-# 120 um thick, slice depth D = ds50 (12.8 um for F500), k = Y d 0.1, restitution 0.5,
-# hysteresis 0.01, lc a half-length, a higher peak of the same episode fires again, and the
-# event rule follows the contact's whole normal force, damping included.
 DS50_UM = {"F400": 17.3, "F500": 12.8, "F600": 9.3, "F800": 6.5}  # physics.md Table 1
 
 
@@ -51,6 +47,10 @@ def restitution(zeta):
 
 
 def variants(grit="F500"):
+    """Every variant: (name, the choice it moves, {key: value}), the baseline first. physics.md's
+    defaults: wire strip 120 um thick, slice depth D = ds50 of the grit, k = Y d 0.1,
+    restitution 0.5, hysteresis 0.01, lc a half-length, a higher peak of the same episode fires
+    again, and the event rule follows the contact's whole normal force, damping included."""
     d = DS50_UM[grit]
     zeta = damping_ratio(0.5)
     return [
