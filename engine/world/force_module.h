@@ -19,6 +19,7 @@ struct ModuleContext {
   std::span<const double> v;
   const std::vector<BodySpec>* specs = nullptr;
   const std::vector<ConvexPolygon>* rotated_shapes = nullptr;  // vertices about each centroid
+  const std::vector<Aabb>* rotated_boxes = nullptr;            // their bounding boxes
   double time = 0.0;
 
   Vec2 position(int i) const { return {q[i], q[bodies + i]}; }

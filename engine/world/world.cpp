@@ -373,7 +373,7 @@ void World::compute_forces() {
   clock.mark(profile_.contacts);
   if (modules_->load_control) modules_->load_control->add_forces(q_, v_, force_, time_step_.dt, ledger_);
   if (!modules_->physics.empty()) {
-    const ModuleContext context{n_, q_, v_, &specs_, &rotated_shape_, time_};
+    const ModuleContext context{n_, q_, v_, &specs_, &rotated_shape_, &rotated_box_, time_};
     for (size_t k = 0; k < modules_->physics.size(); ++k) {
       const auto& module = modules_->physics[k];
       const double work = module->add_forces(context, force_, priming_ ? 0.0 : time_step_.dt);

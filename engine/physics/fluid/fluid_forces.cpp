@@ -81,13 +81,6 @@ FlowFactors flow_factors(const CouetteFlow& flow, const SlurryProperties& slurry
 FluidLoad fluid_forces(std::span<const Vec2> vertices, Vec2 centroid, Vec2 velocity,
                        double angular_velocity, double depth, const CouetteFlow& flow,
                        const SlurryProperties& slurry, const FluidModel& model) {
-  return fluid_forces(vertices, centroid, velocity, angular_velocity, depth, flow, slurry, model,
-                      flow_factors(flow, slurry));
-}
-
-FluidLoad fluid_forces(std::span<const Vec2> vertices, Vec2 centroid, Vec2 velocity,
-                       double angular_velocity, double depth, const CouetteFlow& flow,
-                       const SlurryProperties& slurry, const FluidModel& model, const FlowFactors& factors) {
   // One pass: the vertical extent. Comparisons drop NaNs, so finiteness is tracked apart.
   double y_lo = INFINITY, y_hi = -INFINITY;
   bool vertices_finite = true;
@@ -96,6 +89,17 @@ FluidLoad fluid_forces(std::span<const Vec2> vertices, Vec2 centroid, Vec2 veloc
     y_hi = p.y > y_hi ? p.y : y_hi;
     vertices_finite = vertices_finite && std::isfinite(p.y);
   }
+  if (!vertices_finite) [[unlikely]] {
+    throw_bad_input(centroid, velocity, angular_velocity, depth, false, y_hi - y_lo, flow, slurry);
+  }
+  return fluid_forces(y_lo, y_hi, centroid, velocity, angular_velocity, depth, flow, slurry, model,
+                      flow_factors(flow, slurry));
+}
+
+FluidLoad fluid_forces(double y_lo, double y_hi, Vec2 centroid, Vec2 velocity, double angular_velocity,
+                       double depth, const CouetteFlow& flow, const SlurryProperties& slurry,
+                       const FluidModel& model, const FlowFactors& factors) {
+  const bool vertices_finite = std::isfinite(y_lo) && std::isfinite(y_hi);
   const double h = flow.gap();
   const bool ok = vertices_finite && y_hi > y_lo && std::isfinite(y_hi - y_lo) &&
                   is_finite(velocity) && std::isfinite(angular_velocity) && is_finite(centroid) &&

@@ -99,10 +99,11 @@ struct FlowFactors {
   double lift_factor = 0.0;   // 1/m
 };
 FlowFactors flow_factors(const CouetteFlow& flow, const SlurryProperties& slurry);
-// fluid_forces with the factors of flow_factors(flow, slurry) given.
-FluidLoad fluid_forces(std::span<const Vec2> vertices, Vec2 centroid, Vec2 velocity,
-                       double angular_velocity, double depth, const CouetteFlow& flow,
-                       const SlurryProperties& slurry, const FluidModel& model, const FlowFactors& factors);
+// fluid_forces for a grain given by its vertical extent [y_lo, y_hi] (all the closed forms
+// need of its shape), with the factors of flow_factors(flow, slurry).
+FluidLoad fluid_forces(double y_lo, double y_hi, Vec2 centroid, Vec2 velocity, double angular_velocity,
+                       double depth, const CouetteFlow& flow, const SlurryProperties& slurry,
+                       const FluidModel& model, const FlowFactors& factors);
 
 // A grain that does not rotate.
 inline FluidLoad fluid_forces(std::span<const Vec2> vertices, Vec2 centroid, Vec2 velocity,

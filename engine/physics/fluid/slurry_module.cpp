@@ -30,13 +30,12 @@ double SlurryModule::add_forces(const ModuleContext& c, std::span<double> force,
   }
   for (const int i : free_bodies_) {
     const Vec2 centre = c.position(i);
-    const ConvexPolygon& shape = (*c.rotated_shapes)[i];
-    // The grain's vertices in the world frame, on the stack.
-    Vec2 vertices[kMaxPolygonVertices];
-    for (int k = 0; k < shape.size(); ++k) vertices[k] = shape[k] + centre;
+    // The grain's height range in the world frame, from its turned shape's box: rounding is
+    // monotonic, so min_k (y_k + y_c) is min_k y_k + y_c to the bit.
+    const Aabb& box = (*c.rotated_boxes)[i];
     const Vec2 velocity = c.velocity(i);
     const double spin = c.angular_velocity(i);
-    const FluidLoad load = fluid_forces(std::span<const Vec2>(vertices, shape.size()), centre, velocity, spin,
+    const FluidLoad load = fluid_forces(box.lo.y + centre.y, box.hi.y + centre.y, centre, velocity, spin,
                                         specs[i].depth, flow, properties_, model_, factors);
     force[i] += load.drag_x;
     force[n + i] += load.lift_y;
