@@ -56,10 +56,12 @@ class VertexList {
     for (int i = 0; i < n_; ++i) v_[i] = other.v_[i];
   }
 
+  // The count first: a short list is then read in one or two cache lines, not two plus the
+  // line at the end of the storage where the count would be.
+  int n_ = 0;
   union {
     Vec2 v_[Capacity];
   };
-  int n_ = 0;
 };
 
 class ConvexPolygon {
