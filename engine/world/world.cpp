@@ -363,7 +363,9 @@ void World::advance_to(double t_end) {
 }
 
 void World::compute_forces() {
-  std::fill(force_.begin(), force_.end(), 0.0);
+  // Only the bodies that move have forces (fixed ones are not summed and stay 0): clearing
+  // the surface's ~1300 slots every step was 6 % of the reference scene's step.
+  for (const DofRange& r : moving_dofs_) std::fill(force_.begin() + r.begin, force_.begin() + r.end, 0.0);
   PhaseClock clock(options_.profile && !priming_);
   if (options_.window.periodic()) {
     compute_contact_forces<true>();

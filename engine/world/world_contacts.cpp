@@ -79,12 +79,18 @@ void World::compute_contact_forces() {
                std::to_string(j) + " ('" + specs_[j].name + "') gives a non-finite force",
            pair_stable_dt(i, j));
     }
-    force_[i] -= f.force_on_b.x;
-    force_[n + i] -= f.force_on_b.y;
-    force_[2 * n + i] += f.torque_on_a;
-    force_[j] += f.force_on_b.x;
-    force_[n + j] += f.force_on_b.y;
-    force_[2 * n + j] += f.torque_on_b;
+    // A fixed body's force is never read (it does not move), so it is not summed: its entries
+    // stay 0, and compute_forces clears only the bodies that move.
+    if (i_moves) {
+      force_[i] -= f.force_on_b.x;
+      force_[n + i] -= f.force_on_b.y;
+      force_[2 * n + i] += f.torque_on_a;
+    }
+    if (j_moves) {
+      force_[j] += f.force_on_b.x;
+      force_[n + j] += f.force_on_b.y;
+      force_[2 * n + j] += f.torque_on_b;
+    }
     tally_contact_energy(p, o, f, dt);
     p.active = true;
     p.last_area = o.area;
