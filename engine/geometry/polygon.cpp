@@ -29,19 +29,27 @@ ConvexPolygon ConvexPolygon::transformed(const RigidTransform& t) const {
 }
 
 Aabb ConvexPolygon::assign_rotated(const ConvexPolygon& local, Rotation r) {
+  // A vertex (x, y) as one pair of lanes: (c x + s (-y), c y + s x) is Rotation::apply to the
+  // bit (negation is exact, addition commutes), and the box's lo and hi are one min and one
+  // max per vertex. gcc 12 leaves the scalar form as two dependent chains per coordinate, and
+  // this runs for every turning body every step (a fifth of the reference scene's step).
+  using Pair = double __attribute__((vector_size(16)));
+  const Pair c = {r.c, r.c}, s = {r.s, r.s}, flip = {-1.0, 1.0};
+  const auto turn = [&](Vec2 p) {
+    const Pair v = {p.x, p.y}, swapped = {p.y, p.x};
+    return c * v + s * (swapped * flip);
+  };
+  const int n = local.size();  // >= 3
+  Pair lo = turn(local[0]), hi = lo;
   v_.clear();
-  const Vec2 first = r.apply(local[0]);
-  Aabb box{first, first};
-  v_.push_back(first);
-  for (int i = 1; i < local.size(); ++i) {
-    const Vec2 p = r.apply(local[i]);
-    v_.push_back(p);
-    box.lo.x = std::min(box.lo.x, p.x);
-    box.lo.y = std::min(box.lo.y, p.y);
-    box.hi.x = std::max(box.hi.x, p.x);
-    box.hi.y = std::max(box.hi.y, p.y);
+  v_.push_back({lo[0], lo[1]});
+  for (int i = 1; i < n; ++i) {
+    const Pair turned = turn(local[i]);
+    v_.push_back({turned[0], turned[1]});
+    lo = turned < lo ? turned : lo;
+    hi = turned > hi ? turned : hi;
   }
-  return box;
+  return {{lo[0], lo[1]}, {hi[0], hi[1]}};
 }
 
 ConvexPolygon ConvexPolygon::translated(Vec2 offset) const {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include "geometry/polygon.h"
 #include "polygon_fixtures.h"
@@ -54,6 +55,29 @@ TEST(PolygonProperties, SmallPolygonFarFromOriginKeepsPrecision) {
   const PolygonProperties p = polygon_properties(s.vertices());
   EXPECT_NEAR(p.area, 1e-12, 1e-9 * 1e-12);
   EXPECT_NEAR(p.polar_moment, 1e-24 / 6.0, 1e-8 * 1e-24);
+}
+
+TEST(PolygonProperties, AssignRotatedIsTransformedAndItsBoxToTheBit) {
+  // The engine's per-step turn (two lanes at a time) against the plain rotation and box.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> angle(-50.0, 50.0);
+  ConvexPolygon turned;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const ConvexPolygon local = testing::random_convex_polygon(rng, {0.0, 0.0}, 1e-5, 16);
+    const Rotation r = Rotation::from_angle(angle(rng));
+    const Aabb box = turned.assign_rotated(local, r);
+    const ConvexPolygon expected = local.transformed({r, {0.0, 0.0}});
+    const Aabb expected_box = bounding_box(expected.vertices());
+    ASSERT_EQ(turned.size(), expected.size());
+    for (int k = 0; k < turned.size(); ++k) {
+      ASSERT_EQ(turned[k].x, expected[k].x) << "trial " << trial << " vertex " << k;
+      ASSERT_EQ(turned[k].y, expected[k].y) << "trial " << trial << " vertex " << k;
+    }
+    ASSERT_EQ(box.lo.x, expected_box.lo.x);
+    ASSERT_EQ(box.lo.y, expected_box.lo.y);
+    ASSERT_EQ(box.hi.x, expected_box.hi.x);
+    ASSERT_EQ(box.hi.y, expected_box.hi.y);
+  }
 }
 
 TEST(PolygonProperties, BoundingBoxAndRigidTransform) {
