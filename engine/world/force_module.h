@@ -18,8 +18,8 @@ struct ModuleContext {
   std::span<const double> q;  // [x..., y..., phi...]
   std::span<const double> v;
   const std::vector<BodySpec>* specs = nullptr;
-  const std::vector<ConvexPolygon>* rotated_shapes = nullptr;  // vertices about each centroid
-  const std::vector<Aabb>* rotated_boxes = nullptr;            // their bounding boxes
+  // Each body's shape turned by its angle (about its centroid): its bounding box.
+  const std::vector<Aabb>* rotated_boxes = nullptr;
   double time = 0.0;
 
   Vec2 position(int i) const { return {q[i], q[bodies + i]}; }

@@ -198,16 +198,17 @@ ConvexPolygon World::polygon(int i) const {
   return rotated_shape_[i].translated(position(i));
 }
 
+void World::turn_shape(int i) {
+  rotated_box_[i] = rotated_shape_[i].assign_rotated(local_shape_[i], Rotation::from_angle(q_[2 * n_ + i]));
+}
+
 void World::update_rotated_shapes() {
-  auto rotate = [this](int i) {
-    rotated_box_[i] = rotated_shape_[i].assign_rotated(local_shape_[i], Rotation::from_angle(q_[2 * n_ + i]));
-  };
   if (steps_ > 0) {
-    for (int i : rotating_) rotate(i);  // shapes that cannot turn stay as they are
+    for (int i : rotating_) turn_shape(i);  // shapes that cannot turn stay as they are
     return;
   }
   for (int i = 0; i < n_; ++i) {
-    if (rotates_[i] || specs_[i].active) rotate(i);
+    if (rotates_[i] || specs_[i].active) turn_shape(i);
   }
 }
 
@@ -317,11 +318,7 @@ void World::restore(const WorldCheckpoint& c) {
   max_overlap_fraction_ = c.max_overlap_fraction;
   for (size_t k = 0; k < modules_->observers.size(); ++k) modules_->observers[k]->restore_state(c.observer_states[k]);
   // The turned shapes follow from the angles.
-  for (int i = 0; i < n_; ++i) {
-    const Rotation r = Rotation::from_angle(q_[2 * n_ + i]);
-    rotated_shape_[i] = local_shape_[i].transformed({r, {0.0, 0.0}});
-    rotated_box_[i] = bounding_box(rotated_shape_[i].vertices());
-  }
+  for (int i = 0; i < n_; ++i) turn_shape(i);
 }
 
 double World::profile_inside_forces() const {
@@ -375,7 +372,7 @@ void World::compute_forces() {
   clock.mark(profile_.contacts);
   if (modules_->load_control) modules_->load_control->add_forces(q_, v_, force_, time_step_.dt, ledger_);
   if (!modules_->physics.empty()) {
-    const ModuleContext context{n_, q_, v_, &specs_, &rotated_shape_, &rotated_box_, time_};
+    const ModuleContext context{n_, q_, v_, &specs_, &rotated_box_, time_};
     for (size_t k = 0; k < modules_->physics.size(); ++k) {
       const auto& module = modules_->physics[k];
       const double work = module->add_forces(context, force_, priming_ ? 0.0 : time_step_.dt);

@@ -185,6 +185,7 @@ class World {
   void apply_load_control();
   void tally_prescribed_work();
   void update_rotated_shapes();
+  void turn_shape(int i);  // rotated_shape_[i] and rotated_box_[i] from local_shape_[i] and phi
   bool pair_list_stale() const;
   void check_energy_growth();
   [[noreturn]] void fail(const std::string& quantity, const std::string& message,
