@@ -1,6 +1,7 @@
 # The engine: a library with no dependency on the service (no gRPC, no SQLite), and kerf-sim.
 add_library(kerf_engine STATIC
   geometry/polygon.cpp
+  geometry/convex_clip.cpp
   geometry/sutherland_hodgman.cpp
   geometry/separating_axis.cpp
   geometry/overlap.cpp

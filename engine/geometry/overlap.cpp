@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "geometry/convex_clip.h"
 #include "geometry/separating_axis.h"
 #include "geometry/sutherland_hodgman.h"
 
@@ -58,7 +59,12 @@ Overlap compute_overlap(const PlacedPolygon& a, const PlacedPolygon& b) {
   VertexList<kMaxOverlapVertices> crossings;
   const bool a_smaller = std::max(a.box.width(), a.box.height()) <=
                          std::max(b.box.width(), b.box.height());
-  clip_sutherland_hodgman(a_smaller ? va : vb, a_smaller ? vb : va, out.polygon, crossings);
+  const PlacedPolygon& small = a_smaller ? a : b;
+  const PlacedPolygon& large = a_smaller ? b : a;
+  if (clip_convex(small.polygon.vertices(), small.center, large.polygon.vertices(), large.center,
+                  out.polygon, crossings) == ClipOutcome::kUnsure) {
+    clip_sutherland_hodgman(small.polygon.vertices(), large.polygon.vertices(), out.polygon, crossings);
+  }
 
   const AreaCentroid ac =
       out.polygon.size() >= 3 ? area_and_centroid(out.polygon.span()) : AreaCentroid{};

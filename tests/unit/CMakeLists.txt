@@ -14,6 +14,7 @@ kerf_unit_test(test_geometry
   geometry/overlap_invariance_test.cpp
   geometry/overlap_degenerate_test.cpp
   geometry/overlap_property_test.cpp
+  geometry/convex_clip_test.cpp
 )
 kerf_unit_test(test_contact
   contact/pair_parameters_test.cpp

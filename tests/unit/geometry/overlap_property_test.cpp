@@ -45,8 +45,6 @@ void check_pair(const ConvexPolygon& a, const ConvexPolygon& b, Tally& tally) {
   }
   tally.overlapping += o.overlapping();
   tally.separate += !o.overlapping();
-  // The plain O(nm) Sutherland-Hodgman clip agrees too.
-
 }
 
 TEST(OverlapProperty, RandomPairsOfSimilarSize) {

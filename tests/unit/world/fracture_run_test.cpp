@@ -70,6 +70,7 @@ struct EventForces {
   size_t events = 0;
   size_t above_elastic = 0;
   bool all_above_critical = true;
+  bool stopped = false;  // by the overlap guard, before 30 events or 40 us
 };
 
 EventForces run_with(EventForce event_force) {
@@ -79,7 +80,16 @@ EventForces run_with(EventForce event_force) {
   std::map<int, double> max_elastic;
   EventForces r;
   while (k.world->time() < 4e-5 && k.fracture->events().size() < 30) {
-    k.world->step();
+    // This kerf is harsh enough that about half of its seeds reach the overlap guard within
+    // 40 us (with either clip: 10 and 9 of 20 seeds). A guard stop ends the run; the events
+    // before it are what the rule is judged on.
+    try {
+      k.world->step();
+    } catch (const SimulationError& e) {
+      EXPECT_EQ(e.quantity(), "overlap") << e.what();
+      r.stopped = true;
+      break;
+    }
     // Before the events of this step are read: the forces the rule saw this step.
     k.world->for_each_contact([&](int i, int j, double, double elastic, Vec2, Vec2) {
       if (i >= k.scene.first_surface && i < k.scene.first_surface + k.scene.surface_count) {
@@ -99,13 +109,13 @@ EventForces run_with(EventForce event_force) {
 TEST(FractureRun, TheElasticEventForceLeavesTheDashpotOut) {
   // "elastic": every event's peak is one of the elastic forces the grain felt; "total" (the
   // default) also fires on peaks that the damping lifts above them, in this harsh kerf.
-  // Each run stops at 30 events or 40 us.
+  // Each run stops at 30 events, 40 us or the overlap guard.
   const EventForces elastic = run_with(EventForce::kElastic);
   const EventForces total = run_with(EventForce::kTotal);
   ASSERT_GE(elastic.events, 5u);
   ASSERT_GE(total.events, 5u);
   EXPECT_EQ(elastic.above_elastic, 0u);
-  EXPECT_GT(total.above_elastic, 0u);  // here: all 30 of 30 (and 11 events with "elastic" in 40 us)
+  EXPECT_GT(total.above_elastic, 0u);  // here: all 30 of 30 (and 6 with "elastic", guard-stopped at 38 us)
   EXPECT_TRUE(elastic.all_above_critical && total.all_above_critical);
 }
 

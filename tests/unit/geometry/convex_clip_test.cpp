@@ -1,0 +1,182 @@
+// The one-walk clip (convex_clip.h) against the Sutherland-Hodgman clip it replaces on the
+// common path: the same polygon to rounding, the same crossings, on the pairs the engine
+// meets; and it hands every degenerate pair to Sutherland-Hodgman rather than guess.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "geometry/convex_clip.h"
+#include "polygon_fixtures.h"
+
+namespace kerf {
+namespace {
+
+struct Clipped {
+  ClipOutcome outcome = ClipOutcome::kUnsure;
+  OverlapPolygon polygon;
+  VertexList<kMaxOverlapVertices> crossings;
+  AreaCentroid shape;
+};
+
+Clipped clip_both_ways(const ConvexPolygon& a, const ConvexPolygon& b, Clipped& reference) {
+  Clipped fast;
+  fast.outcome = clip_convex(a.vertices(), centroid(a.vertices()), b.vertices(), centroid(b.vertices()),
+                             fast.polygon, fast.crossings);
+  clip_sutherland_hodgman(a.vertices(), b.vertices(), reference.polygon, reference.crossings);
+  if (fast.polygon.size() >= 3) fast.shape = area_and_centroid(fast.polygon.span());
+  if (reference.polygon.size() >= 3) reference.shape = area_and_centroid(reference.polygon.span());
+  return fast;
+}
+
+struct Count {
+  int done = 0;
+  int unsure = 0;
+  int overlapping = 0;
+};
+
+// Where the walk is sure, it agrees with Sutherland-Hodgman: area to 1e-12 of itself (plus
+// 1e-16 of the smaller polygon, for overlaps too small to have twelve digits), centroid to
+// 1e-12 of the size, and the same number of crossings, each one of the reference's to 1e-12
+// of the size.
+void expect_agreement(const ConvexPolygon& a, const ConvexPolygon& b, Count& count) {
+  Clipped reference;
+  const Clipped fast = clip_both_ways(a, b, reference);
+  if (fast.outcome == ClipOutcome::kUnsure) {
+    ++count.unsure;
+    return;
+  }
+  ++count.done;
+  const double smaller = std::min(polygon_properties(a.vertices()).area, polygon_properties(b.vertices()).area);
+  const double size = std::sqrt(smaller);
+  EXPECT_NEAR(fast.shape.area, reference.shape.area, 1e-12 * reference.shape.area + 1e-16 * smaller);
+  if (reference.shape.area <= 1e-9 * smaller) return;  // a sliver: its centroid is not defined well
+  ++count.overlapping;
+  EXPECT_NEAR(fast.shape.centroid.x, reference.shape.centroid.x, 1e-12 * size);
+  EXPECT_NEAR(fast.shape.centroid.y, reference.shape.centroid.y, 1e-12 * size);
+  ASSERT_EQ(fast.crossings.size(), reference.crossings.size());
+  for (Vec2 p : fast.crossings) {
+    double nearest = INFINITY;
+    for (Vec2 q : reference.crossings) nearest = std::min(nearest, norm(p - q));
+    EXPECT_LE(nearest, 1e-12 * size);
+  }
+}
+
+TEST(ConvexClip, AgreesWithSutherlandHodgmanOnRandomPairs) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Count count;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const ConvexPolygon a = testing::random_convex_polygon(rng, {0, 0}, 1.0);
+    const ConvexPolygon b = testing::random_convex_polygon(rng, {1.2 * u(rng), 1.2 * u(rng)}, 1.0);
+    expect_agreement(a, b, count);
+    if (HasFailure()) FAIL() << "trial " << trial;
+  }
+  // General position: the walk is sure of every pair, and most overlap.
+  EXPECT_EQ(count.unsure, 0);
+  EXPECT_GT(count.overlapping, 1500);
+}
+
+TEST(ConvexClip, AgreesOnASmallGrainAtALargeBodysEdge) {
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Count count;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const ConvexPolygon big0 = testing::random_convex_polygon(rng, {0, 0}, 250e-6);
+    const Vec2 at = 0.5 * (big0[0] + big0[1]) + Vec2{1e-6 * u(rng), 1e-6 * u(rng)};
+    const ConvexPolygon big = big0.translated(-at);
+    const ConvexPolygon small = testing::random_convex_polygon(rng, {0, 0}, 1e-6);
+    expect_agreement(small, big, count);  // the engine clips the smaller by the larger
+    if (HasFailure()) FAIL() << "trial " << trial;
+  }
+  EXPECT_EQ(count.unsure, 0);
+  EXPECT_GT(count.overlapping, 500);
+}
+
+TEST(ConvexClip, AgreesOnAFaceLyingNearlyFlatOnAFace) {
+  // The wire-saw contact: a grain's face pressed 1e-6 of its size into the surface and tilted
+  // by up to 4e-6 rad, so that in most pairs the face itself crosses the surface's edge at a
+  // grazing angle (and in the others the grain's side edges do).
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Count count;
+  const ConvexPolygon surface = rectangle({-3.0, -1.0}, {3.0, 0.0});
+  for (int trial = 0; trial < 2000; ++trial) {
+    const ConvexPolygon g0 = testing::random_convex_polygon(rng, {0, 0}, 1.0);
+    // Turn the grain so that its edge 0 faces straight down, tilted a little, and sink it.
+    const Vec2 e = g0[1] - g0[0];
+    const double tilt = 4e-6 * (2 * u(rng) - 1);
+    const double turn = tilt - std::atan2(e.y, e.x);  // edge 0 then runs along +x: the bottom
+    const ConvexPolygon g1 = g0.transformed(RigidTransform::from(turn, {}));
+    double lowest = INFINITY;
+    for (Vec2 p : g1) lowest = std::min(lowest, p.y);
+    const ConvexPolygon grain = g1.translated({0.0, -lowest - 1e-6});
+    expect_agreement(grain, surface, count);
+    if (HasFailure()) FAIL() << "trial " << trial;
+  }
+  EXPECT_EQ(count.unsure, 0);
+  EXPECT_GT(count.overlapping, 1900);
+}
+
+TEST(ConvexClip, CornerPressedIntoCorner) {
+  std::mt19937_64 rng(10);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Count count;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const ConvexPolygon a = testing::random_convex_polygon(rng, {0, 0}, 1.0);
+    const ConvexPolygon b0 = testing::random_convex_polygon(rng, {0, 0}, 1.0);
+    const double angle = 2 * std::numbers::pi * u(rng);
+    const Vec2 dir{std::cos(angle), std::sin(angle)};
+    Vec2 tip_a = a[0], tip_b = b0[0];
+    for (Vec2 p : a) if (dot(p, dir) > dot(tip_a, dir)) tip_a = p;
+    for (Vec2 p : b0) if (dot(p, dir) < dot(tip_b, dir)) tip_b = p;
+    const ConvexPolygon b = b0.translated(tip_a - tip_b - 1e-9 * dir);
+    expect_agreement(a, b, count);
+    if (HasFailure()) FAIL() << "trial " << trial;
+  }
+  EXPECT_EQ(count.unsure, 0);
+}
+
+TEST(ConvexClip, ContainmentEitherWay) {
+  const ConvexPolygon big = testing::square({0, 0}, 10);
+  const ConvexPolygon small = regular_polygon(7, 1.0, {1, 2}, 0.3);
+  Clipped reference;
+  Clipped fast = clip_both_ways(small, big, reference);
+  ASSERT_EQ(fast.outcome, ClipOutcome::kDone);
+  EXPECT_EQ(fast.polygon.size(), 7);
+  EXPECT_TRUE(fast.crossings.empty());
+  EXPECT_NEAR(fast.shape.area, polygon_properties(small.vertices()).area, 1e-13);
+  // The large one inside: b comes back as b's own vertices.
+  fast = clip_both_ways(big, small, reference);
+  ASSERT_EQ(fast.outcome, ClipOutcome::kDone);
+  ASSERT_EQ(fast.polygon.size(), 7);
+  for (int k = 0; k < 7; ++k) EXPECT_EQ(fast.polygon[k], small[k]);
+  EXPECT_TRUE(fast.crossings.empty());
+}
+
+TEST(ConvexClip, ApartGivesNothing) {
+  Clipped reference;
+  // Apart along a face of b, and (the other case the walk meets) along a face of a.
+  const ConvexPolygon a = testing::poly({{0, 0}, {1, 0}, {0, 1}});
+  for (const ConvexPolygon& b : {testing::poly({{2, 0.5}, {3, 0.5}, {2, 1.5}}),
+                                 testing::poly({{0.6, 0.6}, {2, 0.9}, {0.9, 2}})}) {
+    const Clipped fast = clip_both_ways(a, b, reference);
+    EXPECT_EQ(fast.outcome, ClipOutcome::kDone);
+    EXPECT_TRUE(fast.polygon.empty());
+    EXPECT_TRUE(reference.polygon.size() < 3);
+  }
+}
+
+TEST(ConvexClip, DegenerateInputIsLeftToSutherlandHodgman) {
+  const ConvexPolygon square = testing::square({0, 0}, 2);
+  Clipped reference;
+  // A vertex exactly on an edge line, a shared edge, and an edge through b's corner.
+  EXPECT_EQ(clip_both_ways(testing::poly({{0, 1}, {1, 2}, {-1, 2}}), square, reference).outcome,
+            ClipOutcome::kUnsure);
+  EXPECT_EQ(clip_both_ways(testing::square({2, 0}, 2), square, reference).outcome, ClipOutcome::kUnsure);
+  EXPECT_EQ(clip_both_ways(square, testing::poly({{0, 1}, {1, 2}, {-1, 2}}), reference).outcome,
+            ClipOutcome::kUnsure);
+}
+
+}  // namespace
+}  // namespace kerf
