@@ -1,6 +1,7 @@
 #include "geometry/overlap.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "geometry/convex_clip.h"
 #include "geometry/separating_axis.h"
@@ -42,15 +43,58 @@ void set_normal(const PlacedPolygon& a, const PlacedPolygon& b,
   out.tangent = perp(out.normal);
 }
 
-}  // namespace
+// True if every vertex of q is strictly outside p's edge `edge`.
+bool edge_separates(std::span<const Vec2> p, int edge, std::span<const Vec2> q) {
+  const int n = static_cast<int>(p.size());
+  const Vec2 c = p[edge], e = p[edge + 1 == n ? 0 : edge + 1] - c;
+  for (Vec2 v : q) {
+    if (cross(e, v - c) >= 0.0) return false;
+  }
+  return true;
+}
 
-Overlap compute_overlap(const PlacedPolygon& a, const PlacedPolygon& b) {
-  Overlap out;
-  if (!overlaps(a.box, b.box)) return out;
+bool remembered_face_separates(std::span<const Vec2> a, std::span<const Vec2> b, int face) {
+  const int n = static_cast<int>(a.size()), m = static_cast<int>(b.size());
+  if (face < n) return edge_separates(a, face, b);
+  if (face < n + m) return edge_separates(b, face - n, a);
+  return false;  // remembered from before a body changed shape
+}
+
+// The face (numbered as in SeparationMemory) that separates a from b by the widest margin,
+// the one that will go on separating them the longest, or -1 if none does strictly.
+int widest_separating_face(std::span<const Vec2> a, std::span<const Vec2> b) {
+  const int n = static_cast<int>(a.size());
+  int best = -1;
+  double best_margin = 0.0, best_length2 = 1.0;  // the margin is best_margin / sqrt(best_length2)
+  for (int pass = 0; pass < 2; ++pass) {
+    const auto p = pass == 0 ? a : b;
+    const auto q = pass == 0 ? b : a;
+    const int count = static_cast<int>(p.size());
+    for (int f = 0; f < count; ++f) {
+      const Vec2 c = p[f], e = p[f + 1 == count ? 0 : f + 1] - c;
+      double nearest = -INFINITY;  // the largest cross product: the vertex of q nearest the line
+      for (Vec2 v : q) {
+        nearest = std::max(nearest, cross(e, v - c));
+        if (nearest >= 0.0) break;
+      }
+      if (nearest >= 0.0) continue;
+      const double margin = -nearest, length2 = norm2(e);
+      if (best < 0 || margin * margin * best_length2 > best_margin * best_margin * length2) {
+        best = pass * n + f;
+        best_margin = margin;
+        best_length2 = length2;
+      }
+    }
+  }
+  return best;
+}
+
+void fill_overlap(const PlacedPolygon& a, const PlacedPolygon& b, Overlap& out) {
+  if (!overlaps(a.box, b.box)) return;
   const auto va = a.polygon.vertices();
   const auto vb = b.polygon.vertices();
   out.stage = OverlapStage::kSeparatingAxis;
-  if (separated_along_centre_line(va, a.center, vb, b.center)) return out;
+  if (separated_along_centre_line(va, a.center, vb, b.center)) return;
 
   const double extent = pair_extent(a.box, b.box);
   out.stage = OverlapStage::kClip;
@@ -72,12 +116,36 @@ Overlap compute_overlap(const PlacedPolygon& a, const PlacedPolygon& b) {
     // Boundaries that meet without enclosing area: a touch, not a contact.
     out.kind = crossings.empty() ? OverlapKind::kSeparate : OverlapKind::kTouching;
     out.polygon.clear();
-    return out;
+    return;
   }
   out.kind = OverlapKind::kOverlapping;
   out.area = ac.area;
   out.centroid = ac.centroid;
   set_normal(a, b, crossings, extent, out);
+}
+
+}  // namespace
+
+// Both entry points build one Overlap and fill it in place: an Overlap carries its polygon,
+// and a copy of it costs more than a remembered face's test.
+Overlap compute_overlap(const PlacedPolygon& a, const PlacedPolygon& b) {
+  Overlap out;
+  fill_overlap(a, b, out);
+  return out;
+}
+
+Overlap compute_overlap(const PlacedPolygon& a, const PlacedPolygon& b, SeparationMemory& memory) {
+  Overlap out;
+  if (memory.face >= 0 && overlaps(a.box, b.box) &&
+      remembered_face_separates(a.polygon.vertices(), b.polygon.vertices(), memory.face)) {
+    out.stage = OverlapStage::kSeparatingAxis;
+    return out;
+  }
+  fill_overlap(a, b, out);
+  if (out.stage == OverlapStage::kBoundingBox) return out;
+  memory.face = out.kind == OverlapKind::kSeparate
+                    ? widest_separating_face(a.polygon.vertices(), b.polygon.vertices())
+                    : -1;
   return out;
 }
 

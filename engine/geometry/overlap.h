@@ -79,4 +79,19 @@ struct Overlap {
 
 Overlap compute_overlap(const PlacedPolygon& a, const PlacedPolygon& b);
 
+// What a pair of bodies remembers between calls: a face that separated them last time. Bodies
+// move by a tiny fraction of their size from one step to the next, so that face nearly always
+// still separates, and one face test (m cross products) replaces the centre line and the clip
+// of a pair that is apart. Any value is safe: a face is believed only after it is tested, and
+// the answer is the same as without memory, to the bit.
+struct SeparationMemory {
+  // < 0: none; below a's vertex count: a's edge `face`; else b's edge `face - a.size()`.
+  int face = -1;
+};
+
+// compute_overlap, trying the remembered face first. A pair found apart (its boxes overlapping)
+// remembers the face that separates it by the widest margin; any other outcome but a box
+// reject forgets it.
+Overlap compute_overlap(const PlacedPolygon& a, const PlacedPolygon& b, SeparationMemory& memory);
+
 }  // namespace kerf

@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "contact/contact_law.h"
+#include "geometry/overlap.h"
 
 namespace kerf {
 
@@ -25,6 +26,9 @@ struct ContactPair {
   double last_normal_elastic = 0.0;  // its elastic part, k_n A0 / (a_i + a_j)
   double last_tangential_force = 0.0;
   bool last_sliding = false;
+  // A face that kept the pair apart at the last step, tried first at the next (a cache: the
+  // answer is the same without it, so checkpoints do not keep it).
+  SeparationMemory separation;
 
   bool operator<(const ContactPair& o) const { return i < o.i || (i == o.i && j < o.j); }
 };

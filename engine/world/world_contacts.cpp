@@ -52,7 +52,7 @@ void World::compute_contact_forces() {
     }
     const PlacedPolygon a{i_smaller ? rotated_shape_[i] : rotated_shape_[i].translated(ci), ci, box_i};
     const PlacedPolygon b{i_smaller ? rotated_shape_[j].translated(cj) : rotated_shape_[j], cj, box_j};
-    const Overlap o = compute_overlap(a, b);
+    const Overlap o = compute_overlap(a, b, p.separation);
     if (!o.overlapping()) {
       if (p.active) end_contact(p);
       continue;

@@ -1,5 +1,6 @@
 // ns per call of the overlap kernel: an overlapping pair, a pair whose boxes overlap but
-// whose polygons do not, and a pair rejected by its boxes alone. Inputs are drawn once
+// whose polygons do not, and a pair rejected by its boxes alone; the first two cold (no
+// memory of the pair) and as the engine calls them (with the pair's SeparationMemory). Inputs are drawn once
 // (fixed seed) and cycled, so the branch predictor sees a realistic mix.
 #include <benchmark/benchmark.h>
 
@@ -64,13 +65,33 @@ void run(benchmark::State& state, PairKind kind) {
   }
 }
 
+// The engine's call: each pair with its SeparationMemory, as a pair in the contact list
+// keeps it from step to step. One untimed pass first fills the memories, as the step before
+// does in a run (where bodies move by ~1e-6 of their size a step, so what was remembered
+// nearly always still holds; here the pairs do not move at all).
+void run_remembered(benchmark::State& state, PairKind kind) {
+  const auto pairs = make_pairs(kind);
+  std::vector<SeparationMemory> memories(pairs.size());
+  for (size_t k = 0; k < pairs.size(); ++k) compute_overlap(pairs[k].first, pairs[k].second, memories[k]);
+  size_t i = 0;
+  for (auto _ : state) {
+    const auto& [a, b] = pairs[i];
+    benchmark::DoNotOptimize(compute_overlap(a, b, memories[i]));
+    i = (i + 1) & 1023;
+  }
+}
+
 void BM_OverlapPair(benchmark::State& state) { run(state, PairKind::kOverlapping); }
 void BM_RejectPair(benchmark::State& state) { run(state, PairKind::kBoxesOnly); }
 void BM_RejectBox(benchmark::State& state) { run(state, PairKind::kBoxRejected); }
+void BM_OverlapPairRemembered(benchmark::State& state) { run_remembered(state, PairKind::kOverlapping); }
+void BM_RejectPairRemembered(benchmark::State& state) { run_remembered(state, PairKind::kBoxesOnly); }
 
 BENCHMARK(BM_OverlapPair);
 BENCHMARK(BM_RejectPair);
 BENCHMARK(BM_RejectBox);
+BENCHMARK(BM_OverlapPairRemembered);
+BENCHMARK(BM_RejectPairRemembered);
 
 }  // namespace
 }  // namespace kerf
