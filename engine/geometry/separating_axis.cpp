@@ -17,10 +17,30 @@ double min_projection(std::span<const Vec2> poly, Vec2 axis) {
   return lo;
 }
 
-double max_projection(std::span<const Vec2> poly, Vec2 axis) {
-  double hi = dot(poly[0], axis);
-  for (size_t i = 1; i < poly.size(); ++i) hi = std::max(hi, dot(poly[i], axis));
-  return hi;
+}  // namespace
+
+namespace {
+
+using Pair = double __attribute__((vector_size(16)));
+using PairIndex = long long __attribute__((vector_size(16)));
+
+// The largest (kLargest) or smallest projection on d of the vertices, two vertices a step:
+// lanes {x_k, x_k+1} and {y_k, y_k+1}, each projection the bits of dot() (x d.x + y d.y).
+template <bool kLargest>
+double extreme_projection(std::span<const Vec2> poly, Vec2 d) {
+  const int n = static_cast<int>(poly.size());
+  const Pair dx = {d.x, d.x}, dy = {d.y, d.y};
+  const auto lanes = [&](int k) {  // vertices k and k + 1 (k again when k is the last)
+    const Pair p = {poly[k].x, poly[k].y};
+    const Pair q = k + 1 < n ? Pair{poly[k + 1].x, poly[k + 1].y} : p;
+    return __builtin_shuffle(p, q, PairIndex{0, 2}) * dx + __builtin_shuffle(p, q, PairIndex{1, 3}) * dy;
+  };
+  Pair e = lanes(0);
+  for (int k = 2; k < n; k += 2) {
+    const Pair v = lanes(k);
+    e = kLargest ? (v > e ? v : e) : (v < e ? v : e);
+  }
+  return kLargest ? std::max(e[0], e[1]) : std::min(e[0], e[1]);
 }
 
 }  // namespace
@@ -28,7 +48,7 @@ double max_projection(std::span<const Vec2> poly, Vec2 axis) {
 bool separated_along_centre_line(std::span<const Vec2> a, Vec2 center_a,
                                  std::span<const Vec2> b, Vec2 center_b) {
   const Vec2 d = center_b - center_a;
-  return max_projection(a, d) < min_projection(b, d);
+  return extreme_projection<true>(a, d) < extreme_projection<false>(b, d);
 }
 
 bool separated_on_any_face_axis(std::span<const Vec2> a, std::span<const Vec2> b) {
