@@ -11,23 +11,14 @@ namespace {
 // Outward normal (not normalised) of the counter-clockwise edge p->q.
 constexpr Vec2 outward_normal(Vec2 p, Vec2 q) { return {q.y - p.y, p.x - q.x}; }
 
-double min_projection(std::span<const Vec2> poly, Vec2 axis) {
-  double lo = dot(poly[0], axis);
-  for (size_t i = 1; i < poly.size(); ++i) lo = std::min(lo, dot(poly[i], axis));
-  return lo;
-}
-
-}  // namespace
-
-namespace {
-
 using Pair = double __attribute__((vector_size(16)));
 using PairIndex = long long __attribute__((vector_size(16)));
 
 // The largest (kLargest) or smallest projection on d of the vertices, two vertices a step:
 // lanes {x_k, x_k+1} and {y_k, y_k+1}, each projection the bits of dot() (x d.x + y d.y).
+// Inlined at every call: out of line, its lanes went through memory (+10 ns a pair).
 template <bool kLargest>
-double extreme_projection(std::span<const Vec2> poly, Vec2 d) {
+[[gnu::always_inline]] inline double extreme_projection(std::span<const Vec2> poly, Vec2 d) {
   const int n = static_cast<int>(poly.size());
   const Pair dx = {d.x, d.x}, dy = {d.y, d.y};
   const auto lanes = [&](int k) {  // vertices k and k + 1 (k again when k is the last)
@@ -58,7 +49,7 @@ bool separated_on_any_face_axis(std::span<const Vec2> a, std::span<const Vec2> b
     const int n = static_cast<int>(p.size());
     for (int i = 0; i < n; ++i) {
       const Vec2 normal = outward_normal(p[i], p[(i + 1) % n]);
-      if (min_projection(q, normal) > dot(normal, p[i])) return true;
+      if (extreme_projection<false>(q, normal) > dot(normal, p[i])) return true;
     }
   }
   return false;
@@ -78,7 +69,7 @@ Vec2 minimum_penetration_axis(std::span<const Vec2> a, std::span<const Vec2> b, 
     const int n = static_cast<int>(p.size());
     for (int i = 0; i < n; ++i) {
       const Vec2 normal = outward_normal(p[i], p[i + 1 == n ? 0 : i + 1]);
-      const double overlap = dot(normal, p[i]) - min_projection(q, normal);
+      const double overlap = dot(normal, p[i]) - extreme_projection<false>(q, normal);
       const double signed_square = std::copysign(overlap * overlap, overlap);
       const double n2 = norm2(normal);
       if (signed_square * best_norm2 < best_signed_square * n2) {
