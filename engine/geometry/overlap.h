@@ -5,16 +5,20 @@
 // that to rounding before any formula here ran.
 //
 // Pipeline: bounding boxes -> separating axis through the centres -> clip (the smaller
-// polygon by the larger, sutherland_hodgman.h) -> area and centroid of the overlap ->
-// contact normal. The result is never NaN: a pair without a usable overlap comes back as
-// kSeparate or kTouching with zero area.
+// polygon by the larger) -> area and centroid of the overlap -> contact normal. The result is
+// never NaN: a pair without a usable overlap comes back as kSeparate or kTouching with zero
+// area.
 //
-// Why Sutherland-Hodgman and not the O(n+m) edge-chasing walk of O'Rourke et al. (1982):
-// both were implemented and measured on the benchmark pairs (random overlapping 6-gons).
-// The walk needs about n+m branchy steps even for a small overlap: 90-110 ns for the clip
-// alone, plus a fallback for degenerate input. The O(nm) clip, written as straight loops
-// over coordinate arrays that skip every edge line which does not cut the polygon, takes
-// ~65 ns and has no degenerate cases to special-case. For 3 to 16 vertices the constant wins over the order.
+// The clip is the one-walk clip of convex_clip.h: one table of sides, then a single walk round
+// the smaller polygon (about 42 ns of the benchmark's 76 ns an overlapping pair). It hands the input
+// it is not sure of (exact degeneracies, an ambiguous corner) to the Sutherland-Hodgman clip
+// of sutherland_hodgman.h, which is exact for it but rebuilds the polygon once per edge of the
+// larger one (65 ns for the clip alone). Both agree to ~1e-13 where both apply.
+//
+// What it costs a pair that is apart: a box reject ~3 ns; the centre line settles 72 % of the
+// benchmark's pairs whose boxes overlap (~7.5 ns a pair), the clip's side table the rest
+// (~42 ns a pair, all told): 21.5 ns on average. SeparationMemory brings a pair that stays apart, as pairs in a run do
+// from step to step, to one face test (7 ns).
 //
 // The normal. The two points where the boundaries cross define the contact line (its
 // tangent); the normal is perpendicular to it, oriented from a to b (towards b's centre).
