@@ -64,11 +64,9 @@ void expect_agreement(const ConvexPolygon& a, const ConvexPolygon& b, Count& cou
 
 TEST(ConvexClip, AgreesWithSutherlandHodgmanOnRandomPairs) {
   std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
   Count count;
   for (int trial = 0; trial < 4000; ++trial) {
-    const ConvexPolygon a = testing::random_convex_polygon(rng, {0, 0}, 1.0);
-    const ConvexPolygon b = testing::random_convex_polygon(rng, {1.2 * u(rng), 1.2 * u(rng)}, 1.0);
+    const auto [a, b] = testing::random_nearby_pair(rng);
     expect_agreement(a, b, count);
     if (HasFailure()) FAIL() << "trial " << trial;
   }
@@ -79,13 +77,9 @@ TEST(ConvexClip, AgreesWithSutherlandHodgmanOnRandomPairs) {
 
 TEST(ConvexClip, AgreesOnASmallGrainAtALargeBodysEdge) {
   std::mt19937_64 rng(8);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
   Count count;
   for (int trial = 0; trial < 2000; ++trial) {
-    const ConvexPolygon big0 = testing::random_convex_polygon(rng, {0, 0}, 250e-6);
-    const Vec2 at = 0.5 * (big0[0] + big0[1]) + Vec2{1e-6 * u(rng), 1e-6 * u(rng)};
-    const ConvexPolygon big = big0.translated(-at);
-    const ConvexPolygon small = testing::random_convex_polygon(rng, {0, 0}, 1e-6);
+    const auto [big, small] = testing::small_grain_at_large_edge(rng);
     expect_agreement(small, big, count);  // the engine clips the smaller by the larger
     if (HasFailure()) FAIL() << "trial " << trial;
   }
@@ -120,17 +114,9 @@ TEST(ConvexClip, AgreesOnAFaceLyingNearlyFlatOnAFace) {
 
 TEST(ConvexClip, CornerPressedIntoCorner) {
   std::mt19937_64 rng(10);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
   Count count;
   for (int trial = 0; trial < 2000; ++trial) {
-    const ConvexPolygon a = testing::random_convex_polygon(rng, {0, 0}, 1.0);
-    const ConvexPolygon b0 = testing::random_convex_polygon(rng, {0, 0}, 1.0);
-    const double angle = 2 * std::numbers::pi * u(rng);
-    const Vec2 dir{std::cos(angle), std::sin(angle)};
-    Vec2 tip_a = a[0], tip_b = b0[0];
-    for (Vec2 p : a) if (dot(p, dir) > dot(tip_a, dir)) tip_a = p;
-    for (Vec2 p : b0) if (dot(p, dir) < dot(tip_b, dir)) tip_b = p;
-    const ConvexPolygon b = b0.translated(tip_a - tip_b - 1e-9 * dir);
+    const auto [a, b] = testing::corners_pressed(rng, 1e-9);
     expect_agreement(a, b, count);
     if (HasFailure()) FAIL() << "trial " << trial;
   }

@@ -49,31 +49,22 @@ void check_pair(const ConvexPolygon& a, const ConvexPolygon& b, Tally& tally) {
 
 TEST(OverlapProperty, RandomPairsOfSimilarSize) {
   std::mt19937_64 rng(42);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
   Tally tally;
   for (int trial = 0; trial < 4000; ++trial) {
-    const ConvexPolygon a = testing::random_convex_polygon(rng, {0, 0}, 1.0);
-    const ConvexPolygon b = testing::random_convex_polygon(rng, {1.2 * u(rng), 1.2 * u(rng)}, 1.0);
+    const auto [a, b] = testing::random_nearby_pair(rng);
     check_pair(a, b, tally);
     if (HasFailure()) FAIL() << "trial " << trial;
   }
   // Both outcomes are well represented.
   EXPECT_GT(tally.overlapping, 1000);
   EXPECT_GT(tally.separate, 1000);
-
 }
 
 TEST(OverlapProperty, RandomPairsOfVeryDifferentSize) {
   std::mt19937_64 rng(43);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
   Tally tally;
   for (int trial = 0; trial < 2000; ++trial) {
-    // A 1 um grain near the boundary of a 500 um body, in the grain's frame (as the engine
-    // places every pair: small coordinates keep the small polygon's digits).
-    const ConvexPolygon big0 = testing::random_convex_polygon(rng, {0, 0}, 250e-6);
-    const Vec2 grain_center = 0.5 * (big0[0] + big0[1]) + Vec2{1e-6 * u(rng), 1e-6 * u(rng)};
-    const ConvexPolygon big = big0.translated(-grain_center);
-    const ConvexPolygon small = testing::random_convex_polygon(rng, {0, 0}, 1e-6);
+    const auto [big, small] = testing::small_grain_at_large_edge(rng);
     check_pair(big, small, tally);
     if (HasFailure()) FAIL() << "trial " << trial;
   }
@@ -82,26 +73,15 @@ TEST(OverlapProperty, RandomPairsOfVeryDifferentSize) {
 }
 
 TEST(OverlapProperty, RandomShallowContacts) {
-  // The DEM regime: b just touching a, sunk by 1e-6 of its size along a random direction.
+  // The DEM regime: two corners pressed into each other by 1e-6 of their size.
   std::mt19937_64 rng(44);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
   Tally tally;
   for (int trial = 0; trial < 2000; ++trial) {
-    const ConvexPolygon a = testing::random_convex_polygon(rng, {0, 0}, 1.0);
-    const ConvexPolygon b0 = testing::random_convex_polygon(rng, {0, 0}, 1.0);
-    const double angle = 2 * std::numbers::pi * u(rng);
-    const Vec2 dir{std::cos(angle), std::sin(angle)};
-    // Put b's extreme vertex against -dir onto a's extreme vertex along dir, then sink it
-    // by 1e-6: two corners pressed into each other.
-    Vec2 tip_a = a[0], tip_b = b0[0];
-    for (Vec2 p : a) if (dot(p, dir) > dot(tip_a, dir)) tip_a = p;
-    for (Vec2 p : b0) if (dot(p, dir) < dot(tip_b, dir)) tip_b = p;
-    const ConvexPolygon b = b0.translated(tip_a - tip_b - 1e-6 * dir);
+    const auto [a, b] = testing::corners_pressed(rng, 1e-6);
     check_pair(a, b, tally);
     if (HasFailure()) FAIL() << "trial " << trial;
   }
   EXPECT_GT(tally.overlapping, 1900);
-
 }
 
 }  // namespace

@@ -67,6 +67,42 @@ inline ConvexPolygon random_convex_polygon(std::mt19937_64& rng, Vec2 center, do
   }
 }
 
+// Pairs the kernel meets, drawn from `rng`.
+struct PolygonPair {
+  ConvexPolygon a, b;
+};
+
+// Two polygons of size ~1 with centres up to 1.2 apart in x and y: overlapping or not.
+inline PolygonPair random_nearby_pair(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  ConvexPolygon a = random_convex_polygon(rng, {0, 0}, 1.0);
+  const Vec2 at{1.2 * u(rng), 1.2 * u(rng)};
+  return {a, random_convex_polygon(rng, at, 1.0)};
+}
+
+// A 1 um grain (b) within 1 um of the middle of an edge of a 500 um body (a), in the grain's
+// frame, as the engine places every pair (small coordinates keep the small polygon's digits).
+inline PolygonPair small_grain_at_large_edge(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const ConvexPolygon big = random_convex_polygon(rng, {0, 0}, 250e-6);
+  const Vec2 grain_center = 0.5 * (big[0] + big[1]) + Vec2{1e-6 * u(rng), 1e-6 * u(rng)};
+  return {big.translated(-grain_center), random_convex_polygon(rng, {0, 0}, 1e-6)};
+}
+
+// Two polygons of size ~1 with their extreme vertices along a random direction pressed into
+// each other by `depth`: two corners in contact.
+inline PolygonPair corners_pressed(std::mt19937_64& rng, double depth) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const ConvexPolygon a = random_convex_polygon(rng, {0, 0}, 1.0);
+  const ConvexPolygon b0 = random_convex_polygon(rng, {0, 0}, 1.0);
+  const double angle = 2 * std::numbers::pi * u(rng);
+  const Vec2 dir{std::cos(angle), std::sin(angle)};
+  Vec2 tip_a = a[0], tip_b = b0[0];
+  for (Vec2 p : a) if (dot(p, dir) > dot(tip_a, dir)) tip_a = p;
+  for (Vec2 p : b0) if (dot(p, dir) < dot(tip_b, dir)) tip_b = p;
+  return {a, b0.translated(tip_a - tip_b - depth * dir)};
+}
+
 // The slow reference, independent of the engine's clipping: the overlap of two convex
 // polygons is the convex hull of the vertices of each inside the other and of the points
 // where their edges cross.
