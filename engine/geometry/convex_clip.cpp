@@ -66,31 +66,9 @@ Location locate(Vec2 p, std::span<const Vec2> poly) {
   return on_boundary ? Location::kOnBoundary : Location::kInside;
 }
 
-// True if every vertex of q is strictly outside p's edge `edge`.
-bool edge_separates(std::span<const Vec2> p, int edge, std::span<const Vec2> q) {
-  const int n = static_cast<int>(p.size());
-  const Vec2 c = p[edge], d = p[edge + 1 == n ? 0 : edge + 1];
-  for (Vec2 v : q) {
-    if ((d.x - c.x) * (v.y - c.y) - (d.y - c.y) * (v.x - c.x) >= 0.0) return false;
-  }
-  return true;
-}
-
-// True if one of the two edges of a at its vertex farthest along `towards` separates b from a.
-bool separated_near_farthest_vertex(std::span<const Vec2> a, std::span<const Vec2> b, Vec2 towards) {
-  const int n = static_cast<int>(a.size());
-  int far = 0;
-  double far_projection = dot(a[0], towards);
-  for (int i = 1; i < n; ++i) {
-    const double p = dot(a[i], towards);
-    if (p > far_projection) far_projection = p, far = i;
-  }
-  return edge_separates(a, far, b) || edge_separates(a, far == 0 ? n - 1 : far - 1, b);
-}
-
 }  // namespace
 
-ClipOutcome clip_convex(std::span<const Vec2> a, Vec2 a_inside, std::span<const Vec2> b, Vec2 b_inside,
+ClipOutcome clip_convex(std::span<const Vec2> a, std::span<const Vec2> b, Vec2 b_inside,
                         OverlapPolygon& polygon, VertexList<kMaxOverlapVertices>& crossings) {
   const int n = static_cast<int>(a.size());
   const int m = static_cast<int>(b.size());
@@ -105,7 +83,6 @@ ClipOutcome clip_convex(std::span<const Vec2> a, Vec2 a_inside, std::span<const 
   Pair side[kMaxPolygonVertices][kMaxPolygonVertices / 2];  // lanes as in EdgeLines
   Mask outside[kMaxPolygonVertices];
   Mask outside_all = lines.valid;
-  bool outside_some = true;  // every vertex of a outside some line of b
   const PairMask magnitude_bits = {0x7fffffffffffffffLL, 0x7fffffffffffffffLL};
   Pair smallest = {INFINITY, INFINITY};
   for (int i = 0; i < n; ++i) {
@@ -120,14 +97,11 @@ ClipOutcome clip_convex(std::span<const Vec2> a, Vec2 a_inside, std::span<const 
     }
     outside[i] = out & lines.valid;
     outside_all &= outside[i];
-    outside_some &= outside[i] != 0;
   }
   // A vertex of a exactly on a line of b: degenerate (the padding lane repeats a real line).
   if (smallest[0] == 0.0 || smallest[1] == 0.0) return ClipOutcome::kUnsure;
   // All of a outside one line of b: apart (the separating axis is that edge's normal).
   if (outside_all != 0) return ClipOutcome::kDone;
-  // No vertex of a inside b: b's vertices reach into a, or a's face separates them.
-  if (outside_some && separated_near_farthest_vertex(a, b, b_inside - a_inside)) return ClipOutcome::kDone;
 
   // The run of b's vertices from the line a left b by (on a's edge `exit_edge`) to the line it
   // enters by again (on `entry_edge`). Rounding can pick the wrong one of two lines that a

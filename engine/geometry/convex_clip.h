@@ -28,12 +28,11 @@ enum class ClipOutcome {
   kUnsure,  // degenerate or ambiguous input: nothing written is meaningful
 };
 
-// `a_inside` and `b_inside` are points strictly inside a and b (their centroids). When no
-// vertex of a is inside b, the two faces of a at its vertex farthest towards b_inside are
-// tried as separating axes (together with b's faces, which the side table tries for free,
-// they settle nearly every pair that is apart); and when no edge of a meets b, b lies inside
-// a exactly when b_inside does.
-ClipOutcome clip_convex(std::span<const Vec2> a, Vec2 a_inside, std::span<const Vec2> b, Vec2 b_inside,
+// `b_inside` is a point strictly inside b (its centroid), used when no edge of a meets b:
+// b then lies inside a or apart from it. Pairs apart by a face of b end with the table; the
+// others walk a and find nothing to keep. (Trying a's faces at its vertex nearest b before the
+// walk made both overlapping and apart pairs slower, by 2 and 1 ns.)
+ClipOutcome clip_convex(std::span<const Vec2> a, std::span<const Vec2> b, Vec2 b_inside,
                         OverlapPolygon& polygon, VertexList<kMaxOverlapVertices>& crossings);
 
 }  // namespace kerf

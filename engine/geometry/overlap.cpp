@@ -105,8 +105,8 @@ void fill_overlap(const PlacedPolygon& a, const PlacedPolygon& b, Overlap& out) 
                          std::max(b.box.width(), b.box.height());
   const PlacedPolygon& small = a_smaller ? a : b;
   const PlacedPolygon& large = a_smaller ? b : a;
-  if (clip_convex(small.polygon.vertices(), small.center, large.polygon.vertices(), large.center,
-                  out.polygon, crossings) == ClipOutcome::kUnsure) {
+  if (clip_convex(small.polygon.vertices(), large.polygon.vertices(), large.center, out.polygon,
+                  crossings) == ClipOutcome::kUnsure) {
     clip_sutherland_hodgman(small.polygon.vertices(), large.polygon.vertices(), out.polygon, crossings);
   }
 

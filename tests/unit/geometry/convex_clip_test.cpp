@@ -21,8 +21,8 @@ struct Clipped {
 
 Clipped clip_both_ways(const ConvexPolygon& a, const ConvexPolygon& b, Clipped& reference) {
   Clipped fast;
-  fast.outcome = clip_convex(a.vertices(), centroid(a.vertices()), b.vertices(), centroid(b.vertices()),
-                             fast.polygon, fast.crossings);
+  fast.outcome = clip_convex(a.vertices(), b.vertices(), centroid(b.vertices()), fast.polygon,
+                             fast.crossings);
   clip_sutherland_hodgman(a.vertices(), b.vertices(), reference.polygon, reference.crossings);
   if (fast.polygon.size() >= 3) fast.shape = area_and_centroid(fast.polygon.span());
   if (reference.polygon.size() >= 3) reference.shape = area_and_centroid(reference.polygon.span());
