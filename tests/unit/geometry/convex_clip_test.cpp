@@ -164,5 +164,63 @@ TEST(ConvexClip, DegenerateInputIsLeftToSutherlandHodgman) {
             ClipOutcome::kUnsure);
 }
 
+// Near-degenerate pairs, where rounding decides which line an edge crosses first: a polygon
+// against itself nudged by a few ulps (every vertex within rounding of the other's corners
+// and edges), and a small polygon with a vertex within rounding of the large one's corner.
+// Wherever the walk is sure, its area is Sutherland-Hodgman's to 1e-12 of the smaller polygon
+// (a run sent the long way round b would be off by most of b); it may hand any of these on.
+void expect_no_wrong_area(const ConvexPolygon& a, const ConvexPolygon& b, int& sure) {
+  Clipped reference;
+  const Clipped fast = clip_both_ways(a, b, reference);
+  ASSERT_TRUE(std::isfinite(fast.shape.area));
+  if (fast.outcome == ClipOutcome::kUnsure) return;
+  ++sure;
+  const double smaller = std::min(polygon_properties(a.vertices()).area, polygon_properties(b.vertices()).area);
+  EXPECT_NEAR(fast.shape.area, reference.shape.area, 1e-12 * smaller);
+  EXPECT_LE(fast.shape.area, smaller * (1 + 1e-12));
+}
+
+TEST(ConvexClip, NeverAWrongAreaOnNearlyCoincidentPolygons) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int sure = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const ConvexPolygon b = testing::random_convex_polygon(rng, {0, 0}, 1.0);
+    const Vec2 c = centroid(b.vertices());
+    // Turned by a few 1e-16 rad about the centroid, scaled by 1 + a few 1e-16, nudged by ulps.
+    const double turn = 4e-16 * u(rng), scale = 1.0 + 4e-16 * u(rng);
+    const Vec2 shift{2e-16 * u(rng), 2e-16 * u(rng)};
+    std::vector<Vec2> v;
+    for (Vec2 p : b) {
+      const Vec2 r = scale * (p - c);
+      v.push_back(c + shift + Vec2{r.x * std::cos(turn) - r.y * std::sin(turn), r.x * std::sin(turn) + r.y * std::cos(turn)});
+    }
+    if (!convex_polygon_defect(v).empty()) continue;
+    const ConvexPolygon a = ConvexPolygon::trusted(v);
+    expect_no_wrong_area(a, b, sure);
+    expect_no_wrong_area(b, a, sure);
+    if (HasFailure()) FAIL() << "trial " << trial;
+  }
+  EXPECT_GT(sure, 1000);  // most are not handed on (3906 of 6000 calls here): the walk meets them
+}
+
+TEST(ConvexClip, NeverAWrongAreaWithAVertexAtACorner) {
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int sure = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const ConvexPolygon big = testing::random_convex_polygon(rng, {0, 0}, 1.0);
+    const ConvexPolygon small0 = testing::random_convex_polygon(rng, {0, 0}, 0.05);
+    // The small polygon's vertex 0 on the big one's vertex 0, give or take an ulp or two, so
+    // that its edges leave b within rounding of b's corner.
+    const int corner = trial % big.size();
+    const Vec2 offset = big[corner] - small0[0] + Vec2{2e-16 * u(rng), 2e-16 * u(rng)};
+    const ConvexPolygon small = small0.translated(offset);
+    expect_no_wrong_area(small, big, sure);
+    if (HasFailure()) FAIL() << "trial " << trial;
+  }
+  EXPECT_GT(sure, 1000);  // 2606 of 3000 here
+}
+
 }  // namespace
 }  // namespace kerf
