@@ -222,5 +222,40 @@ TEST(ConvexClip, NeverAWrongAreaWithAVertexAtACorner) {
   EXPECT_GT(sure, 1000);  // 2606 of 3000 here
 }
 
+TEST(ConvexClip, ARunNeverGoesTheLongWayRound) {
+  // Found by a search of 2 million triangles with one vertex within ~3e-16 of a corner of b and
+  // the other two inside b. In these three, rounding has the triangle leave b by the corner's
+  // later edge and come back by its earlier one, so a walk that trusted its lines would add
+  // nearly all of b (areas 0.23, 0.55 and 0.63 for triangles of 0.0009-0.0019). The check at
+  // the ends of a run catches it; the walk then hands the pair on.
+  const std::vector<std::pair<ConvexPolygon, ConvexPolygon>> cases = {
+      {testing::poly({{-0.71425313765003917, -0.38022310495816691}, {-0.73801755265008318, -0.39208699099702365},
+                      {-0.6221357033571876, -0.40600164526221821}}),
+       testing::poly({{-0.77123623960297727, -0.38277037883228271}, {-0.73801755265008295, -0.39208699099702349},
+                      {-0.36770832851019369, -0.4956953707164975}, {0.74751065428931651, 0.24467240516447664},
+                      {0.61110112480821921, 0.20601640820951816}})},
+      {testing::poly({{0.3680305594603635, 0.037564227010163292}, {0.39163325793926773, 0.097291830491686937},
+                      {0.37496079989443026, 0.21767660454070087}}),
+       testing::poly({{-0.78085204761918059, -0.43310251860337684}, {0.23782738557029862, -0.28744967398707266},
+                      {0.38395256309631021, -0.10221906511998366}, {0.39163325793926745, 0.097291830491687173},
+                      {0.40970784256182868, 0.56714365939603117}, {-0.3246741832002642, 0.085613238793310412}})},
+      {testing::poly({{0.3285203724530148, 0.21099206426526676}, {0.23068634125951232, 0.26838204595520837},
+                      {0.13637522845273287, 0.28590181216313565}}),
+       testing::poly({{-0.78101405717002992, 0.019607781463861843}, {-0.37246607529451087, -0.31674107958973247},
+                      {-0.03383898455787894, -0.3830505714993252}, {0.60381078703799851, 0.12280133446873362},
+                      {0.23068634125951232, 0.26838204595520826}, {-0.015647065086054845, 0.36430330828858776},
+                      {-0.43313297457552236, 0.35223254198479426}})},
+  };
+  for (const auto& [triangle, b] : cases) {
+    ASSERT_EQ(convex_polygon_defect(triangle.vertices()), "");
+    ASSERT_EQ(convex_polygon_defect(b.vertices()), "");
+    int sure = 0;
+    expect_no_wrong_area(triangle, b, sure);
+    // And through the kernel: never more overlap than the triangle has.
+    const Overlap o = testing::overlap_of(triangle, b);
+    EXPECT_LE(o.area, polygon_properties(triangle.vertices()).area * (1 + 1e-12));
+  }
+}
+
 }  // namespace
 }  // namespace kerf
