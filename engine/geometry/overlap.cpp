@@ -89,12 +89,15 @@ int widest_separating_face(std::span<const Vec2> a, std::span<const Vec2> b) {
   return best;
 }
 
-void fill_overlap(const PlacedPolygon& a, const PlacedPolygon& b, Overlap& out) {
-  if (!overlaps(a.box, b.box)) return;
+// The whole cold path, inlined into both entry points (a call layer more cost the remembering
+// one 1 ns an overlapping pair).
+[[gnu::always_inline]] inline Overlap cold_overlap(const PlacedPolygon& a, const PlacedPolygon& b) {
+  Overlap out;
+  if (!overlaps(a.box, b.box)) return out;
   const auto va = a.polygon.vertices();
   const auto vb = b.polygon.vertices();
   out.stage = OverlapStage::kSeparatingAxis;
-  if (separated_along_centre_line(va, a.center, vb, b.center)) return;
+  if (separated_along_centre_line(va, a.center, vb, b.center)) return out;
 
   const double extent = pair_extent(a.box, b.box);
   out.stage = OverlapStage::kClip;
@@ -116,37 +119,49 @@ void fill_overlap(const PlacedPolygon& a, const PlacedPolygon& b, Overlap& out) 
     // Boundaries that meet without enclosing area: a touch, not a contact.
     out.kind = crossings.empty() ? OverlapKind::kSeparate : OverlapKind::kTouching;
     out.polygon.clear();
-    return;
+    return out;
   }
   out.kind = OverlapKind::kOverlapping;
   out.area = ac.area;
   out.centroid = ac.centroid;
   set_normal(a, b, crossings, extent, out);
+  return out;
 }
 
 }  // namespace
 
-// Both entry points build one Overlap and fill it in place: an Overlap carries its polygon,
-// and a copy of it costs more than a remembered face's test.
-Overlap compute_overlap(const PlacedPolygon& a, const PlacedPolygon& b) {
+Overlap compute_overlap(const PlacedPolygon& a, const PlacedPolygon& b) { return cold_overlap(a, b); }
+
+namespace {
+
+// The two ways the remembering call ends, each returned whole (a prvalue, or one named result),
+// so that the Overlap, which carries its polygon, is built in the caller's slot and never
+// copied: a copy costs more than the remembered face's test. The cold one is a call of its own,
+// so that the remembered path stays a small function.
+Overlap apart_along_a_face() {
   Overlap out;
-  fill_overlap(a, b, out);
+  out.stage = OverlapStage::kSeparatingAxis;
   return out;
 }
 
-Overlap compute_overlap(const PlacedPolygon& a, const PlacedPolygon& b, SeparationMemory& memory) {
-  Overlap out;
-  if (memory.face >= 0 && overlaps(a.box, b.box) &&
-      remembered_face_separates(a.polygon.vertices(), b.polygon.vertices(), memory.face)) {
-    out.stage = OverlapStage::kSeparatingAxis;
-    return out;
-  }
-  fill_overlap(a, b, out);
+[[gnu::noinline]] Overlap compute_and_remember(const PlacedPolygon& a, const PlacedPolygon& b,
+                                               SeparationMemory& memory) {
+  Overlap out = cold_overlap(a, b);
   if (out.stage == OverlapStage::kBoundingBox) return out;
   memory.face = out.kind == OverlapKind::kSeparate
                     ? widest_separating_face(a.polygon.vertices(), b.polygon.vertices())
                     : -1;
   return out;
+}
+
+}  // namespace
+
+Overlap compute_overlap(const PlacedPolygon& a, const PlacedPolygon& b, SeparationMemory& memory) {
+  if (memory.face >= 0 && overlaps(a.box, b.box) &&
+      remembered_face_separates(a.polygon.vertices(), b.polygon.vertices(), memory.face)) {
+    return apart_along_a_face();
+  }
+  return compute_and_remember(a, b, memory);
 }
 
 }  // namespace kerf
