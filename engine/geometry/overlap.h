@@ -10,14 +10,14 @@
 // area.
 //
 // The clip is the one-walk clip of convex_clip.h: one table of sides, then a single walk round
-// the smaller polygon (about 40 ns of the benchmark's 73 ns an overlapping pair). It hands the input
+// the smaller polygon (about 40 ns of the benchmark's 74 ns an overlapping pair). It hands the input
 // it is not sure of (exact degeneracies, an ambiguous corner) to the Sutherland-Hodgman clip
 // of sutherland_hodgman.h, which is exact for it but rebuilds the polygon once per edge of the
 // larger one (65 ns for the clip alone). Both agree to ~1e-13 where both apply.
 //
 // What it costs a pair that is apart: a box reject ~3 ns; the centre line settles 72 % of the
 // benchmark's pairs whose boxes overlap (~8 ns a pair), the clip's side table the rest (~40 ns
-// a pair, all told): 21 ns on average. SeparationMemory brings a pair that stays apart, as
+// a pair, all told): 18 ns on average. SeparationMemory brings a pair that stays apart, as
 // pairs in a run do from step to step, to one face test (7 ns).
 //
 // The normal. The two points where the boundaries cross define the contact line (its
