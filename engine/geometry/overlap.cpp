@@ -1,7 +1,6 @@
 #include "geometry/overlap.h"
 
 #include <algorithm>
-#include <cmath>
 
 #include "geometry/convex_clip.h"
 #include "geometry/separating_axis.h"
@@ -43,50 +42,18 @@ void set_normal(const PlacedPolygon& a, const PlacedPolygon& b,
   out.tangent = perp(out.normal);
 }
 
-// True if every vertex of q is strictly outside p's edge `edge`.
-bool edge_separates(std::span<const Vec2> p, int edge, std::span<const Vec2> q) {
-  const int n = static_cast<int>(p.size());
-  const Vec2 c = p[edge], e = p[edge + 1 == n ? 0 : edge + 1] - c;
-  for (Vec2 v : q) {
-    if (cross(e, v - c) >= 0.0) return false;
-  }
-  return true;
-}
-
 bool remembered_face_separates(std::span<const Vec2> a, std::span<const Vec2> b, int face) {
   const int n = static_cast<int>(a.size()), m = static_cast<int>(b.size());
-  if (face < n) return edge_separates(a, face, b);
-  if (face < n + m) return edge_separates(b, face - n, a);
+  if (face < n) return face_separates(a, face, b);
+  if (face < n + m) return face_separates(b, face - n, a);
   return false;  // remembered from before a body changed shape
 }
 
 // The face (numbered as in SeparationMemory) that separates a from b by the widest margin,
 // the one that will go on separating them the longest, or -1 if none does strictly.
 int widest_separating_face(std::span<const Vec2> a, std::span<const Vec2> b) {
-  const int n = static_cast<int>(a.size());
-  int best = -1;
-  double best_margin = 0.0, best_length2 = 1.0;  // the margin is best_margin / sqrt(best_length2)
-  for (int pass = 0; pass < 2; ++pass) {
-    const auto p = pass == 0 ? a : b;
-    const auto q = pass == 0 ? b : a;
-    const int count = static_cast<int>(p.size());
-    for (int f = 0; f < count; ++f) {
-      const Vec2 c = p[f], e = p[f + 1 == count ? 0 : f + 1] - c;
-      double nearest = -INFINITY;  // the largest cross product: the vertex of q nearest the line
-      for (Vec2 v : q) {
-        nearest = std::max(nearest, cross(e, v - c));
-        if (nearest >= 0.0) break;
-      }
-      if (nearest >= 0.0) continue;
-      const double margin = -nearest, length2 = norm2(e);
-      if (best < 0 || margin * margin * best_length2 > best_margin * best_margin * length2) {
-        best = pass * n + f;
-        best_margin = margin;
-        best_length2 = length2;
-      }
-    }
-  }
-  return best;
+  const LeastOverlapFace least = least_overlap_face(a, b);
+  return least.depth < 0.0 ? least.face : -1;
 }
 
 // The whole cold path, inlined into both entry points (a call layer more cost the remembering

@@ -42,20 +42,26 @@ bool separated_along_centre_line(std::span<const Vec2> a, Vec2 center_a,
   return extreme_projection<true>(a, d) < extreme_projection<false>(b, d);
 }
 
+bool face_separates(std::span<const Vec2> p, int edge, std::span<const Vec2> q) {
+  const int n = static_cast<int>(p.size());
+  const Vec2 c = p[edge], e = p[edge + 1 == n ? 0 : edge + 1] - c;
+  for (Vec2 v : q) {
+    if (cross(e, v - c) >= 0.0) return false;
+  }
+  return true;
+}
+
 bool separated_on_any_face_axis(std::span<const Vec2> a, std::span<const Vec2> b) {
-  for (int pass = 0; pass < 2; ++pass) {
-    const auto p = pass == 0 ? a : b;
-    const auto q = pass == 0 ? b : a;
-    const int n = static_cast<int>(p.size());
-    for (int i = 0; i < n; ++i) {
-      const Vec2 normal = outward_normal(p[i], p[(i + 1) % n]);
-      if (extreme_projection<false>(q, normal) > dot(normal, p[i])) return true;
-    }
+  for (int i = 0; i < static_cast<int>(a.size()); ++i) {
+    if (face_separates(a, i, b)) return true;
+  }
+  for (int j = 0; j < static_cast<int>(b.size()); ++j) {
+    if (face_separates(b, j, a)) return true;
   }
   return false;
 }
 
-Vec2 minimum_penetration_axis(std::span<const Vec2> a, std::span<const Vec2> b, double* depth) {
+LeastOverlapFace least_overlap_face(std::span<const Vec2> a, std::span<const Vec2> b) {
   // Compare overlap^2 / |normal|^2 cross-multiplied (|normal|^2 > 0): no division in the
   // loop (twelve of them were a tenth of an overlapping pair's time), and only the winning
   // axis needs a square root.
@@ -63,6 +69,7 @@ Vec2 minimum_penetration_axis(std::span<const Vec2> a, std::span<const Vec2> b, 
   double best_norm2 = 1.0;
   double best_overlap = 0.0;
   Vec2 best{0.0, 1.0};
+  int best_face = 0;
   for (int pass = 0; pass < 2; ++pass) {
     const auto p = pass == 0 ? a : b;
     const auto q = pass == 0 ? b : a;
@@ -77,12 +84,18 @@ Vec2 minimum_penetration_axis(std::span<const Vec2> a, std::span<const Vec2> b, 
         best_norm2 = n2;
         best_overlap = overlap;
         best = pass == 0 ? normal : -normal;  // outward from a points to b; from b, reverse
+        best_face = pass == 0 ? i : static_cast<int>(a.size()) + i;
       }
     }
   }
   const double length = norm(best);
-  if (depth != nullptr) *depth = best_overlap / length;
-  return (1.0 / length) * best;
+  return {best_face, (1.0 / length) * best, best_overlap / length};
+}
+
+Vec2 minimum_penetration_axis(std::span<const Vec2> a, std::span<const Vec2> b, double* depth) {
+  const LeastOverlapFace least = least_overlap_face(a, b);
+  if (depth != nullptr) *depth = least.depth;
+  return least.normal;
 }
 
 }  // namespace kerf

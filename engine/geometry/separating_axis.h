@@ -14,11 +14,23 @@ namespace kerf {
 bool separated_along_centre_line(std::span<const Vec2> a, Vec2 center_a,
                                  std::span<const Vec2> b, Vec2 center_b);
 
+// True if every vertex of q is strictly outside p's edge p[edge] -> p[edge + 1].
+bool face_separates(std::span<const Vec2> p, int edge, std::span<const Vec2> q);
+
 // The full test over every face normal of both polygons: true iff they are strictly apart.
 bool separated_on_any_face_axis(std::span<const Vec2> a, std::span<const Vec2> b);
 
-// The face normal (unit, over both polygons) along which a and b overlap least, oriented from
-// a towards b; `depth` receives that overlap. The classic collision-detection normal.
+// The face (over both polygons) along which a and b overlap least: a's edges numbered 0 to
+// n - 1, then b's n to n + m - 1; its normal (unit, oriented from a towards b); and the
+// overlap along it, negative when that face separates them (then by the widest margin).
+struct LeastOverlapFace {
+  int face = 0;
+  Vec2 normal;
+  double depth = 0.0;
+};
+LeastOverlapFace least_overlap_face(std::span<const Vec2> a, std::span<const Vec2> b);
+
+// The normal of least_overlap_face, with its depth: the classic collision-detection normal.
 Vec2 minimum_penetration_axis(std::span<const Vec2> a, std::span<const Vec2> b, double* depth);
 
 }  // namespace kerf
