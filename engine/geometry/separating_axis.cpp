@@ -42,15 +42,6 @@ bool separated_along_centre_line(std::span<const Vec2> a, Vec2 center_a,
   return extreme_projection<true>(a, d) < extreme_projection<false>(b, d);
 }
 
-bool face_separates(std::span<const Vec2> p, int edge, std::span<const Vec2> q) {
-  const int n = static_cast<int>(p.size());
-  const Vec2 c = p[edge], e = p[edge + 1 == n ? 0 : edge + 1] - c;
-  for (Vec2 v : q) {
-    if (cross(e, v - c) >= 0.0) return false;
-  }
-  return true;
-}
-
 bool separated_on_any_face_axis(std::span<const Vec2> a, std::span<const Vec2> b) {
   for (int i = 0; i < static_cast<int>(a.size()); ++i) {
     if (face_separates(a, i, b)) return true;

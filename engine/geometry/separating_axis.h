@@ -14,8 +14,16 @@ namespace kerf {
 bool separated_along_centre_line(std::span<const Vec2> a, Vec2 center_a,
                                  std::span<const Vec2> b, Vec2 center_b);
 
-// True if every vertex of q is strictly outside p's edge p[edge] -> p[edge + 1].
-bool face_separates(std::span<const Vec2> p, int edge, std::span<const Vec2> q);
+// True if every vertex of q is strictly outside p's edge p[edge] -> p[edge + 1]. Inline: it is
+// the whole of a remembered reject, which a call layer made 50 % slower (7.0 -> 10.6 ns).
+inline bool face_separates(std::span<const Vec2> p, int edge, std::span<const Vec2> q) {
+  const int n = static_cast<int>(p.size());
+  const Vec2 c = p[edge], e = p[edge + 1 == n ? 0 : edge + 1] - c;
+  for (Vec2 v : q) {
+    if (cross(e, v - c) >= 0.0) return false;
+  }
+  return true;
+}
 
 // The full test over every face normal of both polygons: true iff they are strictly apart.
 bool separated_on_any_face_axis(std::span<const Vec2> a, std::span<const Vec2> b);
