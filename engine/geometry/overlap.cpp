@@ -42,10 +42,14 @@ void set_normal(const PlacedPolygon& a, const PlacedPolygon& b,
   out.tangent = perp(out.normal);
 }
 
-bool remembered_face_separates(std::span<const Vec2> a, std::span<const Vec2> b, int face) {
+// The remembered face's test, on polygons already placed (kMoved false) or to be moved by their
+// offsets (kMoved true).
+template <bool kMoved>
+[[gnu::always_inline]] inline bool remembered_face_holds(std::span<const Vec2> a, Vec2 offset_a,
+                                                        std::span<const Vec2> b, Vec2 offset_b, int face) {
   const int n = static_cast<int>(a.size()), m = static_cast<int>(b.size());
-  if (face < n) return face_separates(a, face, b);
-  if (face < n + m) return face_separates(b, face - n, a);
+  if (face < n) return detail::face_separates<kMoved>(a, offset_a, face, b, offset_b);
+  if (face < n + m) return detail::face_separates<kMoved>(b, offset_b, face - n, a, offset_a);
   return false;  // remembered from before a body changed shape
 }
 
@@ -125,10 +129,15 @@ Overlap apart_along_a_face() {
 
 Overlap compute_overlap(const PlacedPolygon& a, const PlacedPolygon& b, SeparationMemory& memory) {
   if (memory.face >= 0 && overlaps(a.box, b.box) &&
-      remembered_face_separates(a.polygon.vertices(), b.polygon.vertices(), memory.face)) {
+      remembered_face_holds<false>(a.polygon.vertices(), {}, b.polygon.vertices(), {}, memory.face)) {
     return apart_along_a_face();
   }
   return compute_and_remember(a, b, memory);
+}
+
+bool remembered_face_separates(std::span<const Vec2> a, Vec2 offset_a, std::span<const Vec2> b,
+                               Vec2 offset_b, const SeparationMemory& memory) {
+  return memory.face >= 0 && remembered_face_holds<true>(a, offset_a, b, offset_b, memory.face);
 }
 
 }  // namespace kerf

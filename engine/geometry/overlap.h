@@ -91,11 +91,23 @@ Overlap compute_overlap(const PlacedPolygon& a, const PlacedPolygon& b);
 struct SeparationMemory {
   // < 0: none; below a's vertex count: a's edge `face`; else b's edge `face - a.size()`.
   int face = -1;
+
+  void forget() { face = -1; }
 };
 
 // compute_overlap, trying the remembered face first. A pair found apart (its boxes overlapping)
 // remembers the face that separates it by the widest margin; any other outcome but a box
 // reject forgets it.
 Overlap compute_overlap(const PlacedPolygon& a, const PlacedPolygon& b, SeparationMemory& memory);
+
+// The remembering call's first test on its own, for a caller that holds each polygon in its own
+// frame: a and b placed by adding offset_a and offset_b to every vertex (as
+// ConvexPolygon::translated does). True if a face is remembered and still separates them: the
+// verdict compute_overlap reaches on the translated copies (an offset of zero can flip the sign of
+// a zero, which moves no verdict). Boxes are the caller's to test first. A caller that asks this
+// first makes copies only of the pairs that fail it, and forgets the face before it calls
+// compute_overlap, which would otherwise test it again.
+bool remembered_face_separates(std::span<const Vec2> a, Vec2 offset_a, std::span<const Vec2> b,
+                               Vec2 offset_b, const SeparationMemory& memory);
 
 }  // namespace kerf

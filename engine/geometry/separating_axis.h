@@ -14,15 +14,33 @@ namespace kerf {
 bool separated_along_centre_line(std::span<const Vec2> a, Vec2 center_a,
                                  std::span<const Vec2> b, Vec2 center_b);
 
-// True if every vertex of q is strictly outside p's edge p[edge] -> p[edge + 1]. Inline: it is
-// the whole of a remembered reject, which a call layer made 50 % slower (7.0 -> 10.6 ns).
-inline bool face_separates(std::span<const Vec2> p, int edge, std::span<const Vec2> q) {
+// True if every vertex of q is strictly outside p's edge p[edge] -> p[edge + 1]. The second form
+// is for polygons held in their own frames: every vertex is first moved by its polygon's offset,
+// the sum ConvexPolygon::translated forms, so that the verdict is the one on translated copies.
+// Inline: it is the whole of a remembered reject, which a call layer made 50 % slower.
+namespace detail {
+template <bool kMoved>
+[[gnu::always_inline]] inline bool face_separates(std::span<const Vec2> p, Vec2 p_offset, int edge,
+                                                  std::span<const Vec2> q, Vec2 q_offset) {
+  const auto moved = [](Vec2 v, Vec2 offset) {
+    if constexpr (kMoved) return v + offset;
+    return v;
+  };
   const int n = static_cast<int>(p.size());
-  const Vec2 c = p[edge], e = p[edge + 1 == n ? 0 : edge + 1] - c;
+  const Vec2 c = moved(p[edge], p_offset), e = moved(p[edge + 1 == n ? 0 : edge + 1], p_offset) - c;
   for (Vec2 v : q) {
-    if (cross(e, v - c) >= 0.0) return false;
+    if (cross(e, moved(v, q_offset) - c) >= 0.0) return false;
   }
   return true;
+}
+}  // namespace detail
+
+inline bool face_separates(std::span<const Vec2> p, int edge, std::span<const Vec2> q) {
+  return detail::face_separates<false>(p, {}, edge, q, {});
+}
+inline bool face_separates(std::span<const Vec2> p, Vec2 p_offset, int edge, std::span<const Vec2> q,
+                           Vec2 q_offset) {
+  return detail::face_separates<true>(p, p_offset, edge, q, q_offset);
 }
 
 // The full test over every face normal of both polygons: true iff they are strictly apart.

@@ -50,6 +50,14 @@ void World::compute_contact_forces() {
       if (p.active) end_contact(p);
       continue;
     }
+    // A pair kept apart by its remembered face (most pairs whose boxes overlap) is settled on
+    // the shapes as they are, with the frame's offsets added on the fly: no copies.
+    if (remembered_face_separates(rotated_shape_[i].vertices(), ci, rotated_shape_[j].vertices(), cj,
+                                  p.separation)) {
+      if (p.active) end_contact(p);
+      continue;
+    }
+    p.separation.forget();
     const PlacedPolygon a{i_smaller ? rotated_shape_[i] : rotated_shape_[i].translated(ci), ci, box_i};
     const PlacedPolygon b{i_smaller ? rotated_shape_[j].translated(cj) : rotated_shape_[j], cj, box_j};
     const Overlap o = compute_overlap(a, b, p.separation);

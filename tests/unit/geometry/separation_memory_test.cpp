@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 
+#include "geometry/separating_axis.h"
 #include "polygon_fixtures.h"
 
 namespace kerf {
@@ -83,6 +84,62 @@ TEST(SeparationMemory, AFaceThatNoLongerSeparatesIsForgotten) {
   const Overlap pressed = compute_overlap(PlacedPolygon::from(square), PlacedPolygon::from(regular_polygon(6, 1.0, {1.4, 1.4})), memory);
   EXPECT_TRUE(pressed.overlapping());
   EXPECT_EQ(memory.face, -1);
+}
+
+// The world holds each shape in its own frame and asks remembered_face_separates with the offsets
+// into the pair's frame (one of them zero), so as to make no copies. Its verdict must be the one
+// that compute_overlap reaches on the translated copies, to the bit: checked at random offsets,
+// and on the edge of the verdict, with b moved in by its margin and an ulp-scale nudge either way.
+TEST(SeparationMemory, TheVerdictOnShapesInTheirOwnFramesIsTheOneOnTranslatedCopies) {
+  std::mt19937_64 rng(22);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uniform_int_distribution<int> nudge(-4, 4);
+  int held = 0, failed = 0;
+  // The reference: the remembered face tested on translated copies, which is what
+  // compute_overlap(copy_a, copy_b, memory) tries first.
+  const auto check = [&](const ConvexPolygon& a, Vec2 offset_a, const ConvexPolygon& b, Vec2 offset_b,
+                         const SeparationMemory& memory) {
+    const ConvexPolygon copy_a = a.translated(offset_a), copy_b = b.translated(offset_b);
+    const int n = a.size();
+    const bool on_copies = memory.face < n
+                               ? face_separates(copy_a.vertices(), memory.face, copy_b.vertices())
+                               : face_separates(copy_b.vertices(), memory.face - n, copy_a.vertices());
+    const bool in_frames = remembered_face_separates(a.vertices(), offset_a, b.vertices(), offset_b, memory);
+    EXPECT_EQ(in_frames, on_copies);
+    (in_frames ? held : failed) += 1;
+  };
+  for (int trial = 0; trial < 4000; ++trial) {
+    const ConvexPolygon a = testing::random_convex_polygon(rng, {0, 0}, 1.0);
+    const ConvexPolygon b = testing::random_convex_polygon(rng, {1.6 * u(rng), 1.6 * u(rng)}, 1.0);
+    SeparationMemory memory;
+    compute_overlap(PlacedPolygon::from(a), PlacedPolygon::from(b), memory);
+    if (memory.face < 0) continue;
+    // As the world calls it: the frame on one of the two, the other moved by a large offset.
+    const Vec2 far{1e3 * u(rng), 1e3 * u(rng)};
+    const bool a_in_frame = trial % 2 == 0;
+    const Vec2 offset_a = a_in_frame ? Vec2{} : far, offset_b = a_in_frame ? far : Vec2{};
+    check(a.translated(-offset_a), offset_a, b.translated(-offset_b), offset_b, memory);
+    // On the edge of the verdict: b moved in along the face's normal by its margin, then nudged.
+    const int n = a.size();
+    const bool of_a = memory.face < n;
+    const ConvexPolygon& p = of_a ? a : b;
+    const int f = of_a ? memory.face : memory.face - n;
+    const Vec2 e = p[(f + 1) % p.size()] - p[f];
+    const Vec2 inward = (1.0 / norm(e)) * perp(e);  // into p
+    const double margin = remembered_margin(a, b, memory.face);
+    const Vec2 move = (margin * (1 + 1e-15 * nudge(rng))) * (of_a ? inward : -inward);
+    const ConvexPolygon b_edge = b.translated(move);
+    check(a.translated(-offset_a), offset_a, b_edge.translated(-offset_b), offset_b, memory);
+    if (HasFailure()) FAIL() << "trial " << trial;
+  }
+  EXPECT_GT(held, 500);
+  EXPECT_GT(failed, 100);  // the edge cases go both ways
+  // No face remembered, or one no polygon has: never separates.
+  const ConvexPolygon a = testing::square({0, 0}, 1), b = testing::square({3, 0}, 1);
+  EXPECT_FALSE(remembered_face_separates(a.vertices(), {}, b.vertices(), {}, SeparationMemory{}));
+  EXPECT_FALSE(remembered_face_separates(a.vertices(), {}, b.vertices(), {}, SeparationMemory{8}));
+  EXPECT_TRUE(remembered_face_separates(a.vertices(), {}, b.vertices(), {}, SeparationMemory{1}));
+  EXPECT_FALSE(remembered_face_separates(a.vertices(), {5, 0}, b.vertices(), {}, SeparationMemory{1}));
 }
 
 }  // namespace
