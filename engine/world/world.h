@@ -86,6 +86,23 @@ struct WorldCheckpoint {
   std::vector<std::vector<double>> observer_states;
 };
 
+// How the pairs of the contact list were settled, summed over every force evaluation since
+// the world was made: what the overlap kernel's speeds (kerf-bench's BM_*Pair) come to in a run.
+// A pair that stays apart is settled by its remembered face; the kernel's cold path runs for a
+// pair first met with overlapping boxes, and again when the face that separates it changes.
+struct PairOutcomes {
+  long long boxes_apart = 0;       // the boxes do not overlap
+  long long remembered_apart = 0;  // the remembered separating face still holds
+  long long found_apart = 0;       // apart or touching, found by the kernel's cold path
+  long long overlapping = 0;       // a contact
+
+  // Of the pairs found apart with their boxes overlapping, the share the cold path settled.
+  double cold_share_of_apart() const {
+    const long long apart = found_apart + remembered_apart;
+    return apart > 0 ? static_cast<double>(found_apart) / static_cast<double>(apart) : 0.0;
+  }
+};
+
 struct PairListStats {
   long long rebuilds = 0;
   size_t pairs = 0;
@@ -160,6 +177,7 @@ class World {
   // The largest overlap seen so far, as a fraction of the smaller body's area.
   double max_overlap_fraction() const { return max_overlap_fraction_; }
   PairListStats pair_list_stats() const { return {rebuilds_, pairs_.size()}; }
+  const PairOutcomes& pair_outcomes() const { return pair_outcomes_; }
   // Rebuilds the pair list now (results do not depend on when it is rebuilt: tested).
   void rebuild_pair_list();
 
@@ -230,6 +248,7 @@ class World {
   StepErrorEstimate max_error_;
   double max_overlap_fraction_ = 0.0;
   StepProfile profile_;
+  PairOutcomes pair_outcomes_;
 };
 
 }  // namespace kerf

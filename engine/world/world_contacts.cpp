@@ -47,6 +47,7 @@ void World::compute_contact_forces() {
     const Aabb box_i = shifted(rotated_box_[i], ci);
     const Aabb box_j = shifted(rotated_box_[j], cj);
     if (!overlaps(box_i, box_j)) {
+      ++pair_outcomes_.boxes_apart;
       if (p.active) end_contact(p);
       continue;
     }
@@ -54,6 +55,7 @@ void World::compute_contact_forces() {
     // the shapes as they are, with the frame's offsets added on the fly: no copies.
     if (remembered_face_separates(rotated_shape_[i].vertices(), ci, rotated_shape_[j].vertices(), cj,
                                   p.separation)) {
+      ++pair_outcomes_.remembered_apart;
       if (p.active) end_contact(p);
       continue;
     }
@@ -62,9 +64,11 @@ void World::compute_contact_forces() {
     const PlacedPolygon b{i_smaller ? rotated_shape_[j].translated(cj) : rotated_shape_[j], cj, box_j};
     const Overlap o = compute_overlap(a, b, p.separation);
     if (!o.overlapping()) {
+      ++pair_outcomes_.found_apart;
       if (p.active) end_contact(p);
       continue;
     }
+    ++pair_outcomes_.overlapping;
     // Relative to the smaller body that moves: a grain may press deep into a small fixed piece
     // of the surface (its neighbours carry it), but not into another grain.
     const bool i_moves = specs_[i].kind != BodyKind::kFixed, j_moves = specs_[j].kind != BodyKind::kFixed;

@@ -34,6 +34,8 @@ void BM_ReferenceScene(benchmark::State& state) {
   const double steps = static_cast<double>(state.iterations());
   state.counters["steps_per_second"] = benchmark::Counter(steps, benchmark::Counter::kIsRate);
   state.counters["sim_us_per_wall_second"] = benchmark::Counter(steps * world.dt() * 1e6, benchmark::Counter::kIsRate);
+  // How much BM_RejectPair (the kernel's cold path) counts in a run; the rest is remembered.
+  state.counters["cold_share_of_apart"] = world.pair_outcomes().cold_share_of_apart();
 
   // The shares, from a profiled copy over the same stretch.
   World profiled = make_reference(true);

@@ -21,6 +21,8 @@ void run_cell(benchmark::State& state, ShearCellSpec spec) {
       benchmark::Counter(steps * spec.grains, benchmark::Counter::kIsRate);
   state.counters["contacts_per_grain"] =
       static_cast<double>(world.contacts().size()) / spec.grains;
+  // How much BM_RejectPair (the kernel's cold path) counts in a run; the rest is remembered.
+  state.counters["cold_share_of_apart"] = world.pair_outcomes().cold_share_of_apart();
 }
 
 void BM_ShearCell(benchmark::State& state) {

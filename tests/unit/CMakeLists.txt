@@ -37,6 +37,7 @@ kerf_unit_test(test_world
   world/fracture_run_test.cpp
   world/gas_energy_test.cpp
   world/oblique_impact_test.cpp
+  world/pair_outcomes_test.cpp
   world/periodic_seam_test.cpp
   world/stress_test.cpp
 )
