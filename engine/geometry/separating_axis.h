@@ -14,10 +14,11 @@ namespace kerf {
 bool separated_along_centre_line(std::span<const Vec2> a, Vec2 center_a,
                                  std::span<const Vec2> b, Vec2 center_b);
 
-// True if every vertex of q is strictly outside p's edge p[edge] -> p[edge + 1]. The second form
-// is for polygons held in their own frames: every vertex is first moved by its polygon's offset,
-// the sum ConvexPolygon::translated forms, so that the verdict is the one on translated copies.
-// Inline: it is the whole of a remembered reject, which a call layer made 50 % slower.
+// True if every vertex of q is strictly outside p's edge p[edge] -> p[edge + 1]. The detail form
+// with kMoved is for polygons held in their own frames (remembered_face_separates): every vertex
+// is first moved by its polygon's offset, the sum ConvexPolygon::translated forms, so that the
+// verdict is the one on translated copies. Inline: it is the whole of a remembered reject, which
+// a call layer made 50 % slower.
 namespace detail {
 template <bool kMoved>
 [[gnu::always_inline]] inline bool face_separates(std::span<const Vec2> p, Vec2 p_offset, int edge,
@@ -37,10 +38,6 @@ template <bool kMoved>
 
 inline bool face_separates(std::span<const Vec2> p, int edge, std::span<const Vec2> q) {
   return detail::face_separates<false>(p, {}, edge, q, {});
-}
-inline bool face_separates(std::span<const Vec2> p, Vec2 p_offset, int edge, std::span<const Vec2> q,
-                           Vec2 q_offset) {
-  return detail::face_separates<true>(p, p_offset, edge, q, q_offset);
 }
 
 // The full test over every face normal of both polygons: true iff they are strictly apart.
