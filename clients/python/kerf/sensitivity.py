@@ -106,13 +106,17 @@ def event_totals(record):
             "followers": followers}
 
 
+# The fields a run row takes from kerf-sim's result as they are, with their types for reading
+# them back from runs.csv (the event totals are read again from the record instead).
+RESULT_FIELDS = {"removal_rate_m_per_s": float, "removal_rate_stderr_m_per_s": float,
+                 "max_overlap_fraction": float, "stop_reason": str, "wall_s": float}
+
+
 def run_row(name, seed, result, record):
     return {"variant": name, "seed": seed, "sim_time_s": result["sim_time_s"],
             "window_m": result["scene"]["window"]["length_um"] * 1e-6,
-            **event_totals(record), "removal_rate_m_per_s": result["removal_rate_m_per_s"],
-            "removal_rate_stderr_m_per_s": result["removal_rate_stderr_m_per_s"],
-            "max_overlap_fraction": result["max_overlap_fraction"], "stop_reason": result["stop_reason"],
-            "wall_s": result["wall_s"], "error": result["error"] or ""}
+            **event_totals(record), **{key: result[key] for key in RESULT_FIELDS},
+            "error": result["error"] or ""}
 
 
 def between_runs_log_stderr(rows):
@@ -233,10 +237,7 @@ def reanalysed(out):
         r = {"variant": k["variant"], "seed": int(k["seed"]), "sim_time_s": float(k["sim_time_s"]),
              "window_m": float(k["window_m"])}
         r.update(event_totals(record_path(out, r["variant"], r["seed"])))
-        for key in ("removal_rate_m_per_s", "removal_rate_stderr_m_per_s", "max_overlap_fraction"):
-            r[key] = float(k[key])
-        r["stop_reason"] = k["stop_reason"]
-        r["wall_s"] = float(k["wall_s"])
+        r.update({key: kind(k[key]) for key, kind in RESULT_FIELDS.items()})
         r["error"] = k.get("error", "")
         rows.append(r)
     return rows
