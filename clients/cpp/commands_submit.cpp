@@ -46,7 +46,8 @@ int run_submit(const Command& command) {
     return kExitOk;
   }
   // The id first, on stderr: after a Ctrl-C, `kerf watch JOB` re-attaches.
-  std::fprintf(stderr, "job %s%s\n", job.job_id().c_str(), job.cached() ? " (cached)" : "");
+  std::fprintf(stderr, "job %s%s%s\n", job.job_id().c_str(), job.cached() ? " (cached)" : "",
+               job.attached() ? " (attached)" : "");
   JobOutcome outcome;
   outcome.job = job;
   if (const grpc::Status status = follow_job(*connection.stub, job.job_id(), outcome);

@@ -60,6 +60,7 @@ std::string submitted_json(const kerf::v1::Job& job) {
   w.key("job_id").string(job.job_id());
   w.key("hash").string(job.hash());
   w.key("cached").boolean(job.cached());
+  w.key("attached").boolean(job.attached());
   w.end_object();
   return w.str();
 }

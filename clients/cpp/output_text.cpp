@@ -43,6 +43,7 @@ std::string submitted_text(const kerf::v1::Job& job) {
   std::string out = job.job_id();
   out.push_back('\n');
   if (job.cached()) out.append("cached\n");
+  if (job.attached()) out.append("attached\n");
   return out;
 }
 

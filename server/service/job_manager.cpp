@@ -163,8 +163,13 @@ Job JobManager::submit(const kerf::v1::SubmitRequest& request) {
     }
     std::lock_guard lock(mutex_);
     if (stopping_) throw ServiceError(ErrorKind::kUnavailable, "the server is shutting down; submit again after it restarts");
-    // Identical work in flight runs once: attach to the job that has it.
-    if (auto it = in_flight_.find(job.hash()); it != in_flight_.end()) return active_.at(it->second)->job;
+    // Identical work in flight runs once: attach to the job that has it, and say so (the
+    // answer is the only place `attached` is set: the job itself is not changed).
+    if (auto it = in_flight_.find(job.hash()); it != in_flight_.end()) {
+      Job joined = active_.at(it->second)->job;
+      joined.set_attached(true);
+      return joined;
+    }
     const std::size_t waiting = queue_.size();
     if (waiting >= config_.limits.max_queued) {
       throw ServiceError(ErrorKind::kResourceExhausted, "queue: " + std::to_string(waiting) +

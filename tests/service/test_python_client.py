@@ -131,6 +131,17 @@ def test_the_same_physics_resubmitted_is_a_cache_hit(client, kerf_sim):
     assert client.submit(FLUID, overrides=SHORT, seed=63).hash != first.hash
 
 
+def test_a_submit_of_work_in_flight_attaches_to_it_and_says_so(client):
+    first = client.submit(FLUID, overrides=LONG, seed=64, labels={"by": "first"})
+    assert first.attached is False and first.state in ("QUEUED", "RUNNING")
+    second = client.submit(FLUID, overrides=LONG, seed=64, labels={"by": "second"}, priority=5)
+    assert second.attached is True and second.cached is False
+    assert second.id == first.id and second.labels == {"by": "first"}  # the job's, not the submit's
+    assert second.refresh().attached is True  # what the submit was told stays with the handle
+    assert client.job(first.id).attached is False  # a Get is not a submit
+    assert first.cancel().state == "CANCELLED"
+
+
 def test_a_sweep_with_replicas_its_preston_fit_and_a_rerun_from_the_cache(client, tmp_path):
     import io
 
@@ -311,7 +322,8 @@ def test_python_m_kerf_speaks_like_the_cpp_cli(server, request, tmp_path):
     assert outcome["state"] == "SUCCEEDED" and outcome["cached"] is False and outcome["error"] is None
     assert all(key in outcome["result"] for key in CONTRACT)
     again = json.loads(py("submit", str(FLUID), "--set", "run.sim_time_s=2e-6", "--set", "seed=67", "--json").stdout)
-    assert set(again) == {"job_id", "hash", "cached"} and again["cached"] is True
+    assert set(again) == {"job_id", "hash", "cached", "attached"} and again["cached"] is True
+    assert again["attached"] is False
     assert again["hash"] == outcome["hash"]
     # The same object as the C++ client prints for the job.
     ours = py("result", outcome["job_id"], "--json")

@@ -90,6 +90,7 @@ def test_concurrent_identical_submits_run_once(kerf, server):
     with concurrent.futures.ThreadPoolExecutor(4) as pool:
         jobs = list(pool.map(lambda _: submit(kerf, server, *SHORT, "--set", "seed=21"), range(4)))
     assert len({j["job_id"] for j in jobs}) == 1, jobs
+    assert sorted(j["attached"] for j in jobs) == [False, True, True, True]  # one queued it
     assert kerf(server, "cancel", blocker["job_id"]).returncode == 0
     done = as_json(kerf(server, "watch", jobs[0]["job_id"], "--json"))
     assert done["state"] == "SUCCEEDED"

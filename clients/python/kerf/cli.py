@@ -108,12 +108,16 @@ def dumps(value):
     return json.dumps(json_safe(value))
 
 
-def submitted_json(job):
+def job_key_json(job):
     return {"job_id": job.id, "hash": job.hash, "cached": job.cached}
 
 
+def submitted_json(job):
+    return {**job_key_json(job), "attached": job.attached}
+
+
 def outcome_json(job, result):
-    return {**submitted_json(job), "state": job.state, "error": job.error or None,
+    return {**job_key_json(job), "state": job.state, "error": job.error or None,
             "result": result if job.state == "SUCCEEDED" else None}
 
 
@@ -215,6 +219,15 @@ def print_outcome(a, job, result):
     return EXIT_OK if job.state == "SUCCEEDED" else EXIT_JOB_FAILED
 
 
+def submitted_text(job):
+    """The id, then 'cached' or 'attached' on a line of its own, as `kerf submit` prints it."""
+    return job.id + ("\ncached" if job.cached else "") + ("\nattached" if job.attached else "")
+
+
+def submit_remark(job):
+    return (" (cached)" if job.cached else "") + (" (attached)" if job.attached else "")
+
+
 # --- verbs ----------------------------------------------------------------------------------
 
 def cmd_submit(client, a):
@@ -222,9 +235,9 @@ def cmd_submit(client, a):
                         labels=dict(key_value(s, "--label") for s in a.label), snapshot_interval_s=a.snapshots,
                         skip_cache=a.no_cache)
     if not a.watch:
-        print(dumps(submitted_json(job)) if a.json else job.id + ("\ncached" if job.cached else ""))
+        print(dumps(submitted_json(job)) if a.json else submitted_text(job))
         return EXIT_OK
-    print(f"job {job.id}{' (cached)' if job.cached else ''}", file=sys.stderr)
+    print(f"job {job.id}{submit_remark(job)}", file=sys.stderr)
     return print_outcome(a, *follow(job))
 
 

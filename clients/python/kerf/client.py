@@ -195,6 +195,9 @@ class Job:
 
     def __init__(self, client, message):
         self._client = client
+        # Submit's answer only: this submit joined identical work already queued or running
+        # (whose labels and priority the job keeps). A later Get does not repeat it.
+        self.attached = message.attached
         self._update(message)
 
     def _update(self, message):
@@ -332,7 +335,8 @@ class Client:
                skip_cache=False, **keyword_overrides):
         """Submits a scene (dict, JSON file or Scene) with overrides by dotted path, as a dict
         (overrides={"wire.speed_m_per_s": 20}) or keywords (wire__speed_m_per_s=20), applied and
-        validated by the server. A cache hit comes back SUCCEEDED with cached=True."""
+        validated by the server. A cache hit comes back SUCCEEDED with cached=True; a scene
+        already queued or running gives that job, with attached=True."""
         request = service_pb2.SubmitRequest(
             scene=scene_message(scene), overrides=override_strings(overrides, **keyword_overrides),
             priority=priority, labels={str(k): str(v) for k, v in (labels or {}).items()},

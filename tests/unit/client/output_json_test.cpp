@@ -18,9 +18,12 @@ kerf::v1::Job job(kerf::v1::JobState::Value state) {
 
 TEST(SubmittedJson, IdHashCached) {
   kerf::v1::Job j = job(kerf::v1::JobState::QUEUED);
-  EXPECT_EQ(submitted_json(j), R"({"job_id":"j-7","hash":"abc123","cached":false})");
+  EXPECT_EQ(submitted_json(j), R"({"job_id":"j-7","hash":"abc123","cached":false,"attached":false})");
   j.set_cached(true);
-  EXPECT_EQ(submitted_json(j), R"({"job_id":"j-7","hash":"abc123","cached":true})");
+  EXPECT_EQ(submitted_json(j), R"({"job_id":"j-7","hash":"abc123","cached":true,"attached":false})");
+  j.set_cached(false);
+  j.set_attached(true);
+  EXPECT_EQ(submitted_json(j), R"({"job_id":"j-7","hash":"abc123","cached":false,"attached":true})");
 }
 
 TEST(OutcomeJson, SucceededEmbedsTheRunResultJsonVerbatim) {
@@ -132,6 +135,9 @@ TEST(SubmittedText, IdFirstThenCached) {
   EXPECT_EQ(submitted_text(j), "j-7\n");
   j.set_cached(true);
   EXPECT_EQ(submitted_text(j), "j-7\ncached\n");
+  j.set_cached(false);
+  j.set_attached(true);
+  EXPECT_EQ(submitted_text(j), "j-7\nattached\n");
 }
 
 }  // namespace

@@ -117,6 +117,9 @@ TEST(JobManager, IdenticalWorkInFlightRunsOnceAndPriorityOrdersTheQueue) {
   const Job low = f.manager.submit(fluid_job(2e-6));
   const Job same = f.manager.submit(fluid_job(2e-6));
   EXPECT_EQ(same.job_id(), low.job_id());  // attached, not queued twice
+  EXPECT_FALSE(low.attached());
+  EXPECT_TRUE(same.attached());             // and told so
+  EXPECT_FALSE(f.manager.get(low.job_id()).attached());  // the job itself is unchanged
   kerf::v1::SubmitRequest urgent = fluid_job(3e-6);
   urgent.set_priority(10);
   const Job high = f.manager.submit(urgent);
