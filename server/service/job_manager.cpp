@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <future>
 #include <random>
 
 #include "io/run_record.h"
@@ -210,7 +211,7 @@ std::vector<Job> JobManager::list(const kerf::v1::ListRequest& request) {
   return jobs;
 }
 
-Job JobManager::cancel(const std::string& job_id) {
+std::optional<Job> JobManager::cancel(const std::string& job_id, CancelAnswer answer) {
   std::shared_ptr<Active> active;
   {
     std::unique_lock lock(mutex_);
@@ -221,11 +222,11 @@ Job JobManager::cancel(const std::string& job_id) {
     }
     active = it->second;
     if (active->running) {
-      // The worker stops within 256 steps and records the job as cancelled.
+      // The worker stops within 256 steps, records the job as cancelled, then answers.
       active->cancel_requested = true;
+      active->cancel_answers.push_back(std::move(answer));
       active->stop = true;
-      job_done_.wait_for(lock, std::chrono::seconds(10), [&] { return !active_.contains(job_id); });
-      return active->job;
+      return std::nullopt;
     }
     active->job.set_state(JobState::CANCELLED);
     active->job.set_finished_unix_s(unix_now_s());
@@ -236,6 +237,15 @@ Job JobManager::cancel(const std::string& job_id) {
   }
   active->feed->finish(active->job, std::nullopt);
   return active->job;
+}
+
+Job JobManager::cancel(const std::string& job_id) {
+  std::promise<Job> answered;
+  std::future<Job> later = answered.get_future();
+  if (std::optional<Job> now = cancel(job_id, [&answered](const Job& job) { answered.set_value(job); })) {
+    return *now;
+  }
+  return later.get();
 }
 
 kerf::v1::ResultResponse JobManager::result(const std::string& job_id) {
@@ -387,6 +397,8 @@ void JobManager::run_job(const std::shared_ptr<Active>& active) {
 
   std::optional<kerf::v1::RunResult> message;
   bool requeued = false;
+  std::vector<CancelAnswer> cancel_answers;
+  Job final_job;
   {
     std::lock_guard lock(mutex_);
     Job& done = active->job;
@@ -445,9 +457,11 @@ void JobManager::run_job(const std::shared_ptr<Active>& active) {
       active_.erase(done.job_id());
       in_flight_.erase(done.hash());
     }
+    cancel_answers.swap(active->cancel_answers);
+    final_job = done;
   }
-  job_done_.notify_all();
-  if (!requeued) active->feed->finish(active->job, std::move(message));
+  if (!requeued) active->feed->finish(final_job, std::move(message));
+  for (const CancelAnswer& answer : cancel_answers) answer(final_job);
 }
 
 }  // namespace kerf::server

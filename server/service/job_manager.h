@@ -10,6 +10,7 @@
 
 #include <atomic>
 #include <condition_variable>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -48,6 +49,14 @@ class JobManager {
   kerf::v1::Job submit(const kerf::v1::SubmitRequest& request);
   kerf::v1::Job get(const std::string& job_id);
   std::vector<kerf::v1::Job> list(const kerf::v1::ListRequest& request);
+  // Cancels a queued or running job; a finished one is answered as it is (kNotFound if the
+  // server does not know the id). A queued or finished job is returned at once. A running one
+  // returns nothing: its worker stops the run (within 256 steps), records it CANCELLED and
+  // then calls `answer` with it, on the worker's thread, so that no caller (a gRPC thread)
+  // waits for the engine.
+  using CancelAnswer = std::function<void(const kerf::v1::Job&)>;
+  std::optional<kerf::v1::Job> cancel(const std::string& job_id, CancelAnswer answer);
+  // The same, waiting for a running job's answer.
   kerf::v1::Job cancel(const std::string& job_id);
   kerf::v1::ResultResponse result(const std::string& job_id);
   std::vector<kerf::v1::ResultRow> query(const kerf::v1::QueryResultsRequest& request);
@@ -66,6 +75,7 @@ class JobManager {
     std::shared_ptr<JobFeed> feed = std::make_shared<JobFeed>();
     std::atomic<bool> stop{false};
     bool cancel_requested = false;
+    std::vector<CancelAnswer> cancel_answers;  // of cancels waiting for the run to stop
     bool running = false;
   };
   struct QueueEntry {
@@ -89,7 +99,6 @@ class JobManager {
   JobManagerConfig config_;
   mutable std::mutex mutex_;
   std::condition_variable work_ready_;
-  std::condition_variable job_done_;  // a job left active_ (cancel waits for its worker)
   std::map<std::string, std::shared_ptr<Active>> active_;  // queued or running, by id
   std::map<std::string, std::string> in_flight_;           // hash -> job id
   std::vector<QueueEntry> queue_;                          // a heap

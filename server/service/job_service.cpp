@@ -48,12 +48,26 @@ grpc::ServerUnaryReactor* JobService::List(grpc::CallbackServerContext* context,
   });
 }
 
+// A running job is answered by its worker once the run has stopped: this thread, one of gRPC's,
+// does not wait for the engine.
 grpc::ServerUnaryReactor* JobService::Cancel(grpc::CallbackServerContext* context,
                                              const kerf::v1::CancelRequest* request, kerf::v1::Job* response) {
-  return answer(context, [&] {
+  grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
+  bool answered_now = true;
+  const grpc::Status status = guarded([&] {
     require_job_id(request->job_id());
-    *response = manager_.cancel(request->job_id());
+    std::optional<kerf::v1::Job> now = manager_.cancel(request->job_id(), [reactor, response](const kerf::v1::Job& job) {
+      *response = job;
+      reactor->Finish(grpc::Status::OK);
+    });
+    if (now) {
+      *response = std::move(*now);
+    } else {
+      answered_now = false;
+    }
   });
+  if (answered_now) reactor->Finish(status);
+  return reactor;
 }
 
 grpc::ServerUnaryReactor* JobService::GetResult(grpc::CallbackServerContext* context,

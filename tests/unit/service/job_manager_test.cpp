@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <future>
 #include <thread>
 
 #include "run/model_version.h"
@@ -145,6 +146,28 @@ TEST(JobManager, CancelsQueuedAndRunningJobs) {
   EXPECT_EQ(f.manager.running(), 0u);
   // A cancelled run is no result: the same physics runs when asked again.
   EXPECT_FALSE(f.manager.submit(fluid_job(3e-6)).cached());
+}
+
+// Cancel's caller is a gRPC thread: for a running job it must not wait for the engine to stop.
+// The worker answers, from its own thread, with the job as recorded.
+TEST(JobManager, ARunningJobsCancelIsAnsweredByItsWorkerNotByTheCaller) {
+  Fixture f("cancel-answer");
+  const Job running = f.manager.submit(fluid_job(1e-3));
+  wait_until(f.manager, running.job_id(), running_with_progress);
+  std::promise<std::pair<Job, std::thread::id>> answered;
+  std::future<std::pair<Job, std::thread::id>> answer = answered.get_future();
+  const std::optional<Job> now = f.manager.cancel(running.job_id(), [&answered](const Job& job) {
+    answered.set_value({job, std::this_thread::get_id()});
+  });
+  EXPECT_FALSE(now.has_value());
+  const auto [job, thread] = answer.get();
+  EXPECT_EQ(job.state(), JobState::CANCELLED);
+  EXPECT_NE(thread, std::this_thread::get_id());
+  EXPECT_EQ(f.manager.get(running.job_id()).state(), JobState::CANCELLED);  // recorded before the answer
+  // A finished job is answered at once, and the callback is not kept.
+  const std::optional<Job> again = f.manager.cancel(running.job_id(), [](const Job&) { ADD_FAILURE(); });
+  ASSERT_TRUE(again.has_value());
+  EXPECT_EQ(again->state(), JobState::CANCELLED);
 }
 
 void expect_refused(JobManager& manager, const kerf::v1::SubmitRequest& request, ErrorKind kind,
