@@ -12,12 +12,13 @@ namespace {
 const char* const kUsage =
     "usage: kerf-server [--listen HOST:PORT] [--db FILE] [--data-dir DIR] [--workers N]\n"
     "                   [--max-queue N] [--max-grains N] [--max-sim-time SECONDS]\n"
-    "                   [--checkpoint-interval SECONDS]\n"
+    "                   [--max-query-rows N] [--checkpoint-interval SECONDS]\n"
     "  --listen      where to serve gRPC (default 127.0.0.1:50051; port 0 picks a free one)\n"
     "  --db          the SQLite database: job queue and result store (default kerf.db)\n"
     "  --data-dir    where run records (HDF5) are kept (default kerf-data)\n"
     "  --workers     simulations run at once (default: one per core)\n"
     "  --max-queue, --max-grains, --max-sim-time: limits on what a submit may ask\n"
+    "  --max-query-rows: rows in one QueryResults answer (default 1000; more come in pages)\n"
     "  --checkpoint-interval: wall time between checkpoints of a running job (default 30)\n"
     "SIGTERM or SIGINT stop it; running jobs are checkpointed and go on after a restart.\n";
 
@@ -60,6 +61,8 @@ int parse_server_options(int argc, char** argv, ServerOptions& o) {
       ok = parse_number(value, o.limits.max_grains) && o.limits.max_grains >= 1;
     } else if (flag == "--max-sim-time") {
       ok = parse_number(value, o.limits.max_sim_time_s) && o.limits.max_sim_time_s > 0.0;
+    } else if (flag == "--max-query-rows") {
+      ok = parse_number(value, o.limits.max_query_rows) && o.limits.max_query_rows >= 1;
     } else if (flag == "--checkpoint-interval") {
       ok = parse_number(value, o.checkpoint_interval_s) && o.checkpoint_interval_s >= 0.0;
     } else if (flag == "--http") {

@@ -1,5 +1,5 @@
 // kerf query [--range FIELD=MIN:MAX]... [--grit F500]... [--model-version V|*] [--limit N]
-//            [--json|--csv]
+//            [--json|--csv]: every matching row (or the newest N), fetched page by page
 #include <cstdio>
 
 #include "commands.h"
@@ -22,19 +22,25 @@ int run_query(const Command& command) {
   }
   for (const std::string& grit : command.query.grits) request.add_grits(grit);
   request.set_model_version(command.query.model_version);
-  request.set_limit(command.query.limit);
 
   Connection connection;
   if (const grpc::Status status = connect(command.server, connection); !status.ok()) {
     return report_error(kVerb, status);
   }
-  grpc::ClientContext context;
-  set_unary_deadline(context);
+  // The server answers a page at a time: follow the pages to --limit rows, or to the end.
+  const int wanted = command.query.limit;  // 0: every row
   kerf::v1::QueryResultsResponse response;
-  if (const grpc::Status status = connection.stub->QueryResults(&context, request, &response);
-      !status.ok()) {
-    return report_error(kVerb, status);
-  }
+  do {
+    request.set_limit(wanted > 0 ? wanted - response.rows_size() : 0);
+    grpc::ClientContext context;
+    set_unary_deadline(context);
+    kerf::v1::QueryResultsResponse page;
+    if (const grpc::Status status = connection.stub->QueryResults(&context, request, &page); !status.ok()) {
+      return report_error(kVerb, status);
+    }
+    for (kerf::v1::ResultRow& row : *page.mutable_rows()) *response.add_rows() = std::move(row);
+    request.set_page_token(page.next_page_token());
+  } while (!request.page_token().empty() && (wanted == 0 || response.rows_size() < wanted));
   switch (command.format) {
     case OutputFormat::kJson: std::fprintf(stdout, "%s\n", query_json(response).c_str()); break;
     case OutputFormat::kCsv: std::fputs(query_csv(response).c_str(), stdout); break;

@@ -41,7 +41,7 @@ struct QueryOptions {
   std::vector<RangeSpec> ranges;
   std::vector<std::string> grits;
   std::string model_version;            // "": the server's own; "*": every version
-  std::int32_t limit = 0;
+  std::int32_t limit = 0;               // the newest N rows; 0: every row (page by page)
 };
 
 struct Command {

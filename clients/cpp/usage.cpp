@@ -85,7 +85,8 @@ constexpr std::string_view kQuery =
     "  --grit F500         only this grit; repeatable: any of them\n"
     "  --model-version V   results of model version V ('*': every version; default: the\n"
     "                      server's own)\n"
-    "  --limit N           at most N rows (0: the server's default, 1000)\n"
+    "  --limit N           the newest N rows only (default 0: every row, fetched from the\n"
+    "                      server a page at a time)\n"
     "  --json              a JSON array of rows, each with its scene and result\n"
     "  --csv               CSV with a header row of field names, numbers exact\n";
 

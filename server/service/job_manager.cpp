@@ -259,9 +259,9 @@ kerf::v1::ResultResponse JobManager::result(const std::string& job_id) {
   return response;
 }
 
-std::vector<kerf::v1::ResultRow> JobManager::query(const kerf::v1::QueryResultsRequest& request) {
+kerf::v1::QueryResultsResponse JobManager::query(const kerf::v1::QueryResultsRequest& request) {
   try {
-    return from_store([&] { return store_.query(request, kModelVersion); });
+    return from_store([&] { return store_.query(request, kModelVersion, config_.limits.max_query_rows); });
   } catch (const store::QueryError& e) {
     throw ServiceError(ErrorKind::kInvalidArgument, e.what());
   }

@@ -59,7 +59,8 @@ class JobManager {
   // The same, waiting for a running job's answer.
   kerf::v1::Job cancel(const std::string& job_id);
   kerf::v1::ResultResponse result(const std::string& job_id);
-  std::vector<kerf::v1::ResultRow> query(const kerf::v1::QueryResultsRequest& request);
+  // A page of the result database (Store::query, pages of limits.max_query_rows at most).
+  kerf::v1::QueryResultsResponse query(const kerf::v1::QueryResultsRequest& request);
   // The feed of a job: live while it is queued or running, a finished one otherwise.
   std::shared_ptr<JobFeed> feed(const std::string& job_id);
   // The path of a succeeded job's run record. Throws kNotFound / kFailedPrecondition.

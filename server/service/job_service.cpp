@@ -83,7 +83,7 @@ grpc::ServerUnaryReactor* JobService::QueryResults(grpc::CallbackServerContext* 
                                                    const kerf::v1::QueryResultsRequest* request,
                                                    kerf::v1::QueryResultsResponse* response) {
   return answer(context, [&] {
-    for (kerf::v1::ResultRow& row : manager_.query(*request)) *response->add_rows() = std::move(row);
+    *response = manager_.query(*request);
   });
 }
 

@@ -10,6 +10,7 @@ add_library(kerf_store STATIC
   sqlite_statement.cpp  # RAII prepared statements and transactions, the StoreError text
   schema.cpp            # connection PRAGMAs and the migration steps
   result_columns.cpp    # queryable result columns: field name, column name, value
+  page_token.cpp        # where the next page of a query starts
 )
 target_include_directories(kerf_store PUBLIC ${PROJECT_SOURCE_DIR}/server)
 target_link_libraries(kerf_store PUBLIC kerf_service_proto kerf_scene_spec

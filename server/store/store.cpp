@@ -2,12 +2,14 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iterator>
 #include <string>
 #include <vector>
 
 #include "scene_spec/canonical_json.h"
+#include "store/page_token.h"
 #include "store/result_columns.h"
 #include "store/schema.h"
 #include "store/sqlite_statement.h"
@@ -275,19 +277,35 @@ std::optional<ResultRecord> Store::cached_result(const std::string& hash) {
   return r;
 }
 
-std::vector<v1::ResultRow> Store::query(const v1::QueryResultsRequest& request, const std::string& own_version) {
-  std::lock_guard lock(mutex_);
-  const Filter filter = query_filter(request, own_version);
+v1::QueryResultsResponse Store::query(const v1::QueryResultsRequest& request, const std::string& own_version,
+                                      int max_rows) {
+  Filter filter = query_filter(request, own_version);
+  if (!request.page_token().empty()) {
+    // After the last row of the previous page, in the order below.
+    const PagePosition after = decode_page_token(request.page_token());
+    filter.where.append(" AND (finished_unix_s < ? OR (finished_unix_s = ? AND hash > ?))");
+    filter.values.emplace_back(after.finished_unix_s);
+    filter.values.emplace_back(after.finished_unix_s);
+    filter.values.emplace_back(after.hash);
+  }
+  const int page = request.limit() > 0 ? std::min(request.limit(), max_rows) : max_rows;
   std::string sql =
       "SELECT hash, model_version, job_id, scene, result, host, finished_unix_s, artifact_bytes FROM results WHERE ";
   sql.append(filter.where).append(" ORDER BY finished_unix_s DESC, hash LIMIT ?");
+  std::lock_guard lock(mutex_);
   Statement s(db_, path_, sql);
   for (const detail::ColumnValue& value : filter.values) bind_value(s, value);
-  s.bind_int(request.limit() > 0 ? request.limit() : 1000);
+  s.bind_int(page + 1);  // one more than the page: whether there is a next one
 
-  std::vector<v1::ResultRow> rows;
+  v1::QueryResultsResponse response;
+  auto& rows = *response.mutable_rows();
   while (s.step()) {
-    v1::ResultRow& row = rows.emplace_back();
+    if (rows.size() == page) {
+      const v1::ResultRow& last = rows[page - 1];
+      response.set_next_page_token(encode_page_token({last.finished_unix_s(), last.hash()}));
+      break;
+    }
+    v1::ResultRow& row = *rows.Add();
     row.set_hash(s.column_text(0));
     row.set_model_version(s.column_text(1));
     row.set_job_id(s.column_text(2));
@@ -297,7 +315,7 @@ std::vector<v1::ResultRow> Store::query(const v1::QueryResultsRequest& request, 
     row.set_finished_unix_s(s.column_real(6));
     row.set_artifact_bytes(s.column_int(7));
   }
-  return rows;
+  return response;
 }
 
 std::vector<std::string> Store::queryable_fields() { return detail::range_fields(); }

@@ -27,8 +27,8 @@ class StoreError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// A query naming a field that is not a column, or a range with min > max. The message names
-// the field and lists the fields there are.
+// A query naming a field that is not a column, or a range with min > max (the message names
+// the field and lists the fields there are), or a page token this server did not give.
 class QueryError : public std::invalid_argument {
  public:
   using std::invalid_argument::invalid_argument;
@@ -77,9 +77,12 @@ class Store {
   // The succeeded result of `hash`, if there is one.
   std::optional<ResultRecord> cached_result(const std::string& hash);
   // Succeeded results matching every range and grit, of `model_version` ("" = `own_version`,
-  // "*" = all), newest first, limit (0 = 1000). Throws QueryError for an unknown field.
-  std::vector<kerf::v1::ResultRow> query(const kerf::v1::QueryResultsRequest& request,
-                                          const std::string& own_version);
+  // "*" = all), newest first (ties in hash order), a page at a time: the rows after
+  // request.page_token, at most request.limit of them and never more than `max_rows` (limit 0:
+  // `max_rows`). The answer's next_page_token is set when more rows match. Throws QueryError
+  // for an unknown field or a bad token.
+  kerf::v1::QueryResultsResponse query(const kerf::v1::QueryResultsRequest& request,
+                                       const std::string& own_version, int max_rows = 1000);
   // The fields a Range may name (scene paths and result metrics).
   static std::vector<std::string> queryable_fields();
 

@@ -313,6 +313,18 @@ def test_query_returns_flat_rows(client):
         client.query(ranges={"wire.sped": (1, 2)})
 
 
+def test_query_pages_through_the_whole_answer(client):
+    for seed in (91, 92, 93):
+        client.submit(FLUID, overrides=SHORT, seed=seed).result()
+    mine = {"seed": (91, 93)}
+    whole = client.query(mine)
+    assert sorted(r["seed"] for r in whole) == [91, 92, 93]
+    assert client.query(mine, page_size=1) == whole  # three requests, the same rows in order
+    assert client.query(mine, limit=2, page_size=1) == whole[:2]
+    with pytest.raises(kerf.InvalidArgument, match="page_token"):
+        client._call("QueryResults", kerf.client.service_pb2.QueryResultsRequest(page_token="nonsense"))
+
+
 def test_python_m_kerf_speaks_like_the_cpp_cli(server, request, tmp_path):
     cpp = request.getfixturevalue("kerf")  # conftest's C++ CLI runner (the name kerf is the package here)
     py = lambda *args: run_module("kerf", "--server", server.address, *args)  # noqa: E731

@@ -151,6 +151,21 @@ def test_query_filters_the_result_database(kerf, server):
     assert bad.returncode == 2 and "wire.sped" in bad.stderr
 
 
+def test_query_follows_the_pages_to_every_row(kerf, make_server):
+    server = make_server(extra=["--max-query-rows", "2"]).start()  # answers of 2 rows at most
+    ids = []
+    for seed in (81, 82, 83, 84, 85):
+        done = as_json(kerf(server, "submit", FLUID, *SHORT, "--set", f"seed={seed}", "--watch", "--json"))
+        assert done["state"] == "SUCCEEDED"
+        ids.append(done["job_id"])
+    rows = as_json(kerf(server, "query", "--json"))
+    assert [r["job_id"] for r in rows] == ids[::-1]  # all five, newest first, none twice
+    newest = as_json(kerf(server, "query", "--json", "--limit", "3"))
+    assert [r["job_id"] for r in newest] == ids[:1:-1]
+    csv = kerf(server, "query", "--csv").stdout.strip().splitlines()
+    assert len(csv) == 1 + 5
+
+
 def test_bad_input_gets_its_code_and_message_and_the_server_keeps_serving(kerf, make_server, tmp_path):
     server = make_server(extra=["--max-queue", "1"]).start()
     cases = []

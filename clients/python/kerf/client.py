@@ -357,10 +357,9 @@ class Client:
                                           labels=labels or {}, limit=limit)
         return [Job(self, j) for j in self._call("List", request).jobs]
 
-    def query_messages(self, ranges=None, grits=(), model_version=None, limit=0):
+    def query_messages(self, ranges=None, grits=(), model_version=None, limit=0, page_size=0):
         """The QueryResults rows as kerf.v1.ResultRow messages (see query)."""
-        request = service_pb2.QueryResultsRequest(grits=list(grits or ()), model_version=model_version or "",
-                                                  limit=limit)
+        request = service_pb2.QueryResultsRequest(grits=list(grits or ()), model_version=model_version or "")
         for field, bounds in (ranges or {}).items():
             low, high = bounds
             r = request.ranges.add(field=field)
@@ -368,15 +367,25 @@ class Client:
                 r.min = float(low)
             if high is not None:
                 r.max = float(high)
-        return list(self._call("QueryResults", request).rows)
+        # The server answers a page at a time (at most its --max-query-rows): follow the pages.
+        rows = []
+        while True:
+            wanted = [n for n in (limit - len(rows) if limit else 0, page_size) if n > 0]
+            request.limit = min(wanted) if wanted else 0
+            page = self._call("QueryResults", request)
+            rows.extend(page.rows)
+            request.page_token = page.next_page_token
+            if not request.page_token or (limit and len(rows) >= limit):
+                return rows
 
-    def query(self, ranges=None, grits=(), model_version=None, limit=0):
-        """Rows of the lab's result database. ranges: {field: (min, max)} on a scene path or a
-        result metric, either bound None for open; grits: any of these; model_version None is
-        the server's own, "*" every one; limit 0 is the server's 1000. Each row is a flat dict:
-        the resolved scene by dotted path, the result's metrics, hash, model_version, job_id,
-        host, finished_unix_s, artifact_bytes."""
-        return [row_dict(r) for r in self.query_messages(ranges, grits, model_version, limit)]
+    def query(self, ranges=None, grits=(), model_version=None, limit=0, page_size=0):
+        """Rows of the lab's result database, newest first. ranges: {field: (min, max)} on a
+        scene path or a result metric, either bound None for open; grits: any of these;
+        model_version None is the server's own, "*" every one; limit: the newest N rows only
+        (0: every row); page_size: rows asked a request (0: the server's page size). Each row
+        is a flat dict: the resolved scene by dotted path, the result's metrics, hash,
+        model_version, job_id, host, finished_unix_s, artifact_bytes."""
+        return [row_dict(r) for r in self.query_messages(ranges, grits, model_version, limit, page_size)]
 
 
 def row_dict(row):

@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <functional>
@@ -20,6 +22,7 @@
 
 #include "scene_spec/scene_defaults.h"
 #include "scene_spec/scene_file.h"
+#include "store/page_token.h"
 #include "store/store.h"
 
 namespace kerf::store {
@@ -109,9 +112,9 @@ std::vector<std::string> ids(const std::vector<v1::Job>& jobs) {
   return out;
 }
 
-std::vector<std::string> hashes(const std::vector<v1::ResultRow>& rows) {
+std::vector<std::string> hashes(const v1::QueryResultsResponse& page) {
   std::vector<std::string> out;
-  for (const v1::ResultRow& r : rows) out.push_back(r.hash());
+  for (const v1::ResultRow& r : page.rows()) out.push_back(r.hash());
   return out;
 }
 
@@ -379,7 +382,7 @@ TEST(StoreResults, FailedRunIsKeptButNeverServedNorReplacesASuccess) {
   failed.error = "unstable: energy grew by 40%";
   store.put_result(failed);
   EXPECT_FALSE(store.cached_result("h1").has_value());
-  EXPECT_TRUE(store.query({}, "m1").empty());
+  EXPECT_TRUE(store.query({}, "m1").rows().empty());
   RawDb raw(db.path());
   EXPECT_EQ(raw.text("SELECT error FROM results WHERE hash = 'h1'"), failed.error);
 
@@ -399,7 +402,7 @@ TEST(StoreResults, FailedRunIsKeptButNeverServedNorReplacesASuccess) {
   store.put_result(failed);
   ASSERT_TRUE(store.cached_result("h1").has_value());
   EXPECT_EQ(store.cached_result("h1")->job_id, ok.job_id);
-  EXPECT_EQ(store.query({}, "m1").size(), 1u);
+  EXPECT_EQ(store.query({}, "m1").rows_size(), 1);
   EXPECT_EQ(raw.text("SELECT succeeded || ':' || error FROM results WHERE hash = 'h1'"), "1:");
 
   // A new success replaces the old one (a --no-cache rerun).
@@ -445,6 +448,74 @@ TEST_F(StoreQuery, NoFilterIsEverySuccessOfOwnVersionNewestFirst) {
   EXPECT_EQ(query({}, {}, "", 2), (Hashes{"s10", "s15"}));
 }
 
+// Every page of `max_rows` rows (at most `limit` each when limit > 0), followed to the end; the
+// tokens each page ended with in `tokens`.
+Hashes all_pages(Store& store, int max_rows, int limit, std::vector<std::string>& tokens) {
+  v1::QueryResultsRequest request;
+  request.set_limit(limit);
+  Hashes out;
+  for (int guard = 0; guard < 100; ++guard) {
+    const v1::QueryResultsResponse page = store.query(request, "m1", max_rows);
+    EXPECT_LE(page.rows_size(), limit > 0 ? std::min(limit, max_rows) : max_rows);
+    for (const std::string& h : hashes(page)) out.push_back(h);
+    tokens.push_back(page.next_page_token());
+    if (page.next_page_token().empty()) break;
+    request.set_page_token(page.next_page_token());
+  }
+  return out;
+}
+
+TEST_F(StoreQuery, PagesFollowOneAnotherToTheEndWithoutRepeatsOrGaps) {
+  // Three more at the same finishing time as s15: ties go in hash order, across pages too.
+  for (const char* h : {"t2", "t1", "t3"}) store_.put_result(make_result(h, {}, 1e-9, 300));
+  const Hashes whole = query({});
+  ASSERT_EQ(whole, (Hashes{"s10", "s15", "t1", "t2", "t3", "s20", "s5"}));
+  for (int max_rows : {1, 2, 3, 6, 7, 1000}) {
+    std::vector<std::string> tokens;
+    EXPECT_EQ(all_pages(store_, max_rows, 0, tokens), whole) << max_rows;
+    const std::size_t expected_pages = (whole.size() + max_rows - 1) / max_rows;
+    EXPECT_EQ(tokens.size(), expected_pages) << max_rows;  // a token exactly while rows remain
+    EXPECT_TRUE(tokens.back().empty());
+  }
+  std::vector<std::string> tokens;
+  EXPECT_EQ(all_pages(store_, 3, 2, tokens), whole);  // the smaller of limit and page size
+  EXPECT_EQ(tokens.size(), 4u);
+}
+
+TEST_F(StoreQuery, AResultStoredBetweenPagesNeitherRepeatsNorShiftsTheRest) {
+  v1::QueryResultsRequest request;
+  const v1::QueryResultsResponse first = store_.query(request, "m1", 2);
+  EXPECT_EQ(hashes(first), (Hashes{"s10", "s15"}));
+  store_.put_result(make_result("newest", {}, 1e-9, 900));  // would be first now
+  request.set_page_token(first.next_page_token());
+  const v1::QueryResultsResponse second = store_.query(request, "m1", 2);
+  EXPECT_EQ(hashes(second), (Hashes{"s20", "s5"}));
+  EXPECT_TRUE(second.next_page_token().empty());
+}
+
+TEST_F(StoreQuery, ATokenThisServerDidNotGiveIsRefusedByName) {
+  const std::string good = store_.query({}, "m1", 1).next_page_token();
+  ASSERT_FALSE(good.empty());
+  const std::vector<std::string> refused = {"next", "r1.zz", good.substr(0, 19), "r1.0123456789abcdeg.s5",
+                                            "r2" + good.substr(2), good.substr(0, 20)};
+  for (const std::string& bad : refused) {
+    v1::QueryResultsRequest request;
+    request.set_page_token(bad);
+    const std::string message = message_of<QueryError>([&] { store_.query(request, "m1"); });
+    EXPECT_NE(message.find("page_token '" + bad + "'"), std::string::npos) << message;
+  }
+}
+
+TEST(PageToken, KeepsTheLastRowsKeyExactly) {
+  for (double t : {0.0, 0.1 + 0.2, 1.7654321012345678e9, 5e-324, 1e300}) {
+    for (const std::string& hash : std::vector<std::string>{"s5", "a.b.c", std::string(64, 'f')}) {
+      const PagePosition back = decode_page_token(encode_page_token({t, hash}));
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(back.finished_unix_s), std::bit_cast<std::uint64_t>(t));
+      EXPECT_EQ(back.hash, hash);
+    }
+  }
+}
+
 TEST_F(StoreQuery, ModelVersionOwnEveryOrNamed) {
   EXPECT_EQ(query({}, {}, "*"), (Hashes{"old", "s10", "s15", "s20", "s5"}));
   EXPECT_EQ(query({}, {}, "m0"), (Hashes{"old"}));
@@ -484,8 +555,10 @@ TEST_F(StoreQuery, GritsAreAnyOf) {
 TEST_F(StoreQuery, RowsCarryTheStoredRecord) {
   v1::QueryResultsRequest request;
   *request.add_ranges() = range("wire.speed_m_per_s", 20, 20);
-  const std::vector<v1::ResultRow> rows = store_.query(request, "m1");
-  ASSERT_EQ(rows.size(), 1u);
+  const v1::QueryResultsResponse page = store_.query(request, "m1");
+  const auto& rows = page.rows();
+  ASSERT_EQ(rows.size(), 1);
+  EXPECT_TRUE(page.next_page_token().empty());
   const ResultRecord expected = make_result("s20", {"wire.speed_m_per_s=20", "grains.grit=F600", "run.sim_time_s=2e-4"},
                                             4e-9, 200);
   EXPECT_EQ(rows[0].hash(), "s20");
@@ -539,10 +612,10 @@ TEST(StoreFields, EveryQueryableFieldFiltersItsOwnColumn) {
   for (const std::string& field : Store::queryable_fields()) {
     v1::QueryResultsRequest wide;
     *wide.add_ranges() = range(field, -1e300, 1e300);
-    EXPECT_EQ(store.query(wide, "m1").size(), 1u) << field;
+    EXPECT_EQ(store.query(wide, "m1").rows_size(), 1) << field;
     v1::QueryResultsRequest above;
     *above.add_ranges() = range(field, 1e300, std::nullopt);
-    EXPECT_TRUE(store.query(above, "m1").empty()) << field;
+    EXPECT_TRUE(store.query(above, "m1").rows().empty()) << field;
   }
 }
 
@@ -578,7 +651,7 @@ TEST(StoreConcurrency, FourThreadsOfWritersAllLand) {
   }
   v1::QueryResultsRequest every;
   every.set_model_version("*");
-  EXPECT_EQ(store.query(every, "m1").size(), static_cast<std::size_t>(kThreads * kJobsEach / 20));
+  EXPECT_EQ(store.query(every, "m1").rows_size(), kThreads * kJobsEach / 20);
 }
 
 TEST(StoreConcurrency, TwoConnectionsOnOneFileWaitForEachOther) {
