@@ -103,6 +103,7 @@ int run_scene(int argc, char** argv) {
       RecordedCheckpoint resumed = read_latest_checkpoint(o.resume);
       given = parse_scene_json(resumed.scene, o.resume);
       control.resume_from = std::move(resumed.bytes);
+      control.resume_record = o.resume;
       for (const std::string& set : o.overrides) {
         if (set.rfind("run.", 0) != 0 && set.rfind("output.", 0) != 0) {
           throw SceneError(set, "--resume: only run.* and output.* may change, not '" + set + "'");

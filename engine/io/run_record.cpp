@@ -348,6 +348,78 @@ RecordedCheckpoint read_recorded_checkpoint(const std::string& path) {
   return out;
 }
 
+namespace {
+
+template <class T>
+std::vector<T> read_whole(const H5::DataSet& dataset, const H5::DataType& type) {
+  const H5::DataSpace space = dataset.getSpace();
+  std::vector<T> out(static_cast<std::size_t>(space.getSimpleExtentNpoints()));
+  if (!out.empty()) dataset.read(out.data(), type);
+  return out;
+}
+
+std::runtime_error malformed(const std::string& path, const std::string& what) {
+  return std::runtime_error("run record '" + path + "': " + what);
+}
+
+// Rings from a snapshot's vertices [N, 2] and offsets [P + 1] (the layout above).
+std::vector<Ring> read_rings(const std::string& path, const H5::Group& group, const std::string& vertices_name,
+                             const std::string& offsets_name) {
+  const std::vector<double> xy = read_whole<double>(group.openDataSet(vertices_name), float64_type());
+  const std::vector<std::int64_t> offsets = read_whole<std::int64_t>(group.openDataSet(offsets_name), int64_type());
+  std::vector<Ring> rings;
+  for (std::size_t p = 0; p + 1 < offsets.size(); ++p) {
+    if (offsets[p] < 0 || offsets[p + 1] < offsets[p] || 2 * static_cast<std::size_t>(offsets[p + 1]) > xy.size()) {
+      throw malformed(path, group.getObjName() + "/" + offsets_name + " does not fit its vertices");
+    }
+    Ring& ring = rings.emplace_back();
+    for (std::int64_t v = offsets[p]; v < offsets[p + 1]; ++v) ring.push_back({xy[2 * v], xy[2 * v + 1]});
+  }
+  return rings;
+}
+
+}  // namespace
+
+RecordedHistory read_recorded_history(const std::string& path, double before_t) {
+  RecordedHistory out;
+  guarded(path, "read_recorded_history", [&] {
+    H5::H5File file(path, H5F_ACC_RDONLY);
+    const H5::Group series = file.openGroup("time_series");
+    const std::vector<double> t = read_whole<double>(series.openDataSet("t"), float64_type());
+    std::size_t rows = 0;
+    while (rows < t.size() && t[rows] < before_t) ++rows;
+    out.samples.resize(rows);
+    for (const FieldSpec<TimeSample>& field : kSampleFields) {
+      const H5::DataSet column = series.openDataSet(field.name);
+      if (const auto* d = std::get_if<double TimeSample::*>(&field.member)) {
+        const std::vector<double> values = read_whole<double>(column, float64_type());
+        if (values.size() < rows) throw malformed(path, std::string("time_series/") + field.name + " is short");
+        for (std::size_t i = 0; i < rows; ++i) out.samples[i].**d = values[i];
+      } else {
+        const auto n = std::get<std::int64_t TimeSample::*>(field.member);
+        const std::vector<std::int64_t> values = read_whole<std::int64_t>(column, int64_type());
+        if (values.size() < rows) throw malformed(path, std::string("time_series/") + field.name + " is short");
+        for (std::size_t i = 0; i < rows; ++i) out.samples[i].*n = values[i];
+      }
+    }
+    const H5::Group snapshots = file.openGroup("snapshots");
+    for (int k = 0;; ++k) {
+      const std::string name = std::to_string(k);
+      if (!snapshots.nameExists(name)) break;
+      const H5::Group group = snapshots.openGroup(name);
+      RecordedSnapshot s;
+      group.openAttribute("t").read(float64_type(), &s.t);
+      if (!(s.t < before_t)) break;
+      s.surface = read_rings(path, group, "surface_vertices", "surface_offsets");
+      s.grains = read_rings(path, group, "grain_vertices", "grain_offsets");
+      const std::vector<double> wire = read_whole<double>(group.openDataSet("wire_vertices"), float64_type());
+      for (std::size_t v = 0; v + 1 < wire.size(); v += 2) s.wire.push_back({wire[v], wire[v + 1]});
+      out.snapshots.push_back(std::move(s));
+    }
+  });
+  return out;
+}
+
 void RunRecorder::add_sample(const TimeSample& sample) {
   Impl& impl = open_impl("add_sample");
   guarded(path_, "add_sample", [&] { impl.time_series.add(sample); });

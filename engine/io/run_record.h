@@ -103,6 +103,21 @@ struct RecordedCheckpoint {
 };
 RecordedCheckpoint read_recorded_checkpoint(const std::string& path);
 
+// What a record holds of a run before a time: its time series and snapshots, so that the
+// record of a run resumed from a checkpoint at that time can carry them and read as one run.
+// (Removal events need no carrying: the checkpoint holds them.) Throws std::runtime_error
+// naming the file when it cannot be read, as a record killed while open may not be.
+struct RecordedSnapshot {
+  double t = 0.0;
+  std::vector<Ring> surface, grains;
+  Ring wire;
+};
+struct RecordedHistory {
+  std::vector<TimeSample> samples;           // t < before_t, in order
+  std::vector<RecordedSnapshot> snapshots;   // likewise
+};
+RecordedHistory read_recorded_history(const std::string& path, double before_t);
+
 class RunRecorder {
  public:
   // Rows buffered per table before they are written (and the chunk size of the datasets).

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "io/run_record.h"
 #include "measure/removal_rate.h"
@@ -13,6 +14,7 @@
 #include "run/run_checkpoint.h"
 #include "scene_spec/canonical_json.h"
 #include "scene_spec/scene_to_world.h"
+#include "util/format.h"
 
 namespace kerf {
 
@@ -77,6 +79,18 @@ class RecordWriter {
 
   bool due(double t) const { return snapshot_every_ > 0.0 && t >= next_snapshot_; }
 
+  // The time series and snapshots of the run this one resumes, before the checkpoint: written
+  // first, and the schedule taken up after the last of them. A sample the stopped run forced
+  // at its end (off the schedule) lies at the checkpoint and is not carried, so the record
+  // reads as the run's would have, had it never stopped.
+  void carry(const RecordedHistory& history) {
+    for (const TimeSample& s : history.samples) record_.add_sample(s);
+    for (const RecordedSnapshot& s : history.snapshots) record_.add_snapshot(s.t, s.surface, s.grains, s.wire);
+    if (history.samples.empty()) return;
+    last_sample_ = history.samples.back().t;
+    advance_schedule_past(last_sample_);
+  }
+
   void write(SceneRunState& run, const RemovalRateEstimator& rate, bool force) {
     World& world = run.world();
     if (const FractureModule* fracture = run.fracture()) {
@@ -88,8 +102,8 @@ class RecordWriter {
     }
     if (!force && !due(world.time())) return;
     if (world.time() <= last_sample_) return;
-    next_snapshot_ += snapshot_every_;
     last_sample_ = world.time();
+    advance_schedule_past(last_sample_);
     const RemovalRateEstimate r = rate.batch_means();
     const EnergyLedger e = world.energy();
     record_.add_sample({world.time(), world.steps(), run.surface_position(), r.rate_m_per_s,
@@ -117,6 +131,16 @@ class RecordWriter {
   RunRecorder& recorder() { return record_; }
 
  private:
+  // The next sample is at the first multiple of the interval after t (summed one interval at a
+  // time, as it always was). Past t, not just one interval on: a run resumed at t would
+  // otherwise sample every step until the sum caught up with it.
+  void advance_schedule_past(double t) {
+    if (snapshot_every_ <= 0.0) return;
+    do {
+      next_snapshot_ += snapshot_every_;
+    } while (next_snapshot_ <= t);
+  }
+
   RunRecorder record_;
   std::string scene_json_;
   bool wrote_side_file_ = false;
@@ -171,9 +195,21 @@ RunResult run_scene(const kerf::v1::Scene& scene, const RunControl& control) {
   const long long sample_every = 16;  // steps between samples of the surface position
   if (!control.resume_from.empty()) restore_run_checkpoint(control.resume_from, world, rate_estimator);
 
+  std::vector<std::string> warnings;
+  // Read before the new record is created: it may be the same file.
+  std::optional<RecordedHistory> carried;
+  if (!control.record_path.empty() && !control.resume_from.empty() && !control.resume_record.empty()) {
+    try {
+      carried = read_recorded_history(control.resume_record, world.time());
+    } catch (const std::runtime_error& e) {
+      warnings.push_back(std::string(e.what()) + ": this record starts at the checkpoint, t = " +
+                         format_number(world.time()) + " s");
+    }
+  }
   std::unique_ptr<RecordWriter> record;
   if (!control.record_path.empty()) {
     record = std::make_unique<RecordWriter>(control.record_path, scene);
+    if (carried) record->carry(*carried);
     record->write(run, rate_estimator, false);
   }
 
@@ -244,6 +280,7 @@ RunResult run_scene(const kerf::v1::Scene& scene, const RunControl& control) {
 
   result.wall_s = wall();
   fill_result(result, run, rate_estimator, scene);
+  result.warnings.insert(result.warnings.end(), warnings.begin(), warnings.end());
   if (record) {
     record->write(run, rate_estimator, true);  // a last sample and snapshot of the final state
     RunRecorder& r = record->recorder();

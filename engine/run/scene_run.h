@@ -52,6 +52,11 @@ struct RunControl {
   // so that a run killed midway can go on from its last checkpoint.
   double checkpoint_interval_wall_s = 0.0;
   std::vector<std::uint8_t> resume_from;  // a checkpoint (RecordedCheckpoint::bytes); empty: start
+  // The record resume_from came from: its time series and snapshots before the checkpoint are
+  // written into the new record first, so that it holds the whole run. Empty, or a record that
+  // cannot be read (one killed while open): the new record starts at the checkpoint, and the
+  // result says so in its warnings.
+  std::string resume_record;
 };
 
 struct RunResult {

@@ -367,6 +367,7 @@ void JobManager::run_job(const std::shared_ptr<Active>& active) {
       RecordedCheckpoint checkpoint = read_latest_checkpoint(record_path(job, attempt));
       if (checkpoint.scene == scene_text) {
         control.resume_from = std::move(checkpoint.bytes);
+        control.resume_record = record_path(job, attempt);
         resumed_at = checkpoint.t;
       }
     } catch (const std::exception&) {

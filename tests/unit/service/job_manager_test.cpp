@@ -5,8 +5,10 @@
 #include <chrono>
 #include <filesystem>
 #include <future>
+#include <limits>
 #include <thread>
 
+#include "io/run_record.h"
 #include "run/model_version.h"
 #include "run/scene_run.h"
 #include "scene_spec/scene_defaults.h"
@@ -254,10 +256,22 @@ TEST(JobManager, ARestartRunsQueuedJobsAndResumesRunningOnesToTheSameState) {
   // The resumed job ends in the state of a run that was never interrupted.
   kerf::v1::Scene scene = long_job.scene();
   for (const std::string& o : long_job.overrides()) apply_override(scene, o);
-  const RunResult straight = run_scene(resolve_defaults(scene), RunControl{});
+  RunControl straight_control;
+  straight_control.record_path = dir + "/straight.h5";
+  const RunResult straight = run_scene(resolve_defaults(scene), straight_control);
   const kerf::v1::RunResult answer = manager.result(running_id).result();
   EXPECT_EQ(answer.state_digest(), straight.state_digest);
   EXPECT_EQ(answer.steps(), straight.steps);
+  // Its record is the whole run's: the first attempt's samples, then the second's, as one.
+  const double all = std::numeric_limits<double>::infinity();
+  const RecordedHistory expected = read_recorded_history(straight_control.record_path, all);
+  const RecordedHistory got = read_recorded_history(manager.artifact_path(running_id), all);
+  ASSERT_EQ(got.samples.size(), expected.samples.size());
+  for (std::size_t i = 0; i < got.samples.size(); ++i) {
+    EXPECT_EQ(got.samples[i].t, expected.samples[i].t) << i;
+    EXPECT_EQ(got.samples[i].steps, expected.samples[i].steps) << i;
+  }
+  EXPECT_EQ(got.snapshots.size(), expected.snapshots.size());
 }
 
 }  // namespace
