@@ -9,17 +9,12 @@
 #include <stdexcept>
 #include <vector>
 
+#include "fresh_record_path.h"
+
 namespace kerf {
 namespace {
 
-std::string fresh_record_path(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "kerf-checkpoint-file";
-  std::filesystem::create_directories(dir);
-  const std::string path = (dir / name).string();
-  std::filesystem::remove(path);
-  std::filesystem::remove(checkpoint_file_path(path));
-  return path;
-}
+std::string fresh_record_path(const std::string& name) { return kerf::fresh_record_path("kerf-checkpoint-file", name); }
 
 std::vector<std::uint8_t> pattern(std::size_t n) {
   std::vector<std::uint8_t> bytes(n);

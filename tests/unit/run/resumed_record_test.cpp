@@ -11,6 +11,7 @@
 #include <limits>
 #include <string>
 
+#include "fresh_record_path.h"
 #include "io/run_record.h"
 #include "run/checkpoint_file.h"
 #include "run/scene_run.h"
@@ -24,14 +25,7 @@ constexpr double kSimTime = 1e-5;
 constexpr double kSampleInterval = 5e-7;  // output.snapshot_interval_s: 20 samples a run
 constexpr double kStopAfter = 4e-6;
 
-std::string fresh_path(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "kerf-resumed-record";
-  std::filesystem::create_directories(dir);
-  const std::string path = (dir / name).string();
-  std::filesystem::remove(path);
-  std::filesystem::remove(checkpoint_file_path(path));
-  return path;
-}
+std::string fresh_path(const std::string& name) { return fresh_record_path("kerf-resumed-record", name); }
 
 kerf::v1::Scene scene() {
   kerf::v1::Scene s = load_scene_file(std::string(KERF_SCENES_DIR) + "/fluid_only.json");
