@@ -83,11 +83,15 @@ class RecordWriter {
   // first, and the schedule taken up after the last of them. A sample the stopped run forced
   // at its end (off the schedule) lies at the checkpoint and is not carried, so the record
   // reads as the run's would have, had it never stopped.
+  // Samples and snapshots are taken together; a snapshot past the last sample (written at
+  // once, where samples are buffered, by a record killed while open) is left to be taken again.
   void carry(const RecordedHistory& history) {
-    for (const TimeSample& s : history.samples) record_.add_sample(s);
-    for (const RecordedSnapshot& s : history.snapshots) record_.add_snapshot(s.t, s.surface, s.grains, s.wire);
     if (history.samples.empty()) return;
+    for (const TimeSample& s : history.samples) record_.add_sample(s);
     last_sample_ = history.samples.back().t;
+    for (const RecordedSnapshot& s : history.snapshots) {
+      if (s.t <= last_sample_) record_.add_snapshot(s.t, s.surface, s.grains, s.wire);
+    }
     advance_schedule_past(last_sample_);
   }
 
