@@ -30,7 +30,7 @@ constexpr std::string_view kSubmit =
     "Submits the scene (a JSON file of kerf.v1.Scene; '-' reads standard input). Prints\n"
     "the job id, then 'cached' on a line of its own when the result was already in the store,\n"
     "or 'attached' when the same physics was already queued or running (the job is that one,\n"
-    "with its labels and priority).\n"
+    "with its labels; a job still waiting takes the higher priority).\n"
     "\n"
     "  --set KEY=VALUE     override a scene field (dotted path, e.g. wire.speed_m_per_s=5);\n"
     "                      repeatable, checked by the server\n"

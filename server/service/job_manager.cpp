@@ -165,13 +165,22 @@ Job JobManager::submit(const kerf::v1::SubmitRequest& request) {
     std::lock_guard lock(mutex_);
     if (stopping_) throw ServiceError(ErrorKind::kUnavailable, "the server is shutting down; submit again after it restarts");
     // Identical work in flight runs once: attach to the job that has it, and say so (the
-    // answer is the only place `attached` is set: the job itself is not changed).
+    // answer is the only place `attached` is set). A job still waiting goes up to the highest
+    // priority any of its submitters asked for; its labels stay the first submitter's.
     if (auto it = in_flight_.find(job.hash()); it != in_flight_.end()) {
-      Job joined = active_.at(it->second)->job;
+      const std::shared_ptr<Active>& active = active_.at(it->second);
+      if (!active->running && request.priority() > active->job.priority()) {
+        active->job.set_priority(request.priority());
+        save(active->job);
+        enqueue_locked(active);  // its earlier entry is skipped when it comes up
+      }
+      Job joined = active->job;
       joined.set_attached(true);
       return joined;
     }
-    const std::size_t waiting = queue_.size();
+    // Jobs waiting, not queue entries: a job cancelled while queued, or raised, leaves an
+    // entry behind until a worker pops and skips it.
+    const std::size_t waiting = queued_locked();
     if (waiting >= config_.limits.max_queued) {
       throw ServiceError(ErrorKind::kResourceExhausted, "queue: " + std::to_string(waiting) +
                                                             " jobs are waiting, this server's limit is " +
@@ -296,6 +305,10 @@ std::string JobManager::artifact_path(const std::string& job_id) {
 
 std::size_t JobManager::queued() const {
   std::lock_guard lock(mutex_);
+  return queued_locked();
+}
+
+std::size_t JobManager::queued_locked() const {
   return std::count_if(active_.begin(), active_.end(), [](const auto& a) { return !a.second->running; });
 }
 

@@ -91,6 +91,7 @@ class JobManager {
   // A queued job into memory: its feed, the in-flight map, the queue.
   void admit_locked(const kerf::v1::Job& job);
   void enqueue_locked(std::shared_ptr<Active> active);
+  std::size_t queued_locked() const;
   void save(const kerf::v1::Job& job);
   std::string record_path(const kerf::v1::Job& job, int attempt) const;
   kerf::v1::Job finished_job(const std::string& job_id);  // from the store; kNotFound

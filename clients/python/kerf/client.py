@@ -196,7 +196,8 @@ class Job:
     def __init__(self, client, message):
         self._client = client
         # Submit's answer only: this submit joined identical work already queued or running
-        # (whose labels and priority the job keeps). A later Get does not repeat it.
+        # (the job keeps its labels; a waiting one takes the higher priority). A later Get does
+        # not repeat it.
         self.attached = message.attached
         self._update(message)
 

@@ -219,10 +219,44 @@ TEST(JobManager, RefusesSubmitsOverTheQueueLimit) {
   manager.start();
   const Job blocker = manager.submit(fluid_job(1e-3));
   wait_until(manager, blocker.job_id(), running_with_progress);
-  manager.submit(fluid_job(2e-6));
+  const Job waiting = manager.submit(fluid_job(2e-6));
   manager.submit(fluid_job(3e-6));
   expect_refused(manager, fluid_job(4e-6), ErrorKind::kResourceExhausted, "limit is 2");
+  // A job cancelled while it waited frees its place at once (its entry lingers in the heap).
+  EXPECT_EQ(manager.cancel(waiting.job_id()).state(), JobState::CANCELLED);
+  EXPECT_EQ(manager.submit(fluid_job(4e-6)).state(), JobState::QUEUED);
+  expect_refused(manager, fluid_job(5e-6), ErrorKind::kResourceExhausted, "limit is 2");
   manager.shutdown();
+}
+
+TEST(JobManager, ASubmitThatAttachesRaisesTheWaitingJobsPriorityNeverLowersIt) {
+  Fixture f("raise");
+  const Job blocker = f.manager.submit(fluid_job(4e-5));  // keeps the one worker busy
+  wait_until(f.manager, blocker.job_id(), running_with_progress);
+  const Job first = f.manager.submit(fluid_job(2e-6));  // priority 0
+  kerf::v1::SubmitRequest other = fluid_job(3e-6);
+  other.set_priority(5);
+  const Job second = f.manager.submit(other);
+  kerf::v1::SubmitRequest urgent = fluid_job(2e-6);
+  urgent.set_priority(10);
+  (*urgent.mutable_labels())["by"] = "urgent";
+  const Job joined = f.manager.submit(urgent);
+  EXPECT_TRUE(joined.attached());
+  EXPECT_EQ(joined.job_id(), first.job_id());
+  EXPECT_EQ(joined.priority(), 10);
+  EXPECT_TRUE(joined.labels().empty());  // the first submitter's
+  kerf::v1::SubmitRequest lazy = fluid_job(2e-6);
+  lazy.set_priority(1);
+  EXPECT_EQ(f.manager.submit(lazy).priority(), 10);
+  EXPECT_EQ(f.store.job(first.job_id())->priority(), 10);  // kept for a restart's queue
+  EXPECT_EQ(f.manager.queued(), 2u);
+  f.manager.cancel(blocker.job_id());
+  const Job first_done = wait_until(f.manager, first.job_id(), finished);
+  const Job second_done = wait_until(f.manager, second.job_id(), finished);
+  ASSERT_EQ(first_done.state(), JobState::SUCCEEDED);
+  ASSERT_EQ(second_done.state(), JobState::SUCCEEDED);
+  EXPECT_LT(first_done.started_unix_s(), second_done.started_unix_s());  // 10 before 5
+  EXPECT_EQ(first_done.attempts(), 1);  // run once, its earlier queue entry skipped
 }
 
 TEST(JobManager, ARestartRunsQueuedJobsAndResumesRunningOnesToTheSameState) {
