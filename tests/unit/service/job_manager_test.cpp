@@ -113,6 +113,15 @@ TEST(JobManager, SkipCacheRunsAgainToTheSameBits) {
   EXPECT_EQ(ra.removal_rate_m_per_s(), rb.removal_rate_m_per_s());
 }
 
+// Cancels the job that keeps the one worker busy, then waits for `a` and `b`, which must succeed.
+std::pair<Job, Job> both_run_once_freed(JobManager& manager, const Job& blocker, const Job& a, const Job& b) {
+  manager.cancel(blocker.job_id());
+  std::pair<Job, Job> done{wait_until(manager, a.job_id(), finished), wait_until(manager, b.job_id(), finished)};
+  EXPECT_EQ(done.first.state(), JobState::SUCCEEDED) << done.first.error();
+  EXPECT_EQ(done.second.state(), JobState::SUCCEEDED) << done.second.error();
+  return done;
+}
+
 TEST(JobManager, IdenticalWorkInFlightRunsOnceAndPriorityOrdersTheQueue) {
   Fixture f("dedup");
   const Job blocker = f.manager.submit(fluid_job(4e-5));  // keeps the one worker busy
@@ -127,11 +136,7 @@ TEST(JobManager, IdenticalWorkInFlightRunsOnceAndPriorityOrdersTheQueue) {
   urgent.set_priority(10);
   const Job high = f.manager.submit(urgent);
   EXPECT_EQ(f.manager.queued(), 2u);
-  f.manager.cancel(blocker.job_id());
-  const Job high_done = wait_until(f.manager, high.job_id(), finished);
-  const Job low_done = wait_until(f.manager, low.job_id(), finished);
-  ASSERT_EQ(high_done.state(), JobState::SUCCEEDED);
-  ASSERT_EQ(low_done.state(), JobState::SUCCEEDED);
+  const auto [high_done, low_done] = both_run_once_freed(f.manager, blocker, high, low);
   EXPECT_LE(high_done.started_unix_s(), low_done.started_unix_s());
 }
 
@@ -250,11 +255,7 @@ TEST(JobManager, ASubmitThatAttachesRaisesTheWaitingJobsPriorityNeverLowersIt) {
   EXPECT_EQ(f.manager.submit(lazy).priority(), 10);
   EXPECT_EQ(f.store.job(first.job_id())->priority(), 10);  // kept for a restart's queue
   EXPECT_EQ(f.manager.queued(), 2u);
-  f.manager.cancel(blocker.job_id());
-  const Job first_done = wait_until(f.manager, first.job_id(), finished);
-  const Job second_done = wait_until(f.manager, second.job_id(), finished);
-  ASSERT_EQ(first_done.state(), JobState::SUCCEEDED);
-  ASSERT_EQ(second_done.state(), JobState::SUCCEEDED);
+  const auto [first_done, second_done] = both_run_once_freed(f.manager, blocker, first, second);
   EXPECT_LT(first_done.started_unix_s(), second_done.started_unix_s());  // 10 before 5
   EXPECT_EQ(first_done.attempts(), 1);  // run once, its earlier queue entry skipped
 }
