@@ -182,9 +182,9 @@ Job JobManager::submit(const kerf::v1::SubmitRequest& request) {
     // entry behind until a worker pops and skips it.
     const std::size_t waiting = queued_locked();
     if (waiting >= config_.limits.max_queued) {
-      throw ServiceError(ErrorKind::kResourceExhausted, "queue: " + std::to_string(waiting) +
-                                                            " jobs are waiting, this server's limit is " +
-                                                            std::to_string(config_.limits.max_queued));
+      throw ServiceError(ErrorKind::kQueueFull,
+                         "queue: " + std::to_string(waiting) + " jobs are waiting, this server's limit is " +
+                             std::to_string(config_.limits.max_queued) + " (submit again once one has started)");
     }
     job.set_state(JobState::QUEUED);
     store_.insert_job(job);

@@ -11,7 +11,7 @@ namespace {
 template <class Body>
 grpc::ServerUnaryReactor* answer(grpc::CallbackServerContext* context, Body&& body) {
   grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
-  reactor->Finish(guarded(std::forward<Body>(body)));
+  reactor->Finish(guarded(std::forward<Body>(body), context));
   return reactor;
 }
 

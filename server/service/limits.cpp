@@ -12,7 +12,7 @@ namespace {
 [[noreturn]] void refuse(const std::string& field, double value, const std::string& limit) {
   std::string message = field;
   message.append(" = ").append(format_number(value)).append(" is over this server's limit: ").append(limit);
-  throw ServiceError(ErrorKind::kResourceExhausted, message);
+  throw ServiceError(ErrorKind::kOverLimit, message);
 }
 
 void check_snapshot_rate(const std::string& field, double interval_s, double sim_time_s, double max_snapshots) {

@@ -1,5 +1,6 @@
 // The limits a server sets on what one job may ask, so that one submit cannot take the
-// machine: each is refused with RESOURCE_EXHAUSTED naming the field, its value and the limit.
+// machine: each is refused with RESOURCE_EXHAUSTED (kOverLimit) naming the field, its value and
+// the limit.
 #pragma once
 
 #include <cstddef>
@@ -19,7 +20,7 @@ struct ServerLimits {
   int max_query_rows = 1000;           // rows in one QueryResults answer (more come in pages)
 };
 
-// Throws ServiceError(kResourceExhausted) for the first limit `resolved` breaks.
+// Throws ServiceError(kOverLimit) for the first limit `resolved` breaks.
 void check_limits(const kerf::v1::Scene& resolved, double stream_snapshot_interval_s, const ServerLimits& limits);
 
 }  // namespace kerf::server

@@ -10,7 +10,9 @@ namespace kerf::server {
 enum class ErrorKind {
   kInvalidArgument,     // a malformed scene or request: the message names field, value, range
   kNotFound,            // no such job, or no artifact
-  kResourceExhausted,   // over a limit (queue, grains, simulated time, snapshot rate)
+  kOverLimit,           // the request asks more than this server allows (grains, simulated
+                        // time, snapshot rate): no retry will pass
+  kQueueFull,           // the queue is at its limit: the same request passes once jobs finish
   kFailedPrecondition,  // the job is not in a state that allows it (no result yet)
   kUnavailable,         // the server is shutting down
   kInternal,            // the store failed

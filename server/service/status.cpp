@@ -6,12 +6,21 @@ grpc::StatusCode status_code(ErrorKind kind) {
   switch (kind) {
     case ErrorKind::kInvalidArgument: return grpc::StatusCode::INVALID_ARGUMENT;
     case ErrorKind::kNotFound: return grpc::StatusCode::NOT_FOUND;
-    case ErrorKind::kResourceExhausted: return grpc::StatusCode::RESOURCE_EXHAUSTED;
+    case ErrorKind::kOverLimit:
+    case ErrorKind::kQueueFull: return grpc::StatusCode::RESOURCE_EXHAUSTED;
     case ErrorKind::kFailedPrecondition: return grpc::StatusCode::FAILED_PRECONDITION;
     case ErrorKind::kUnavailable: return grpc::StatusCode::UNAVAILABLE;
     case ErrorKind::kInternal: return grpc::StatusCode::INTERNAL;
   }
   return grpc::StatusCode::UNKNOWN;
+}
+
+const char* refusal_trailer_value(ErrorKind kind) {
+  switch (kind) {
+    case ErrorKind::kQueueFull: return kRefusalQueueFull;
+    case ErrorKind::kOverLimit: return kRefusalOverLimit;
+    default: return nullptr;
+  }
 }
 
 void require_job_id(const std::string& job_id) {

@@ -10,6 +10,7 @@ import os
 import pathlib
 import subprocess
 import sys
+import time
 
 import pytest
 
@@ -223,6 +224,33 @@ def test_a_sweep_waits_out_a_full_queue(make_server, monkeypatch):
         assert [(r["n"], r["failed"]) for r in table] == [(1, 0), (1, 0)]
         with pytest.raises(kerf.ResourceExhausted):  # a limit no waiting lifts is raised at once
             kerf.sweep(client, FLUID, {"grains.count": [3000]}, progress=None, window__length_um=5000)
+
+
+def test_a_sweep_waits_out_a_queue_other_clients_fill(make_server, monkeypatch):
+    """The queue full of another client's jobs and none of the sweep's own waiting: the server's
+    kerf-refusal trailer says queue-full, and the sweep pauses and submits again rather than
+    fail. A limit on the scene says over-limit, and is raised."""
+    server = make_server(extra=["--max-queue", "1"]).start()
+    with kerf.Client(server.address) as other, kerf.Client(server.address) as client:
+        blocker = other.submit(FLUID, overrides={"run.sim_time_s": 2e-5}, seed=71)
+        for event in blocker.watch():
+            if isinstance(event, kerf.StateEvent) and event.state == "RUNNING":
+                break
+        other.submit(FLUID, overrides=SHORT, seed=72)  # the one place in the queue
+        with pytest.raises(kerf.ResourceExhausted) as full:
+            client.submit(FLUID, overrides=SHORT, seed=73)
+        assert full.value.refusal == "queue-full" and full.value.queue_full
+        assert "limit is 1" in full.value.message
+        with pytest.raises(kerf.ResourceExhausted) as over:
+            client.submit(FLUID, grains__count=3000, window__length_um=5000)
+        assert over.value.refusal == "over-limit" and not over.value.queue_full
+
+        sweep_module = sys.modules["kerf.sweep"]
+        pauses = []
+        monkeypatch.setattr(sweep_module, "_wait_for_room", lambda: pauses.append(1) or time.sleep(0.05))
+        table = kerf.sweep(client, FLUID, {"wire.speed_m_per_s": [5]}, progress=None, overrides=SHORT)
+        assert pauses  # refused at least once, with nothing of its own to wait for
+        assert [(r["n"], r["failed"]) for r in table] == [(1, 0)]
 
 
 def test_every_grpc_code_is_its_own_exception(client, server):

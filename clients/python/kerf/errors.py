@@ -44,9 +44,21 @@ class NotFound(KerfError):
 
 
 class ResourceExhausted(KerfError):
-    """Over one of the server's limits (grains, simulated time, snapshot rate) or its queue is full."""
+    """Over one of the server's limits (grains, simulated time, snapshot rate) or its queue is full.
+
+    `.refusal` tells which, from the server's `kerf-refusal` trailer: "queue-full" (the same
+    submit passes once jobs finish: `.queue_full` is True) or "over-limit" (it never will);
+    None from a server that does not say."""
 
     code_name = "RESOURCE_EXHAUSTED"
+
+    def __init__(self, message, code=None, refusal=None):
+        super().__init__(message, code)
+        self.refusal = refusal
+
+    @property
+    def queue_full(self):
+        return self.refusal == "queue-full"
 
 
 class FailedPrecondition(KerfError):
@@ -93,9 +105,23 @@ _BY_CODE = {
 }
 
 
+REFUSAL_TRAILER = "kerf-refusal"
+
+
+def _trailer(error, key):
+    """The value of one trailing-metadata key of a failed call, or None."""
+    trailing = error.trailing_metadata() if hasattr(error, "trailing_metadata") else None
+    for item in trailing or ():
+        if item[0] == key:
+            return item[1]
+    return None
+
+
 def from_rpc_error(error):
     """The KerfError for a grpc.RpcError (a generic KerfError for codes without a class)."""
     code = error.code() if hasattr(error, "code") else None
     message = error.details() if hasattr(error, "details") else None
     cls = _BY_CODE.get(code.name if code is not None else "", KerfError)
+    if cls is ResourceExhausted:
+        return cls(message or str(error), code=code, refusal=_trailer(error, REFUSAL_TRAILER))
     return cls(message or str(error), code=code)

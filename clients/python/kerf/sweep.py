@@ -172,17 +172,22 @@ def _base_seed(scene, overrides):
 
 
 def _submit(client, base, point, seed, options, pending_jobs):
-    """Submits one run; a full queue (RESOURCE_EXHAUSTED while our own jobs wait) is waited out."""
+    """Submits one run; a full queue is waited out, a limit on the scene itself is raised."""
     while True:
         try:
             return client.submit(base, overrides={**options["overrides"], **point, "seed": seed},
                                  priority=options["priority"], labels=options["labels"],
                                  skip_cache=options["skip_cache"])
-        except errors.ResourceExhausted:
+        except errors.ResourceExhausted as refused:
             waiting = [j for j in pending_jobs() if not j.done]
-            if not waiting:
-                raise  # a limit on the scene itself (grains, sim time), not a busy queue
-            _wait_for_any(waiting)
+            if refused.refusal == "over-limit" or (refused.refusal is None and not waiting):
+                # Grains, simulated time: no waiting lifts it. (A server that does not say which
+                # refusal it is: a full queue is believed only while our own jobs wait.)
+                raise
+            if waiting:
+                _wait_for_any(waiting)
+            else:
+                _wait_for_room()  # the queue is full of other clients' jobs
 
 
 def _wait_for_any(jobs, poll_s=0.2):
@@ -193,6 +198,12 @@ def _wait_for_any(jobs, poll_s=0.2):
         time.sleep(poll_s)
 
 
+def _wait_for_room(pause_s=1.0):
+    """A pause before submitting again into a queue that others fill: a job of theirs must
+    start for room to open, and a run takes seconds, so a second's pause costs little."""
+    time.sleep(pause_s)
+
+
 def sweep(client, base, grid, replicas=1, *, overrides=None, priority=0, labels=None, skip_cache=False,
           progress=True, poll_s=0.1, **keyword_overrides):
     """Runs every grid point `replicas` times on the server and returns a SweepTable.
@@ -201,9 +212,10 @@ def sweep(client, base, grid, replicas=1, *, overrides=None, priority=0, labels=
     product) or a list of {dotted.path: value} points; replicas vary `seed`: replica r runs
     with seed s0 + r, s0 the point's seed (grid, overrides, base scene, else 1, the default).
     overrides / keyword overrides (wire__pressure_pa=2e5) apply to every run. Jobs that fail
-    are counted in the row's `failed`, not raised; a refused submit raises (runs already
-    submitted go on, and their results land in the cache). progress: True for stderr (looked
-    up at the call, so that a redirected stderr is honoured), a stream, or None/False."""
+    are counted in the row's `failed`, not raised; a full queue is waited out; any other
+    refused submit raises (runs already submitted go on, and their results land in the cache).
+    progress: True for stderr (looked up at the call, so that a redirected stderr is honoured),
+    a stream, or None/False."""
     from kerf import client as client_module  # grpc is needed from here on, not at import
 
     common = client_module.override_strings(overrides, **keyword_overrides)

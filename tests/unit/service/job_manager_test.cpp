@@ -199,11 +199,11 @@ TEST(JobManager, RefusesBadScenesAndWorkOverTheLimitsNamingTheField) {
   kerf::v1::SubmitRequest many = fluid_job(2e-6);
   many.add_overrides("grains.count=3000");
   many.add_overrides("window.length_um=5000");
-  expect_refused(f.manager, many, ErrorKind::kResourceExhausted, "grains.count = 3000");
-  expect_refused(f.manager, fluid_job(0.5), ErrorKind::kResourceExhausted, "run.sim_time_s = 0.5");
+  expect_refused(f.manager, many, ErrorKind::kOverLimit, "grains.count = 3000");
+  expect_refused(f.manager, fluid_job(0.5), ErrorKind::kOverLimit, "run.sim_time_s = 0.5");
   kerf::v1::SubmitRequest chatty = fluid_job(1e-3);
   chatty.set_snapshot_interval_s(1e-9);
-  expect_refused(f.manager, chatty, ErrorKind::kResourceExhausted, "snapshot_interval_s = 1e-09");
+  expect_refused(f.manager, chatty, ErrorKind::kOverLimit, "snapshot_interval_s = 1e-09");
   kerf::v1::SubmitRequest negative = fluid_job(1e-6);
   negative.set_snapshot_interval_s(-1.0);
   expect_refused(f.manager, negative, ErrorKind::kInvalidArgument, "snapshot_interval_s = -1");
@@ -226,11 +226,11 @@ TEST(JobManager, RefusesSubmitsOverTheQueueLimit) {
   wait_until(manager, blocker.job_id(), running_with_progress);
   const Job waiting = manager.submit(fluid_job(2e-6));
   manager.submit(fluid_job(3e-6));
-  expect_refused(manager, fluid_job(4e-6), ErrorKind::kResourceExhausted, "limit is 2");
+  expect_refused(manager, fluid_job(4e-6), ErrorKind::kQueueFull, "limit is 2");
   // A job cancelled while it waited frees its place at once (its entry lingers in the heap).
   EXPECT_EQ(manager.cancel(waiting.job_id()).state(), JobState::CANCELLED);
   EXPECT_EQ(manager.submit(fluid_job(4e-6)).state(), JobState::QUEUED);
-  expect_refused(manager, fluid_job(5e-6), ErrorKind::kResourceExhausted, "limit is 2");
+  expect_refused(manager, fluid_job(5e-6), ErrorKind::kQueueFull, "limit is 2");
   manager.shutdown();
 }
 
