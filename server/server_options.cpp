@@ -18,7 +18,7 @@ const char* const kUsage =
     "  --data-dir    where run records (HDF5) are kept (default kerf-data)\n"
     "  --workers     simulations run at once (default: one per core)\n"
     "  --max-queue, --max-grains, --max-sim-time: limits on what a submit may ask\n"
-    "  --max-query-rows: rows in one QueryResults answer (default 1000; more come in pages)\n"
+    "  --max-query-rows: rows in one QueryResults or List answer (default 1000; more come in pages)\n"
     "  --checkpoint-interval: wall time between checkpoints of a running job (default 30)\n"
     "SIGTERM or SIGINT stop it; running jobs are checkpointed and go on after a restart.\n";
 

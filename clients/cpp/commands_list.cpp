@@ -1,4 +1,5 @@
-// kerf list [--state S]... [--label k=v]... [--limit N] [--json]
+// kerf list [--state S]... [--label k=v]... [--limit N] [--json]: the newest N jobs (100 unless
+// told; 0: every job), fetched page by page
 #include <cstdio>
 
 #include "commands.h"
@@ -6,6 +7,7 @@
 #include "error_report.h"
 #include "output_json.h"
 #include "output_text.h"
+#include "paging.h"
 
 namespace kerf::client {
 
@@ -14,19 +16,20 @@ int run_list(const Command& command) {
   kerf::v1::ListRequest request;
   for (const auto state : command.list.states) request.add_states(state);
   for (const auto& [key, value] : command.list.labels) (*request.mutable_labels())[key] = value;
-  request.set_limit(command.list.limit);
 
   Connection connection;
   if (const grpc::Status status = connect(command.server, connection); !status.ok()) {
     return report_error(kVerb, status);
   }
-  grpc::ClientContext context;
-  set_unary_deadline(context);
+  // The server answers a page at a time: follow the pages to --limit jobs, or to the end.
   kerf::v1::ListResponse response;
-  if (const grpc::Status status = connection.stub->List(&context, request, &response);
-      !status.ok()) {
-    return report_error(kVerb, status);
-  }
+  const grpc::Status status = read_pages(
+      request, command.list.limit,
+      [&](grpc::ClientContext& context, const kerf::v1::ListRequest& r, kerf::v1::ListResponse* page) {
+        return connection.stub->List(&context, r, page);
+      },
+      [](kerf::v1::ListResponse& page) { return page.mutable_jobs(); }, response);
+  if (!status.ok()) return report_error(kVerb, status);
   if (command.format == OutputFormat::kJson) {
     std::fprintf(stdout, "%s\n", jobs_json(response).c_str());
   } else {

@@ -8,6 +8,7 @@
 #include "output_csv.h"
 #include "output_json.h"
 #include "output_text.h"
+#include "paging.h"
 
 namespace kerf::client {
 
@@ -28,19 +29,14 @@ int run_query(const Command& command) {
     return report_error(kVerb, status);
   }
   // The server answers a page at a time: follow the pages to --limit rows, or to the end.
-  const int wanted = command.query.limit;  // 0: every row
   kerf::v1::QueryResultsResponse response;
-  do {
-    request.set_limit(wanted > 0 ? wanted - response.rows_size() : 0);
-    grpc::ClientContext context;
-    set_unary_deadline(context);
-    kerf::v1::QueryResultsResponse page;
-    if (const grpc::Status status = connection.stub->QueryResults(&context, request, &page); !status.ok()) {
-      return report_error(kVerb, status);
-    }
-    for (kerf::v1::ResultRow& row : *page.mutable_rows()) *response.add_rows() = std::move(row);
-    request.set_page_token(page.next_page_token());
-  } while (!request.page_token().empty() && (wanted == 0 || response.rows_size() < wanted));
+  const grpc::Status status = read_pages(
+      request, command.query.limit,
+      [&](grpc::ClientContext& context, const kerf::v1::QueryResultsRequest& r, kerf::v1::QueryResultsResponse* page) {
+        return connection.stub->QueryResults(&context, r, page);
+      },
+      [](kerf::v1::QueryResultsResponse& page) { return page.mutable_rows(); }, response);
+  if (!status.ok()) return report_error(kVerb, status);
   switch (command.format) {
     case OutputFormat::kJson: std::fprintf(stdout, "%s\n", query_json(response).c_str()); break;
     case OutputFormat::kCsv: std::fputs(query_csv(response).c_str(), stdout); break;

@@ -34,7 +34,7 @@ struct SubmitOptions {
 struct ListOptions {
   std::vector<kerf::v1::JobState::Value> states;
   std::map<std::string, std::string> labels;
-  std::int32_t limit = 0;               // 0: the server's default
+  std::int32_t limit = 100;             // the newest N jobs; 0: every job (page by page)
 };
 
 struct QueryOptions {

@@ -66,7 +66,7 @@ constexpr std::string_view kList =
     "  --state S           only jobs in state S (QUEUED, RUNNING, SUCCEEDED, FAILED,\n"
     "                      CANCELLED, CACHE_CHECK); repeatable: any of them\n"
     "  --label KEY=VALUE   only jobs with this label; repeatable: all of them\n"
-    "  --limit N           at most N jobs (0: the server's default, 100)\n"
+    "  --limit N           the newest N jobs (default 100; 0: every job)\n"
     "  --json              a JSON array of jobs\n";
 
 constexpr std::string_view kCancel =

@@ -210,14 +210,19 @@ Job JobManager::get(const std::string& job_id) {
   return finished_job(job_id);
 }
 
-std::vector<Job> JobManager::list(const kerf::v1::ListRequest& request) {
-  std::vector<Job> jobs = from_store([&] { return store_.list_jobs(request); });
+kerf::v1::ListResponse JobManager::list(const kerf::v1::ListRequest& request) {
+  kerf::v1::ListResponse page;
+  try {
+    page = from_store([&] { return store_.list_jobs(request, config_.limits.max_query_rows); });
+  } catch (const store::QueryError& e) {
+    throw ServiceError(ErrorKind::kInvalidArgument, e.what());
+  }
   // The store has each state; a running job's progress is fresher in memory.
   std::lock_guard lock(mutex_);
-  for (Job& job : jobs) {
+  for (Job& job : *page.mutable_jobs()) {
     if (auto it = active_.find(job.job_id()); it != active_.end()) job = it->second->job;
   }
-  return jobs;
+  return page;
 }
 
 std::optional<Job> JobManager::cancel(const std::string& job_id, CancelAnswer answer) {

@@ -48,7 +48,9 @@ class JobManager {
 
   kerf::v1::Job submit(const kerf::v1::SubmitRequest& request);
   kerf::v1::Job get(const std::string& job_id);
-  std::vector<kerf::v1::Job> list(const kerf::v1::ListRequest& request);
+  // A page of jobs (Store::list_jobs), running ones as they are now; a bad page token is
+  // kInvalidArgument.
+  kerf::v1::ListResponse list(const kerf::v1::ListRequest& request);
   // Cancels a queued or running job; a finished one is answered as it is (kNotFound if the
   // server does not know the id). A queued or finished job is returned at once. A running one
   // returns nothing: its worker stops the run (within 256 steps), records it CANCELLED and

@@ -43,9 +43,7 @@ grpc::ServerUnaryReactor* JobService::Get(grpc::CallbackServerContext* context, 
 
 grpc::ServerUnaryReactor* JobService::List(grpc::CallbackServerContext* context, const kerf::v1::ListRequest* request,
                                            kerf::v1::ListResponse* response) {
-  return answer(context, [&] {
-    for (kerf::v1::Job& job : manager_.list(*request)) *response->add_jobs() = std::move(job);
-  });
+  return answer(context, [&] { *response = manager_.list(*request); });
 }
 
 // A running job is answered by its worker once the run has stopped: this thread, one of gRPC's,

@@ -17,7 +17,7 @@ struct ServerLimits {
   double max_snapshots = 1e5;
   double min_progress_interval_s = 0.1;  // output.progress_interval_s
   std::size_t max_queued = 1000;       // jobs waiting for a worker
-  int max_query_rows = 1000;           // rows in one QueryResults answer (more come in pages)
+  int max_query_rows = 1000;           // rows in one QueryResults or List answer (more come in pages)
 };
 
 // Throws ServiceError(kOverLimit) for the first limit `resolved` breaks.

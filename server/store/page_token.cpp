@@ -1,5 +1,6 @@
 #include "store/page_token.h"
 
+#include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <cstdio>
@@ -13,6 +14,9 @@ namespace {
 constexpr char kPrefix[] = "r1.";
 constexpr std::size_t kPrefixLength = sizeof(kPrefix) - 1;
 constexpr std::size_t kBitsDigits = 16;
+constexpr char kJobPrefix[] = "j1.";
+constexpr std::size_t kJobPrefixLength = sizeof(kJobPrefix) - 1;
+constexpr std::size_t kMaxSeqDigits = 18;  // below 2^63: no overflow while reading it
 
 [[noreturn]] void refuse(const std::string& token) {
   throw QueryError("page_token '" + token +
@@ -47,6 +51,21 @@ PagePosition decode_page_token(const std::string& token) {
     bits = bits << 4 | static_cast<std::uint64_t>(digit);
   }
   return {std::bit_cast<double>(bits), token.substr(hash_at)};
+}
+
+std::string encode_job_page_token(std::int64_t last_seq) { return kJobPrefix + std::to_string(last_seq); }
+
+std::int64_t decode_job_page_token(const std::string& token) {
+  const std::size_t digits = token.size() - std::min(token.size(), kJobPrefixLength);
+  if (token.compare(0, kJobPrefixLength, kJobPrefix) != 0 || digits == 0 || digits > kMaxSeqDigits) refuse(token);
+  std::int64_t seq = 0;
+  for (std::size_t k = kJobPrefixLength; k < token.size(); ++k) {
+    if (token[k] < '0' || token[k] > '9') refuse(token);
+    seq = seq * 10 + (token[k] - '0');
+  }
+  // One spelling per position, as encode writes it: "j1.007" is not a token of ours.
+  if (encode_job_page_token(seq) != token) refuse(token);
+  return seq;
 }
 
 }  // namespace kerf::store

@@ -5,6 +5,7 @@
 // "r1.<the double's 16 hex digits>.<hash>". Clients treat it as opaque.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 namespace kerf::store {
@@ -17,5 +18,10 @@ struct PagePosition {
 std::string encode_page_token(const PagePosition& last_row);
 // Throws QueryError, naming page_token and its value, for anything encode did not write.
 PagePosition decode_page_token(const std::string& token);
+
+// The same for List, whose jobs are listed newest first by their submission number (the jobs
+// table's seq, unique): "j1.<the last job's seq>".
+std::string encode_job_page_token(std::int64_t last_seq);
+std::int64_t decode_job_page_token(const std::string& token);
 
 }  // namespace kerf::store

@@ -223,22 +223,40 @@ std::vector<v1::Job> Store::jobs_in_states(const std::vector<v1::JobState::Value
   return read_jobs(s, path_);
 }
 
-std::vector<v1::Job> Store::list_jobs(const v1::ListRequest& request) {
-  std::lock_guard lock(mutex_);
-  // Only the message is read: the other columns are copies of its fields, for SQL to select on.
-  std::string sql = "SELECT job FROM jobs WHERE 1";
+v1::ListResponse Store::list_jobs(const v1::ListRequest& request, int max_rows) {
+  // Checked before the lock and the query: a bad token is an error, not an empty page.
+  const std::optional<std::int64_t> after =
+      request.page_token().empty() ? std::nullopt : std::optional(decode_job_page_token(request.page_token()));
+  const int page = std::min(request.limit() > 0 ? request.limit() : kDefaultListRows, max_rows);
+  // Only the message is read (and seq, for the token): the other columns are copies of its
+  // fields, for SQL to select on.
+  std::string sql = "SELECT job, seq FROM jobs WHERE 1";
   if (!request.states().empty()) {
     sql.append(" AND state IN (").append(placeholders(static_cast<std::size_t>(request.states_size()))).append(")");
   }
   for (std::size_t k = 0; k < request.labels().size(); ++k) {
     sql.append(" AND EXISTS (SELECT 1 FROM job_labels l WHERE l.job_id = jobs.job_id AND l.key = ? AND l.value = ?)");
   }
+  if (after) sql.append(" AND seq < ?");
   sql.append(" ORDER BY seq DESC LIMIT ?");
+  std::lock_guard lock(mutex_);
   Statement s(db_, path_, sql);
   for (int state : request.states()) s.bind_int(state);
   for (const auto& [key, value] : request.labels()) s.bind_text(key).bind_text(value);
-  s.bind_int(request.limit() > 0 ? request.limit() : 100);
-  return read_jobs(s, path_);
+  if (after) s.bind_int(*after);
+  s.bind_int(page + 1);  // one more than the page: whether there is a next one
+
+  v1::ListResponse response;
+  std::int64_t last_seq = 0;
+  while (s.step()) {
+    if (response.jobs_size() == page) {
+      response.set_next_page_token(encode_job_page_token(last_seq));
+      break;
+    }
+    *response.add_jobs() = parse_blob<v1::Job>(s.column_blob(0), path_, "a job");
+    last_seq = s.column_int(1);
+  }
+  return response;
 }
 
 void Store::put_result(const ResultRecord& record) {

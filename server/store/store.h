@@ -52,6 +52,7 @@ struct ResultRecord {
 class Store {
  public:
   static constexpr int kSchemaVersion = 1;
+  static constexpr int kDefaultListRows = 100;  // jobs in a List answer that asks no limit
 
   // Opens or creates the database at `path` and migrates it to kSchemaVersion. Throws
   // StoreError; a database of a newer schema than this build knows is refused.
@@ -68,8 +69,10 @@ class Store {
   std::optional<kerf::v1::Job> job(const std::string& job_id);
   // Jobs in any of `states`, in queue order: priority descending, then submission order.
   std::vector<kerf::v1::Job> jobs_in_states(const std::vector<kerf::v1::JobState::Value>& states);
-  // List: states (any, empty = all), labels (all must match), newest first, limit (0 = 100).
-  std::vector<kerf::v1::Job> list_jobs(const kerf::v1::ListRequest& request);
+  // List: states (any, empty = all), labels (all must match), newest first, a page at a time:
+  // the jobs after request.page_token, at most request.limit (0: 100) and never more than
+  // `max_rows`. next_page_token is set when more jobs match. Throws QueryError for a bad token.
+  kerf::v1::ListResponse list_jobs(const kerf::v1::ListRequest& request, int max_rows = 1000);
 
   // Results, keyed by hash (which includes the model version). A succeeded result replaces
   // whatever the hash had; a failed one never replaces a succeeded one.

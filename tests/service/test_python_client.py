@@ -351,6 +351,12 @@ def test_query_pages_through_the_whole_answer(client):
     assert client.query(mine, limit=2, page_size=1) == whole[:2]
     with pytest.raises(kerf.InvalidArgument, match="page_token"):
         client._call("QueryResults", kerf.client.service_pb2.QueryResultsRequest(page_token="nonsense"))
+    # The jobs page by page too.
+    jobs = [j.id for j in client.jobs()]
+    assert len(jobs) == 3 and [j.id for j in client.jobs(page_size=1)] == jobs
+    assert [j.id for j in client.jobs(limit=2, page_size=1)] == jobs[:2]
+    with pytest.raises(kerf.InvalidArgument, match="page_token 'r1"):  # a results token is not a jobs one
+        client._call("List", kerf.client.service_pb2.ListRequest(page_token="r1.0.x"))
 
 
 def test_python_m_kerf_speaks_like_the_cpp_cli(server, request, tmp_path):

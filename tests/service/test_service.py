@@ -151,7 +151,7 @@ def test_query_filters_the_result_database(kerf, server):
     assert bad.returncode == 2 and "wire.sped" in bad.stderr
 
 
-def test_query_follows_the_pages_to_every_row(kerf, make_server):
+def test_query_and_list_follow_the_pages_to_every_row(kerf, make_server):
     server = make_server(extra=["--max-query-rows", "2"]).start()  # answers of 2 rows at most
     ids = []
     for seed in (81, 82, 83, 84, 85):
@@ -164,6 +164,10 @@ def test_query_follows_the_pages_to_every_row(kerf, make_server):
     assert [r["job_id"] for r in newest] == ids[:1:-1]
     csv = kerf(server, "query", "--csv").stdout.strip().splitlines()
     assert len(csv) == 1 + 5
+    # The jobs the same way: three pages for all five, two for the newest three.
+    assert [j["job_id"] for j in as_json(kerf(server, "list", "--json"))] == ids[::-1]
+    assert [j["job_id"] for j in as_json(kerf(server, "list", "--json", "--limit", "3"))] == ids[:1:-1]
+    assert [j["job_id"] for j in as_json(kerf(server, "list", "--json", "--limit", "0"))] == ids[::-1]
 
 
 def test_bad_input_gets_its_code_and_message_and_the_server_keeps_serving(kerf, make_server, tmp_path):

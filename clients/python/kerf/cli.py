@@ -416,7 +416,7 @@ def parser():
     v = verb("list", cmd_list, "jobs, newest first")
     v.add_argument("--state", action="append", default=[], type=str.upper)
     v.add_argument("--label", action="append", default=[], metavar="K=V")
-    v.add_argument("--limit", type=int, default=0)
+    v.add_argument("--limit", type=int, default=100)
     v.add_argument("--json", action="store_true")
     v = verb("cancel", cmd_cancel, "cancel a queued or running job")
     v.add_argument("job")

@@ -352,11 +352,25 @@ class Client:
         """The job with this id, as it is now (NotFound if the server does not know it)."""
         return Job(self, self._call("Get", service_pb2.GetRequest(job_id=job_id)))
 
-    def jobs(self, states=(), labels=None, limit=0):
-        """Jobs newest first: any of `states` (names), all of `labels`; limit 0 is the server's 100."""
+    def jobs(self, states=(), labels=None, limit=100, page_size=0):
+        """Jobs newest first: any of `states` (names), all of `labels`; the newest `limit`
+        (0: every job); page_size: jobs asked a request (0: the server's 100)."""
         request = service_pb2.ListRequest(states=[service_pb2.JobState.Value.Value(s) for s in states],
-                                          labels=labels or {}, limit=limit)
-        return [Job(self, j) for j in self._call("List", request).jobs]
+                                          labels=labels or {})
+        return [Job(self, j) for j in self._pages("List", request, "jobs", limit, page_size)]
+
+    def _pages(self, method, request, field, limit, page_size):
+        """The items of a paged call (QueryResults, List), page after page: the server answers
+        at most its --max-query-rows a request. limit 0: to the end."""
+        items = []
+        while True:
+            wanted = [n for n in (limit - len(items) if limit else 0, page_size) if n > 0]
+            request.limit = min(wanted) if wanted else 0
+            page = self._call(method, request)
+            items.extend(getattr(page, field))
+            request.page_token = page.next_page_token
+            if not request.page_token or (limit and len(items) >= limit):
+                return items
 
     def query_messages(self, ranges=None, grits=(), model_version=None, limit=0, page_size=0):
         """The QueryResults rows as kerf.v1.ResultRow messages (see query)."""
@@ -368,16 +382,7 @@ class Client:
                 r.min = float(low)
             if high is not None:
                 r.max = float(high)
-        # The server answers a page at a time (at most its --max-query-rows): follow the pages.
-        rows = []
-        while True:
-            wanted = [n for n in (limit - len(rows) if limit else 0, page_size) if n > 0]
-            request.limit = min(wanted) if wanted else 0
-            page = self._call("QueryResults", request)
-            rows.extend(page.rows)
-            request.page_token = page.next_page_token
-            if not request.page_token or (limit and len(rows) >= limit):
-                return rows
+        return self._pages("QueryResults", request, "rows", limit, page_size)
 
     def query(self, ranges=None, grits=(), model_version=None, limit=0, page_size=0):
         """Rows of the lab's result database, newest first. ranges: {field: (min, max)} on a

@@ -106,11 +106,14 @@ v1::Job make_job(const std::string& id, int priority = 0, v1::JobState::Value st
   return job;
 }
 
-std::vector<std::string> ids(const std::vector<v1::Job>& jobs) {
+template <class Jobs>
+std::vector<std::string> ids(const Jobs& jobs) {
   std::vector<std::string> out;
   for (const v1::Job& j : jobs) out.push_back(j.job_id());
   return out;
 }
+
+std::vector<std::string> ids(const v1::ListResponse& page) { return ids(page.jobs()); }
 
 std::vector<std::string> hashes(const v1::QueryResultsResponse& page) {
   std::vector<std::string> out;
@@ -245,7 +248,7 @@ TEST(StoreJobs, InsertGetUpdateWithLabels) {
   // The label filter follows the update: the old labels are gone.
   v1::ListRequest by_old;
   (*by_old.mutable_labels())["who"] = "ana";
-  EXPECT_TRUE(store.list_jobs(by_old).empty());
+  EXPECT_TRUE(store.list_jobs(by_old).jobs().empty());
   v1::ListRequest by_new;
   (*by_new.mutable_labels())["study"] = "pressure";
   EXPECT_EQ(ids(store.list_jobs(by_new)), (std::vector<std::string>{"j1"}));
@@ -263,7 +266,7 @@ TEST(StoreJobs, DuplicateInsertAndUnknownUpdateAreErrors) {
   EXPECT_EQ(store.job("j1")->priority(), 0);  // the first one stays, labels included
   v1::ListRequest by_label;
   (*by_label.mutable_labels())["a"] = "1";
-  EXPECT_EQ(store.list_jobs(by_label).size(), 1u);
+  EXPECT_EQ(store.list_jobs(by_label).jobs_size(), 1);
 
   message = message_of<StoreError>([&] { store.update_job(make_job("ghost")); });
   EXPECT_TRUE(contains(message, "ghost")) << message;
@@ -316,28 +319,110 @@ TEST(StoreJobs, ListFiltersByStateAndEveryLabelNewestFirst) {
   (*ana.mutable_labels())["study"] = "speed";  // both must match
   EXPECT_EQ(ids(store.list_jobs(ana)), (std::vector<std::string>{"a"}));
   ana.add_states(v1::JobState::QUEUED);
-  EXPECT_TRUE(store.list_jobs(ana).empty());
+  EXPECT_TRUE(store.list_jobs(ana).jobs().empty());
 
   v1::ListRequest wrong_value;
   (*wrong_value.mutable_labels())["who"] = "nobody";
-  EXPECT_TRUE(store.list_jobs(wrong_value).empty());
+  EXPECT_TRUE(store.list_jobs(wrong_value).jobs().empty());
 
   v1::ListRequest two;
   two.set_limit(2);
   EXPECT_EQ(ids(store.list_jobs(two)), (std::vector<std::string>{"d", "c"}));
 }
 
-TEST(StoreJobs, ListLimitDefaultsTo100) {
+TEST(StoreJobs, ListLimitDefaultsTo100AndIsCappedByThePageSize) {
   TempDb db;
   Store store(db.path());
   for (int k = 0; k < 120; ++k) store.insert_job(make_job(numbered("j", k)));
-  const std::vector<v1::Job> jobs = store.list_jobs({});
-  ASSERT_EQ(jobs.size(), 100u);
-  EXPECT_EQ(jobs.front().job_id(), "j119");
-  EXPECT_EQ(jobs.back().job_id(), "j20");
+  const v1::ListResponse page = store.list_jobs({});
+  ASSERT_EQ(page.jobs_size(), 100);
+  EXPECT_EQ(page.jobs(0).job_id(), "j119");
+  EXPECT_EQ(page.jobs(99).job_id(), "j20");
+  EXPECT_FALSE(page.next_page_token().empty());  // twenty more
   v1::ListRequest all;
   all.set_limit(1000);
-  EXPECT_EQ(store.list_jobs(all).size(), 120u);
+  EXPECT_EQ(store.list_jobs(all).jobs_size(), 120);
+  EXPECT_TRUE(store.list_jobs(all).next_page_token().empty());
+  EXPECT_EQ(store.list_jobs(all, 50).jobs_size(), 50);  // the server's page size wins
+}
+
+// Every page of a List (at most `limit` jobs, `max_rows` the page size), followed to the end;
+// the token each page ended with in `tokens`.
+std::vector<std::string> all_job_pages(Store& store, v1::ListRequest request, int max_rows,
+                                       std::vector<std::string>& tokens) {
+  std::vector<std::string> out;
+  for (int guard = 0; guard < 100; ++guard) {
+    const v1::ListResponse page = store.list_jobs(request, max_rows);
+    EXPECT_LE(page.jobs_size(), std::min(request.limit() > 0 ? request.limit() : 100, max_rows));
+    for (const std::string& id : ids(page)) out.push_back(id);
+    tokens.push_back(page.next_page_token());
+    if (page.next_page_token().empty()) break;
+    request.set_page_token(page.next_page_token());
+  }
+  return out;
+}
+
+TEST(StoreJobs, ListPagesFollowOneAnotherToTheEndWithoutRepeatsOrGaps) {
+  TempDb db;
+  Store store(db.path());
+  // Seven jobs, four of them done; the filter holds across pages.
+  const v1::JobState::Value states[] = {v1::JobState::SUCCEEDED, v1::JobState::QUEUED, v1::JobState::FAILED,
+                                        v1::JobState::SUCCEEDED, v1::JobState::RUNNING, v1::JobState::CANCELLED,
+                                        v1::JobState::SUCCEEDED};
+  for (int k = 0; k < 7; ++k) store.insert_job(make_job(numbered("j", k), 0, states[k]));
+  v1::ListRequest every;
+  const std::vector<std::string> whole = {"j6", "j5", "j4", "j3", "j2", "j1", "j0"};
+  ASSERT_EQ(ids(store.list_jobs(every)), whole);
+  for (int page_size : {1, 2, 3, 6, 7, 1000}) {
+    std::vector<std::string> tokens;
+    EXPECT_EQ(all_job_pages(store, every, page_size, tokens), whole) << page_size;
+    EXPECT_EQ(tokens.size(), (whole.size() + page_size - 1) / page_size) << page_size;
+    EXPECT_TRUE(tokens.back().empty());
+  }
+  v1::ListRequest done;
+  done.add_states(v1::JobState::SUCCEEDED);
+  done.add_states(v1::JobState::FAILED);
+  done.set_limit(2);
+  std::vector<std::string> tokens;
+  EXPECT_EQ(all_job_pages(store, done, 1000, tokens), (std::vector<std::string>{"j6", "j3", "j2", "j0"}));
+  EXPECT_EQ(tokens.size(), 2u);
+}
+
+TEST(StoreJobs, AJobSubmittedBetweenPagesNeitherRepeatsNorShiftsTheRest) {
+  TempDb db;
+  Store store(db.path());
+  for (int k = 0; k < 4; ++k) store.insert_job(make_job(numbered("j", k)));
+  v1::ListRequest request;
+  request.set_limit(2);
+  const v1::ListResponse first = store.list_jobs(request);
+  EXPECT_EQ(ids(first), (std::vector<std::string>{"j3", "j2"}));
+  store.insert_job(make_job("newest"));  // would be first now
+  request.set_page_token(first.next_page_token());
+  const v1::ListResponse second = store.list_jobs(request);
+  EXPECT_EQ(ids(second), (std::vector<std::string>{"j1", "j0"}));
+  EXPECT_TRUE(second.next_page_token().empty());
+}
+
+TEST(StoreJobs, AListTokenThisServerDidNotGiveIsRefusedByName) {
+  TempDb db;
+  Store store(db.path());
+  for (int k = 0; k < 3; ++k) store.insert_job(make_job(numbered("j", k)));
+  v1::ListRequest one;
+  one.set_limit(1);
+  const std::string good = store.list_jobs(one).next_page_token();
+  ASSERT_EQ(good.rfind("j1.", 0), 0u) << good;
+  // A results token is not a jobs token; nor is a second spelling of a good one.
+  const std::string results_token = encode_page_token({1.7e9, "s5"});
+  for (const std::string& bad : std::vector<std::string>{"next", "j1.", "j1.x", "j1.-3", "j1.03", "j2.3",
+                                                         "j1." + std::string(19, '9'), results_token}) {
+    v1::ListRequest request;
+    request.set_page_token(bad);
+    const std::string message = message_of<QueryError>([&] { store.list_jobs(request); });
+    EXPECT_NE(message.find("page_token '" + bad + "'"), std::string::npos) << message;
+  }
+  for (std::int64_t seq : {std::int64_t{0}, std::int64_t{7}, std::int64_t{999999999999999999}}) {
+    EXPECT_EQ(decode_job_page_token(encode_job_page_token(seq)), seq);
+  }
 }
 
 // --- Results ---
