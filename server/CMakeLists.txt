@@ -17,5 +17,23 @@ add_library(kerf_service STATIC
 target_include_directories(kerf_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kerf_service PUBLIC kerf_store kerf_run kerf_service_proto PRIVATE kerf_options)
 
+# The HTTP gateway (--http) and the web dashboard it serves: clients/web's files, built into
+# the server by embed_web_assets.cmake so that it serves them wherever it is installed.
+set(KERF_WEB_FILES index.html dashboard.mjs dashboard.css)
+set(KERF_WEB_ROOT ${PROJECT_SOURCE_DIR}/clients/web)
+list(TRANSFORM KERF_WEB_FILES PREPEND ${KERF_WEB_ROOT}/ OUTPUT_VARIABLE kerf_web_paths)
+list(JOIN KERF_WEB_FILES "," kerf_web_list)
+set(kerf_web_cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/web_assets.cpp)
+add_custom_command(
+  OUTPUT ${kerf_web_cpp}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${kerf_web_cpp} -DROOT=${KERF_WEB_ROOT} -DFILES=${kerf_web_list}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/http/embed_web_assets.cmake
+  DEPENDS ${kerf_web_paths} ${CMAKE_CURRENT_SOURCE_DIR}/http/embed_web_assets.cmake
+  COMMENT "Embedding the web dashboard (clients/web)"
+  VERBATIM)
+add_library(kerf_http STATIC http/http_request.cpp http/http_server.cpp http/gateway.cpp ${kerf_web_cpp})
+target_include_directories(kerf_http PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(kerf_http PUBLIC kerf_service PRIVATE kerf_options)
+
 add_executable(kerf-server main.cpp server_options.cpp)
-target_link_libraries(kerf-server PRIVATE kerf_service gRPC::grpc++_reflection kerf_options)
+target_link_libraries(kerf-server PRIVATE kerf_service kerf_http gRPC::grpc++_reflection kerf_options)

@@ -1,4 +1,5 @@
-// kerf-server --listen HOST:PORT --db FILE --data-dir DIR [--workers N]: the lab's job server.
+// kerf-server --listen HOST:PORT --db FILE --data-dir DIR [--workers N] [--http HOST:PORT]: the
+// lab's job server, and with --http its web dashboard.
 // Loopback by default. SIGTERM or SIGINT stop it gracefully: no new work is taken, running
 // jobs write a checkpoint and go back to the queue, the database is closed cleanly; the next
 // server takes them up again.
@@ -12,6 +13,8 @@
 #include <memory>
 #include <thread>
 
+#include "http/gateway.h"
+#include "http/http_server.h"
 #include "server_options.h"
 #include "service/job_manager.h"
 #include "service/job_service.h"
@@ -76,11 +79,32 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "kerf-server: --listen %s: cannot listen there\n", options.listen.c_str());
     return 2;
   }
+  // The dashboard's gateway, only when asked for: a server without --http opens no second port.
+  std::unique_ptr<kerf::server::http::Gateway> gateway;
+  std::unique_ptr<kerf::server::http::Server> http;
+  if (!options.http_listen.empty()) {
+    gateway = std::make_unique<kerf::server::http::Gateway>(*manager, kerf::server::http::web_assets());
+    try {
+      http = std::make_unique<kerf::server::http::Server>(
+          options.http_listen,
+          [&gateway](const kerf::server::http::Request& r, kerf::server::http::Connection& c) { gateway->handle(r, c); });
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "kerf-server: %s\n", e.what());
+      server->Shutdown();
+      return 2;
+    }
+  }
   manager->start();
+  if (http) http->start();
   server->GetHealthCheckService()->SetServingStatus(true);
   const std::string host = options.listen.substr(0, options.listen.rfind(':'));
-  std::printf("kerf-server: listening on %s:%d, %d workers, database %s, data %s\n", host.c_str(), port,
-              manager->workers(), options.db_path.c_str(), options.data_dir.c_str());
+  std::string dashboard;
+  if (http) {
+    dashboard = ", dashboard http://" + options.http_listen.substr(0, options.http_listen.rfind(':')) + ":" +
+                std::to_string(http->port()) + "/";
+  }
+  std::printf("kerf-server: listening on %s:%d, %d workers, database %s, data %s%s\n", host.c_str(), port,
+              manager->workers(), options.db_path.c_str(), options.data_dir.c_str(), dashboard.c_str());
   std::fflush(stdout);
 
   std::thread stopper([&] {
@@ -89,7 +113,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "kerf-server: %s: stopping; running jobs are checkpointed and requeued\n",
                  signal_number == SIGTERM ? "SIGTERM" : "SIGINT");
     server->GetHealthCheckService()->SetServingStatus(false);
-    manager->shutdown();
+    manager->shutdown();  // closes the job feeds: event streams end with `closed`
+    if (http) http->stop();
     server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(5));
   });
   server->Wait();

@@ -12,7 +12,7 @@ namespace {
 const char* const kUsage =
     "usage: kerf-server [--listen HOST:PORT] [--db FILE] [--data-dir DIR] [--workers N]\n"
     "                   [--max-queue N] [--max-grains N] [--max-sim-time SECONDS]\n"
-    "                   [--max-query-rows N] [--checkpoint-interval SECONDS]\n"
+    "                   [--max-query-rows N] [--checkpoint-interval SECONDS] [--http HOST:PORT]\n"
     "  --listen      where to serve gRPC (default 127.0.0.1:50051; port 0 picks a free one)\n"
     "  --db          the SQLite database: job queue and result store (default kerf.db)\n"
     "  --data-dir    where run records (HDF5) are kept (default kerf-data)\n"
@@ -20,6 +20,7 @@ const char* const kUsage =
     "  --max-queue, --max-grains, --max-sim-time: limits on what a submit may ask\n"
     "  --max-query-rows: rows in one QueryResults or List answer (default 1000; more come in pages)\n"
     "  --checkpoint-interval: wall time between checkpoints of a running job (default 30)\n"
+    "  --http        also serve the web dashboard and its read-only JSON API there (default: not)\n"
     "SIGTERM or SIGINT stop it; running jobs are checkpointed and go on after a restart.\n";
 
 int usage_error(const std::string& message) {
@@ -66,8 +67,8 @@ int parse_server_options(int argc, char** argv, ServerOptions& o) {
     } else if (flag == "--checkpoint-interval") {
       ok = parse_number(value, o.checkpoint_interval_s) && o.checkpoint_interval_s >= 0.0;
     } else if (flag == "--http") {
-      return usage_error("--http " + std::string(value) +
-                         ": the HTTP gateway (web dashboard) is not built yet; use the gRPC port");
+      o.http_listen = value;
+      ok = !o.http_listen.empty();
     } else {
       return usage_error("unknown option '" + flag + "'");
     }

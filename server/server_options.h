@@ -13,6 +13,7 @@ struct ServerOptions {
   std::string data_dir = "kerf-data";
   int workers = 0;  // 0: one per core
   double checkpoint_interval_s = 30.0;
+  std::string http_listen;  // --http HOST:PORT; empty: no HTTP gateway
   ServerLimits limits;
 };
 

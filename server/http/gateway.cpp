@@ -1,0 +1,259 @@
+#include "http/gateway.h"
+
+#include <google/protobuf/util/json_util.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+
+#include "service/service_error.h"
+
+namespace kerf::server::http {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string to_json(const google::protobuf::Message& message) {
+  google::protobuf::util::JsonPrintOptions options;
+  options.preserve_proto_field_names = true;  // job_id, sim_time_s: the names of kerf-sim --json
+  options.always_print_primitive_fields = true;  // a dashboard reads state QUEUED, cached false
+  std::string out;
+  if (!google::protobuf::util::MessageToJsonString(message, &out, options).ok()) return "{}";
+  return out;
+}
+
+std::string json_string(std::string_view text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') {
+      out.push_back('\\');
+      out.push_back(c);
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      static constexpr char kHex[] = "0123456789abcdef";
+      out.append("\\u00").push_back(kHex[(c >> 4) & 0xf]);
+      out.push_back(kHex[c & 0xf]);
+    } else {
+      out.push_back(c);
+    }
+  }
+  out.push_back('"');
+  return out;
+}
+
+int http_status(ErrorKind kind) {
+  switch (kind) {
+    case ErrorKind::kInvalidArgument: return 400;
+    case ErrorKind::kNotFound: return 404;
+    case ErrorKind::kFailedPrecondition: return 409;
+    case ErrorKind::kOverLimit:
+    case ErrorKind::kQueueFull: return 429;
+    case ErrorKind::kUnavailable: return 503;
+    case ErrorKind::kInternal: return 500;
+  }
+  return 500;
+}
+
+void send_json(Connection& connection, const Request& request, int status, const std::string& body) {
+  send_response(connection, request, status, "application/json", body + "\n");
+}
+
+void send_error(Connection& connection, const Request& request, int status, std::string_view message) {
+  send_json(connection, request, status, "{\"error\": " + json_string(message) + "}");
+}
+
+// Runs `body`; a ServiceError (or anything else) it throws becomes the error answer.
+template <class Body>
+void guarded(Connection& connection, const Request& request, Body&& body) {
+  try {
+    body();
+  } catch (const ServiceError& e) {
+    send_error(connection, request, http_status(e.kind()), e.what());
+  } catch (const std::exception& e) {
+    send_error(connection, request, 500, e.what());
+  }
+}
+
+// Wakes the stream's thread when the feed has something new.
+struct Waker final : JobFeed::Subscriber {
+  std::mutex mutex;
+  std::condition_variable woken_up;
+  bool woken = false;
+  void wake() override {
+    {
+      std::lock_guard lock(mutex);
+      woken = true;
+    }
+    woken_up.notify_one();
+  }
+};
+
+const char* event_name(const kerf::v1::WatchEvent& event) {
+  switch (event.event_case()) {
+    case kerf::v1::WatchEvent::kJob: return "job";
+    case kerf::v1::WatchEvent::kProgress: return "progress";
+    case kerf::v1::WatchEvent::kSnapshot: return "snapshot";
+    case kerf::v1::WatchEvent::kResult: return "result";
+    case kerf::v1::WatchEvent::EVENT_NOT_SET: break;
+  }
+  return "unknown";
+}
+
+// The message inside the event (the stream names its kind: event_name).
+const google::protobuf::Message& payload(const kerf::v1::WatchEvent& event) {
+  switch (event.event_case()) {
+    case kerf::v1::WatchEvent::kProgress: return event.progress();
+    case kerf::v1::WatchEvent::kSnapshot: return event.snapshot();
+    case kerf::v1::WatchEvent::kResult: return event.result();
+    default: return event.job();
+  }
+}
+
+std::string sse(std::string_view event, std::string_view json) {
+  std::string out = "event: ";
+  out.append(event).append("\ndata: ").append(json).append("\n\n");
+  return out;
+}
+
+}  // namespace
+
+void Gateway::handle(const Request& request, Connection& connection) {
+  if (request.method != "GET" && request.method != "HEAD") {
+    const std::string body =
+        "{\"error\": " + json_string(request.method + " is not served here: the gateway is read-only (GET, HEAD)") + "}\n";
+    send_response(connection, request, 405, "application/json", body, {{"Allow", "GET, HEAD"}});
+    return;
+  }
+  const std::string& path = request.path;
+  if (path == "/healthz") {
+    send_response(connection, request, 200, "text/plain; charset=utf-8", "ok\n");
+    return;
+  }
+  const std::string_view api = "/api/jobs";
+  if (path == api || path == "/api/jobs/") {
+    list(request, connection);
+    return;
+  }
+  if (path.rfind("/api/jobs/", 0) == 0) {
+    const std::string rest = path.substr(api.size() + 1);
+    const std::size_t slash = rest.find('/');
+    const std::string job_id = rest.substr(0, slash);
+    const std::string what = slash == std::string::npos ? "" : rest.substr(slash + 1);
+    if (what.empty()) {
+      guarded(connection, request, [&] { send_json(connection, request, 200, to_json(manager_.get(job_id))); });
+    } else if (what == "result") {
+      guarded(connection, request, [&] {
+        const kerf::v1::ResultResponse answer = manager_.result(job_id);
+        if (answer.job().finished_unix_s() == 0.0) {
+          send_error(connection, request, 409,
+                     "job '" + job_id + "' is " + kerf::v1::JobState::Value_Name(answer.job().state()) +
+                         ": it has no result yet");
+          return;
+        }
+        send_json(connection, request, 200, to_json(answer));
+      });
+    } else if (what == "events") {
+      events(request, connection, job_id);
+    } else {
+      send_error(connection, request, 404, "no such resource: " + path);
+    }
+    return;
+  }
+  const std::string_view file = path == "/" ? std::string_view("/index.html") : std::string_view(path);
+  for (const Asset& asset : assets_) {
+    if (asset.path == file) {
+      send_response(connection, request, 200, asset.content_type, asset.body);
+      return;
+    }
+  }
+  send_error(connection, request, 404, "no such resource: " + path);
+}
+
+void Gateway::list(const Request& request, Connection& connection) {
+  guarded(connection, request, [&] {
+    kerf::v1::ListRequest list;
+    for (const std::string& state : request.query_values("state")) {
+      kerf::v1::JobState::Value value;
+      if (!kerf::v1::JobState::Value_Parse(state, &value)) {
+        throw ServiceError(ErrorKind::kInvalidArgument,
+                           "state = " + state + " is not a job state: QUEUED, RUNNING, SUCCEEDED, FAILED, CANCELLED");
+      }
+      list.add_states(value);
+    }
+    for (const std::string& label : request.query_values("label")) {
+      const std::size_t eq = label.find('=');
+      if (eq == std::string::npos || eq == 0) {
+        throw ServiceError(ErrorKind::kInvalidArgument, "label = " + label + " is not KEY=VALUE");
+      }
+      (*list.mutable_labels())[label.substr(0, eq)] = label.substr(eq + 1);
+    }
+    for (const std::string& limit : request.query_values("limit")) {
+      std::size_t used = 0;
+      long value = -1;
+      try {
+        value = std::stol(limit, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != limit.size() || value < 0 || value > 1'000'000) {
+        throw ServiceError(ErrorKind::kInvalidArgument, "limit = " + limit + " is not a whole number in [0, 1000000]");
+      }
+      list.set_limit(static_cast<int>(value));
+    }
+    for (const std::string& token : request.query_values("page_token")) list.set_page_token(token);
+    send_json(connection, request, 200, to_json(manager_.list(list)));
+  });
+}
+
+void Gateway::events(const Request& request, Connection& connection, const std::string& job_id) {
+  std::shared_ptr<JobFeed> feed;
+  bool found = false;
+  guarded(connection, request, [&] {
+    feed = manager_.feed(job_id);
+    found = true;
+  });
+  if (!found) return;  // answered with the error
+  if (!connection.write(response_head(200, "text/event-stream", -1))) return;
+  if (request.method == "HEAD") return;
+
+  auto waker = std::make_shared<Waker>();
+  feed->subscribe(waker);
+  JobFeed::Cursor cursor;
+  const std::vector<std::string> snapshots = request.query_values("snapshots");
+  cursor.skip_snapshots = !snapshots.empty() && snapshots.back() == "0";
+  // A browser's EventSource reconnects when a stream ends: `end` and `closed` tell the page
+  // not to (it closes its EventSource on them).
+  Clock::time_point last_write = Clock::now();
+  while (!connection.broken()) {
+    {
+      std::lock_guard lock(waker->mutex);
+      waker->woken = false;  // before next(): a publish after it wakes the wait below
+    }
+    kerf::v1::WatchEvent event;
+    const JobFeed::Next next = feed->next(cursor, event);
+    if (next == JobFeed::Next::kEvent) {
+      connection.write(sse(event_name(event), to_json(payload(event))));
+      last_write = Clock::now();
+      continue;
+    }
+    if (next == JobFeed::Next::kEnd) {
+      connection.write(sse("end", "{}"));
+      break;
+    }
+    if (next == JobFeed::Next::kClosed || connection.stopping()) {
+      connection.write(sse("closed", "{}"));
+      break;
+    }
+    std::unique_lock lock(waker->mutex);
+    // A short wait, so that a stopping server is seen within it even without a publish.
+    waker->woken_up.wait_for(lock, std::chrono::milliseconds(250), [&] { return waker->woken; });
+    lock.unlock();
+    if (Clock::now() - last_write > std::chrono::milliseconds(kKeepAliveMs)) {
+      connection.write(": keep-alive\n\n");
+      last_write = Clock::now();
+    }
+  }
+  feed->unsubscribe(waker.get());
+}
+
+}  // namespace kerf::server::http
