@@ -20,6 +20,9 @@ packages=(
   libsqlite3-dev      # the job queue and result store (server/store)
   python3-grpcio      # the Python client
   python3-protobuf    # the Python client's messages
+  nodejs              # the web dashboard's unit tests (node --test)
+  chromium            # the web dashboard's browser test, headless
+  chromium-driver     # ... driven over WebDriver (tests/browser/webdriver.py)
 )
 
 missing=()

@@ -21,6 +21,15 @@ if(KERF_BUILD_TESTS)
   set_tests_properties(service.kerf_server PROPERTIES
     ENVIRONMENT "KERF_SERVER_BIN=$<TARGET_FILE:kerf-server>;KERF_CLI=$<TARGET_FILE:kerf>;KERF_SIM=$<TARGET_FILE:kerf-sim>;PYTHONPATH=${PROJECT_SOURCE_DIR}/clients/python;KERF_PROTO_PYTHON=${CMAKE_BINARY_DIR}/python"
     TIMEOUT 1200)
+  # The web dashboard: its pure functions under Node, and the page in headless chromium
+  # (deploy/install-deps.sh installs nodejs, chromium and chromium-driver).
+  find_program(KERF_NODE NAMES node nodejs REQUIRED)
+  add_test(NAME web.dashboard COMMAND ${KERF_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/web/)
+  add_test(NAME browser.dashboard
+           COMMAND ${KERF_PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/browser)
+  set_tests_properties(browser.dashboard PROPERTIES
+    ENVIRONMENT "KERF_SERVER_BIN=$<TARGET_FILE:kerf-server>;KERF_CLI=$<TARGET_FILE:kerf>"
+    TIMEOUT 600)
 endif()
 
 if(KERF_BUILD_BENCH)

@@ -43,11 +43,17 @@ export function rateWithError(rate, stderr) {
 // The table row of a job: the cells, in the order of index.html's header.
 export function jobCells(job) {
   const scene = job.scene ?? {};
-  const fraction = progressFraction(job.progress);
+  const fraction = progressFraction(jobProgress(job));
   const labels = Object.entries(job.labels ?? {}).map(([k, v]) => `${k}=${v}`).join(" ");
   const submitted = job.submitted_unix_s > 0 ? new Date(job.submitted_unix_s * 1000).toISOString().slice(0, 19).replace("T", " ") : "";
   return [job.job_id, job.cached ? `${job.state} (cached)` : job.state, `${Math.round(100 * fraction)} %`,
     scene.grains?.grit ?? "", si(scene.wire?.speed_m_per_s, "m/s"), si(scene.wire?.pressure_pa, "Pa"), labels, submitted];
+}
+
+// A job's progress; before its first, none done of the scene's simulated time (protobuf's
+// JSON leaves an unset message out).
+export function jobProgress(job) {
+  return job.progress ?? {sim_time_s: 0, target_sim_time_s: job.scene?.run?.sim_time_s ?? 0};
 }
 
 // The figures shown for a job, as [name, text] pairs, from its latest progress.
@@ -68,7 +74,7 @@ export function resultFigures(result) {
   return [
     ["removal rate", rateWithError(result.removal_rate_m_per_s, result.removal_rate_stderr_m_per_s)],
     ["roughness Rz", si(result.rz_m, "m")],
-    ["Preston coefficient", `${Number(result.preston_m2_per_n ?? 0).toPrecision(3)} m\u00b2/N`],
+    ["Preston coefficient", `${result.preston_m2_per_n ? Number(result.preston_m2_per_n).toPrecision(3) : 0} m\u00b2/N`],
     ["simulated", si(result.sim_time_s, "s")],
     ["steps", int64(result.steps).toLocaleString("en")],
     ["removal events", int64(result.removal_events).toLocaleString("en")],
@@ -155,7 +161,10 @@ function showJob(job) {
   const error = document.getElementById("job-error");
   error.hidden = !job.error;
   error.textContent = job.error ?? "";
-  showProgress(job.progress);
+  showProgress(jobProgress(job));
+  // The table is refreshed every two seconds; the followed job's row follows its stream.
+  const row = document.querySelector(`#jobs tr[data-job="${CSS.escape(job.job_id)}"]`);
+  if (row) jobCells(job).forEach((text, k) => { row.cells[k].textContent = text; });
 }
 
 function showFigures(figures) {
@@ -185,7 +194,11 @@ function follow(id) {
   followed = {id, source, result: null};
   const on = (name, show) => source.addEventListener(name, (e) => { if (followed?.source === source) show(JSON.parse(e.data)); });
   on("job", showJob);
-  on("progress", showProgress);
+  on("progress", (progress) => {
+    showProgress(progress);
+    const row = document.querySelector(`#jobs tr[data-job="${CSS.escape(id)}"]`);
+    if (row) row.cells[2].textContent = `${Math.round(100 * progressFraction(progress))} %`;
+  });
   on("snapshot", drawKerf);
   on("result", showResult);
   // The stream ends when the job does (or the server stops): an EventSource would reconnect.

@@ -125,16 +125,15 @@ Server::Server(const std::string& address, Handler handler, Options options)
   listen_fd_ = listen_on(address, port_);
 }
 
-Server::~Server() {
-  stop();
-  if (listen_fd_ >= 0) close(listen_fd_);
-}
+Server::~Server() { stop(); }
 
 void Server::start() { acceptor_ = std::thread([this] { accept_loop(); }); }
 
 void Server::stop() {
   if (stopping_.exchange(true)) return;
   if (acceptor_.joinable()) acceptor_.join();
+  close(listen_fd_);  // a stopped server refuses connections rather than leave them waiting
+  listen_fd_ = -1;
   std::lock_guard lock(mutex_);
   // A thread blocked reading or writing returns at once; a stream sees stopping() and ends.
   for (const auto& worker : workers_) shutdown(worker->fd, SHUT_RDWR);

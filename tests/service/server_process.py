@@ -1,0 +1,56 @@
+"""A real kerf-server process on an ephemeral loopback port, over a database and data folder
+that outlive it (restarts): shared by the service tests and the browser test."""
+import os
+import pathlib
+import signal
+import subprocess
+
+import pytest
+
+
+def binary(variable):
+    path = os.environ.get(variable)
+    if not path or not pathlib.Path(path).exists():
+        pytest.fail(f"{variable} must point at the executable (ctest sets it)")
+    return path
+
+
+class Server:
+    """One kerf-server process over a database and data folder that outlive it (restarts)."""
+
+    def __init__(self, work, workers=1, extra=()):
+        self.work = pathlib.Path(work)
+        self.workers = workers
+        self.extra = list(extra)
+        self.proc = None
+        self.address = None
+        self.http = None  # "HOST:PORT" of the dashboard, when started with --http
+
+    def start(self):
+        self.proc = subprocess.Popen(
+            [binary("KERF_SERVER_BIN"), "--listen", "127.0.0.1:0", "--db", str(self.work / "kerf.db"),
+             "--data-dir", str(self.work / "data"), "--workers", str(self.workers), *self.extra],
+            stdout=subprocess.PIPE, stderr=open(self.work / "server.log", "a"), text=True)
+        line = self.proc.stdout.readline()
+        if "listening on " not in line:
+            self.proc.kill()
+            raise AssertionError(f"kerf-server did not start: {line!r}\n{(self.work / 'server.log').read_text()}")
+        self.address = line.split("listening on ")[1].split(",")[0]
+        if ", dashboard http://" in line:
+            self.http = line.split(", dashboard http://")[1].rstrip().rstrip("/")
+        return self
+
+    def alive(self):
+        return self.proc is not None and self.proc.poll() is None
+
+    def stop(self, timeout=60):
+        """SIGTERM, the graceful stop; returns the exit code."""
+        if not self.alive():
+            return self.proc.returncode if self.proc else None
+        self.proc.send_signal(signal.SIGTERM)
+        return self.proc.wait(timeout=timeout)
+
+    def kill(self):
+        if self.alive():
+            self.proc.kill()
+            self.proc.wait()

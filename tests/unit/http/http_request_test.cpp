@@ -1,0 +1,85 @@
+// The gateway's request parser: what it accepts, and every way a request head is refused.
+#include "http/http_request.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace kerf::server::http {
+namespace {
+
+TEST(HttpRequest, ParsesTheRequestLineHeadersAndQuery) {
+  const std::string head =
+      "GET /api/jobs?state=RUNNING&state=QUEUED&label=study%3Dspeed&empty=&flag HTTP/1.1\r\n"
+      "Host: 127.0.0.1:8080\r\nAccept:  text/event-stream \r\nX-Twice: 1\r\nx-twice: 2\r\n\r\nrest";
+  const ParseResult r = parse_request(head);
+  ASSERT_EQ(r.status, ParseStatus::kComplete) << r.error;
+  EXPECT_EQ(r.head_bytes, head.size() - 4);  // the body is not the head's
+  EXPECT_EQ(r.request.method, "GET");
+  EXPECT_EQ(r.request.path, "/api/jobs");
+  EXPECT_EQ(r.request.query_values("state"), (std::vector<std::string>{"RUNNING", "QUEUED"}));
+  EXPECT_EQ(r.request.query_values("label"), (std::vector<std::string>{"study=speed"}));
+  EXPECT_EQ(r.request.query_values("empty"), (std::vector<std::string>{""}));
+  EXPECT_EQ(r.request.query_values("flag"), (std::vector<std::string>{""}));
+  EXPECT_TRUE(r.request.query_values("absent").empty());
+  EXPECT_EQ(r.request.headers.at("host"), "127.0.0.1:8080");
+  EXPECT_EQ(r.request.headers.at("accept"), "text/event-stream");  // trimmed
+  EXPECT_EQ(r.request.headers.at("x-twice"), "2");  // names in lower case, the last kept
+}
+
+TEST(HttpRequest, IsIncompleteUntilTheBlankLineAndTakesBareLineFeeds) {
+  EXPECT_EQ(parse_request("").status, ParseStatus::kIncomplete);
+  EXPECT_EQ(parse_request("GET / HTTP/1.1\r\nHost: x\r\n").status, ParseStatus::kIncomplete);
+  const std::string head = "HEAD /healthz HTTP/1.0\nHost: x\n\n";
+  const ParseResult lf = parse_request(head);
+  ASSERT_EQ(lf.status, ParseStatus::kComplete) << lf.error;
+  EXPECT_EQ(lf.request.method, "HEAD");
+  EXPECT_EQ(lf.request.path, "/healthz");
+  EXPECT_EQ(lf.head_bytes, head.size());
+}
+
+TEST(HttpRequest, DecodesPercentEscapesInThePathAndPlusOnlyInTheQuery) {
+  const ParseResult r = parse_request("GET /a%2Fb+c/%41?q=x+y%2Bz HTTP/1.1\r\n\r\n");
+  ASSERT_EQ(r.status, ParseStatus::kComplete) << r.error;
+  EXPECT_EQ(r.request.path, "/a/b+c/A");
+  EXPECT_EQ(r.request.query_values("q"), (std::vector<std::string>{"x y+z"}));
+  std::string out;
+  EXPECT_FALSE(percent_decode("%00", false, out));  // no NUL smuggled into a job id
+  EXPECT_FALSE(percent_decode("%4", false, out));
+  EXPECT_FALSE(percent_decode("%", false, out));
+  EXPECT_FALSE(percent_decode("%g0", false, out));
+  EXPECT_TRUE(percent_decode("%e2%82%ac", false, out));
+  EXPECT_EQ(out, "\xe2\x82\xac");
+}
+
+TEST(HttpRequest, RefusesWhatIsNotAnHttp1RequestSayingWhy) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"GET\r\n\r\n", "request line"},
+      {"GET / HTTP/1.1 extra\r\n\r\n", "request line"},
+      {"GET / HTTP/2\r\n\r\n", "version"},
+      {"get / HTTP/1.1\r\n\r\n", "method"},
+      {"G3T / HTTP/1.1\r\n\r\n", "method"},
+      {"GET api/jobs HTTP/1.1\r\n\r\n", "target"},
+      {"GET /%zz HTTP/1.1\r\n\r\n", "path"},
+      {"GET /?a=%4 HTTP/1.1\r\n\r\n", "query"},
+      {"GET / HTTP/1.1\r\nno colon here\r\n\r\n", "header"},
+      {"GET / HTTP/1.1\r\n: empty name\r\n\r\n", "header"},
+      {"GET / HTTP/1.1\r\nBad Name: x\r\n\r\n", "header name"},
+  };
+  for (const auto& [head, why] : cases) {
+    const ParseResult r = parse_request(head);
+    EXPECT_EQ(r.status, ParseStatus::kBad) << head;
+    EXPECT_NE(r.error.find(why), std::string::npos) << head << ": " << r.error;
+  }
+}
+
+TEST(HttpRequest, AHeadOverTheLimitIsTooLargeWhetherOrNotItHasEnded) {
+  const std::string endless = "GET / HTTP/1.1\r\nX-Long: " + std::string(200, 'a');
+  EXPECT_EQ(parse_request(endless, 100).status, ParseStatus::kTooLarge);
+  EXPECT_EQ(parse_request(endless + "\r\n\r\n", 100).status, ParseStatus::kTooLarge);
+  EXPECT_EQ(parse_request(endless + "\r\n\r\n", 1000).status, ParseStatus::kComplete);
+  EXPECT_EQ(parse_request(endless, 1000).status, ParseStatus::kIncomplete);
+}
+
+}  // namespace
+}  // namespace kerf::server::http

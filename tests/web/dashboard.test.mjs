@@ -1,0 +1,97 @@
+// The dashboard's pure functions (clients/web/dashboard.mjs) under Node's test runner: the
+// numbers it prints and the geometry it draws. The page itself is tested in a browser
+// (tests/browser).
+import assert from "node:assert/strict";
+import {test} from "node:test";
+
+import {int64, jobCells, jobProgress, kerfScene, polygonPath, progressFigures, progressFraction, rateWithError, resultFigures, si}
+  from "../../clients/web/dashboard.mjs";
+
+test("si prints three significant digits with the prefix of the value", () => {
+  assert.equal(si(1.234e-9, "m/s"), "1.23 nm/s");
+  assert.equal(si(5.16e-4, "m/s"), "516 \u00b5m/s");
+  assert.equal(si(1e5, "Pa"), "100 kPa");
+  assert.equal(si(10, "m/s"), "10 m/s");
+  assert.equal(si(-2.5e-6, "s"), "-2.5 \u00b5s");
+  assert.equal(si(0, "m"), "0 m");
+  assert.equal(si(undefined, "m"), "\u2013");
+  assert.equal(si(NaN, "m"), "\u2013");
+  assert.equal(si(3e-20, "m"), "0.00003 fm");  // below the smallest prefix: still the value
+});
+
+test("a rate carries its standard error in the rate's unit, once there is one", () => {
+  assert.equal(rateWithError(1.234e-9, 0), "1.23 nm/s");
+  assert.equal(rateWithError(1.234e-9, 4.1e-11), "1.23 \u00b1 0.041 nm/s");
+  assert.equal(rateWithError(5.16e-4, 5.2e-4), "516 \u00b1 520 \u00b5m/s");
+});
+
+test("progress is the simulated fraction, clamped, and 0 without a target", () => {
+  assert.equal(progressFraction({sim_time_s: 5e-6, target_sim_time_s: 2e-5}), 0.25);
+  assert.equal(progressFraction({sim_time_s: 3e-5, target_sim_time_s: 2e-5}), 1);
+  assert.equal(progressFraction({sim_time_s: 1, target_sim_time_s: 0}), 0);
+  assert.equal(progressFraction(undefined), 0);
+  assert.equal(int64("1556572"), 1556572);
+  assert.equal(int64(undefined), 0);
+});
+
+test("a job's row and figures read protobuf's JSON", () => {
+  const job = {job_id: "job-1", state: "RUNNING", cached: false, labels: {study: "speed", who: "ana"},
+    submitted_unix_s: 1797595127.5, progress: {sim_time_s: 1e-5, target_sim_time_s: 4e-5, steps: "1234567",
+      removal_events: "3", removal_rate_m_per_s: 2e-9, removal_rate_stderr_m_per_s: 0, energy_relative_residual: -3.8e-5,
+      wall_s: 5.02},
+    scene: {grains: {grit: "F500"}, wire: {speed_m_per_s: 10, pressure_pa: 1e5}}};
+  assert.deepEqual(jobCells(job), ["job-1", "RUNNING", "25 %", "F500", "10 m/s", "100 kPa", "study=speed who=ana",
+    "2026-12-18 11:58:47"]);
+  assert.equal(jobCells({...job, state: "SUCCEEDED", cached: true})[1], "SUCCEEDED (cached)");
+  const figures = Object.fromEntries(progressFigures(job.progress));
+  assert.equal(figures.simulated, "10 \u00b5s of 40 \u00b5s");
+  assert.equal(figures.steps, "1,234,567");
+  assert.equal(figures["removal rate"], "2 nm/s");
+  const done = Object.fromEntries(resultFigures({removal_rate_m_per_s: 2e-9, removal_rate_stderr_m_per_s: 1e-10,
+    rz_m: 7.64e-7, preston_m2_per_n: 5.16e-10, sim_time_s: 1e-4, steps: "10", removal_events: "3", wall_s: 8.4,
+    state_digest: "fa11"}));
+  assert.equal(done["roughness Rz"], "764 nm");
+  assert.equal(done["removal rate"], "2 \u00b1 0.1 nm/s");
+  assert.equal(done["state digest"], "fa11");
+});
+
+// Two 25 um surface blocks under a 500 um window, one grain on the right seam, the wire above.
+const snapshot = {
+  t: 6e-6, window_length_m: 500e-6,
+  surface: [{x: [0, 25e-6, 25e-6, 0], y: [-25e-6, -25e-6, 0, 0]},
+    {x: [25e-6, 50e-6, 50e-6, 25e-6], y: [-25e-6, -25e-6, 0, 0]}],
+  grains: [{x: [490e-6, 510e-6, 500e-6], y: [1e-6, 1e-6, 11e-6]}],
+  wire: {x: [0, 500e-6, 500e-6, 0], y: [40e-6, 40e-6, 120e-6, 120e-6]},
+};
+
+test("the kerf scene frames silicon to the wire's underside and repeats bodies across the seams", () => {
+  const scene = kerfScene(snapshot);
+  const layers = Object.fromEntries(scene.layers);
+  assert.equal(layers.surface.length, 2);  // the silicon is not periodic images
+  assert.equal(layers.grain.length, 3);    // the grain and its images one window to either side
+  assert.deepEqual(layers.grain.map((p) => p[0][0]), [-10, 490, 990]);
+  assert.equal(layers.wire.length, 3);
+  assert.deepEqual(scene.seams, [0, 500]);
+  // From the surface's bottom (-25 um) to the wire's underside (40 um), padded by 15 % of 65 um.
+  const pad = 0.15 * 65;
+  assert.ok(Math.abs(scene.box.y0 - (-25 - 0.1 * pad)) < 1e-9);
+  assert.ok(Math.abs(scene.box.y1 - (40 + pad)) < 1e-9);
+  assert.ok(Math.abs(scene.box.x0 + 25) < 1e-9 && Math.abs(scene.box.x1 - 525) < 1e-9);
+  assert.equal(scene.grains, 1);
+  assert.equal(kerfScene({}).layers.every(([, p]) => p.length === 0), true);  // an empty snapshot draws nothing
+});
+
+test("a polygon path maps the box onto the picture with y up", () => {
+  const box = {x0: 0, x1: 100, y0: -10, y1: 40};
+  assert.equal(polygonPath([[0, 40], [100, 40], [100, -10], [0, -10]], box, 1000, 500),
+    "M0.0 0.0 L1000.0 0.0 L1000.0 500.0 L0.0 500.0 Z");
+  assert.equal(polygonPath([[50, 15]], box, 1000, 500), "M500.0 250.0 Z");
+});
+
+test("a job without progress yet has none done of its scene's time", () => {
+  const fresh = {job_id: "job-2", state: "QUEUED", scene: {run: {sim_time_s: 6e-5}}};
+  assert.deepEqual(jobProgress(fresh), {sim_time_s: 0, target_sim_time_s: 6e-5});
+  assert.equal(Object.fromEntries(progressFigures(jobProgress(fresh))).simulated, "0 s of 60 \u00b5s");
+  assert.equal(jobCells(fresh)[2], "0 %");
+  assert.equal(Object.fromEntries(resultFigures({preston_m2_per_n: 0}))["Preston coefficient"], "0 m\u00b2/N");
+});
