@@ -189,6 +189,10 @@ function follow(id) {
   document.getElementById("job-id").textContent = id;
   document.getElementById("kerf-view").replaceChildren();
   document.getElementById("kerf-caption").textContent = "";
+  document.getElementById("job-error").hidden = true;
+  document.getElementById("record-controls").hidden = true;
+  document.getElementById("job-state").textContent = "";
+  showFigures([]);
   document.getElementById("snapshot-note").hidden = false;
   const source = new EventSource(`/api/jobs/${encodeURIComponent(id)}/events`);
   followed = {id, source, result: null};
@@ -201,10 +205,34 @@ function follow(id) {
   });
   on("snapshot", drawKerf);
   on("result", showResult);
+  // A succeeded job: its run record's snapshots, the last first (a finished job streams none).
+  on("end", () => { if (followed?.source === source && followed.result) showRecorded(id, -1); });
   // The stream ends when the job does (or the server stops): an EventSource would reconnect.
   on("end", () => source.close());
   on("closed", () => { source.close(); setTimeout(() => followed?.source === source && follow(id), 3000); });
+  // A refused stream (an unknown job) is not retried by the browser: say why, in the server's words.
+  source.addEventListener("error", async () => {
+    if (source.readyState !== EventSource.CLOSED || followed?.source !== source) return;
+    const answer = await fetch(`/api/jobs/${encodeURIComponent(id)}`).catch(() => null);
+    const why = answer && !answer.ok ? (await answer.json()).error : "the server closed the stream";
+    const error = document.getElementById("job-error");
+    error.textContent = `cannot follow ${id}: ${why}`;
+    error.hidden = false;
+  });
   for (const row of document.querySelectorAll("#jobs tbody tr")) row.classList.toggle("selected", row.dataset.job === id);
+}
+
+// Draws snapshot `index` of a succeeded job's run record and sets the slider to it.
+async function showRecorded(id, index) {
+  const answer = await fetch(`/api/jobs/${encodeURIComponent(id)}/snapshot?index=${index}`).catch(() => null);
+  if (!answer || !answer.ok || followed?.id !== id) return;  // no record (an old job): nothing to show
+  const {index: at, count, snapshot} = await answer.json();
+  drawKerf(snapshot);
+  const slider = document.getElementById("snapshot-index");
+  slider.max = String(count - 1);
+  slider.value = String(at);
+  document.getElementById("snapshot-label").textContent = `${at + 1} of ${count}`;
+  document.getElementById("record-controls").hidden = false;
 }
 
 async function refreshJobs() {
@@ -233,6 +261,9 @@ async function refreshJobs() {
 
 if (typeof document !== "undefined") {
   document.getElementById("state-filter").addEventListener("change", refreshJobs);
+  document.getElementById("snapshot-index").addEventListener("input", (e) => {
+    if (followed) showRecorded(followed.id, Number(e.target.value));
+  });
   refreshJobs();
   setInterval(refreshJobs, 2000);
   const wanted = new URLSearchParams(location.search).get("job");

@@ -378,6 +378,17 @@ std::vector<Ring> read_rings(const std::string& path, const H5::Group& group, co
   return rings;
 }
 
+// One /snapshots/<k> group; `t` was read already.
+RecordedSnapshot read_snapshot_group(const std::string& path, const H5::Group& group, double t) {
+  RecordedSnapshot s;
+  s.t = t;
+  s.surface = read_rings(path, group, "surface_vertices", "surface_offsets");
+  s.grains = read_rings(path, group, "grain_vertices", "grain_offsets");
+  const std::vector<double> wire = read_whole<double>(group.openDataSet("wire_vertices"), float64_type());
+  for (std::size_t v = 0; v + 1 < wire.size(); v += 2) s.wire.push_back({wire[v], wire[v + 1]});
+  return s;
+}
+
 }  // namespace
 
 RecordedHistory read_recorded_history(const std::string& path, double before_t) {
@@ -407,15 +418,27 @@ RecordedHistory read_recorded_history(const std::string& path, double before_t) 
       const std::string name = std::to_string(k);
       if (!snapshots.nameExists(name)) break;
       const H5::Group group = snapshots.openGroup(name);
-      RecordedSnapshot s;
-      group.openAttribute("t").read(float64_type(), &s.t);
-      if (!(s.t < before_t)) break;
-      s.surface = read_rings(path, group, "surface_vertices", "surface_offsets");
-      s.grains = read_rings(path, group, "grain_vertices", "grain_offsets");
-      const std::vector<double> wire = read_whole<double>(group.openDataSet("wire_vertices"), float64_type());
-      for (std::size_t v = 0; v + 1 < wire.size(); v += 2) s.wire.push_back({wire[v], wire[v + 1]});
-      out.snapshots.push_back(std::move(s));
+      double snapshot_t = 0.0;
+      group.openAttribute("t").read(float64_type(), &snapshot_t);
+      if (!(snapshot_t < before_t)) break;
+      out.snapshots.push_back(read_snapshot_group(path, group, snapshot_t));
     }
+  });
+  return out;
+}
+
+RecordedSnapshotAt read_recorded_snapshot(const std::string& path, std::int64_t index) {
+  RecordedSnapshotAt out;
+  guarded(path, "read_recorded_snapshot", [&] {
+    H5::H5File file(path, H5F_ACC_RDONLY);
+    const H5::Group snapshots = file.openGroup("snapshots");
+    snapshots.openAttribute("count").read(int64_type(), &out.count);
+    out.index = index < 0 ? out.count + index : index;
+    if (out.index < 0 || out.index >= out.count) return;
+    const H5::Group group = snapshots.openGroup(std::to_string(out.index));
+    double t = 0.0;
+    group.openAttribute("t").read(float64_type(), &t);
+    out.snapshot = read_snapshot_group(path, group, t);
   });
   return out;
 }

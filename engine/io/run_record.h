@@ -55,6 +55,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -117,6 +118,17 @@ struct RecordedHistory {
   std::vector<RecordedSnapshot> snapshots;   // likewise
 };
 RecordedHistory read_recorded_history(const std::string& path, double before_t);
+
+// One snapshot of a record, without reading the others (a long run holds thousands): number
+// `index` (0 the first; negative from the end, -1 the last), with its number from the start
+// and the record's count; no snapshot for a number the record does not hold. Throws
+// std::runtime_error naming the file when it cannot be read.
+struct RecordedSnapshotAt {
+  std::optional<RecordedSnapshot> snapshot;
+  std::int64_t index = 0;
+  std::int64_t count = 0;
+};
+RecordedSnapshotAt read_recorded_snapshot(const std::string& path, std::int64_t index);
 
 class RunRecorder {
  public:

@@ -6,6 +6,8 @@
 #include <condition_variable>
 #include <mutex>
 
+#include "io/run_record.h"
+#include "service/conversions.h"
 #include "service/service_error.h"
 
 namespace kerf::server::http {
@@ -72,6 +74,22 @@ void guarded(Connection& connection, const Request& request, Body&& body) {
   } catch (const std::exception& e) {
     send_error(connection, request, 500, e.what());
   }
+}
+
+// A whole number in [low, high] from a query parameter, or kInvalidArgument naming it.
+long long whole_number(const std::string& name, const std::string& text, long long low, long long high) {
+  std::size_t used = 0;
+  long long value = 0;
+  try {
+    value = std::stoll(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (text.empty() || used != text.size() || value < low || value > high) {
+    throw ServiceError(ErrorKind::kInvalidArgument, name + " = " + text + " is not a whole number in [" +
+                                                        std::to_string(low) + ", " + std::to_string(high) + "]");
+  }
+  return value;
 }
 
 // Wakes the stream's thread when the feed has something new.
@@ -144,16 +162,19 @@ void Gateway::handle(const Request& request, Connection& connection) {
     } else if (what == "result") {
       guarded(connection, request, [&] {
         const kerf::v1::ResultResponse answer = manager_.result(job_id);
-        if (answer.job().finished_unix_s() == 0.0) {
+        const kerf::v1::JobState::Value state = answer.job().state();
+        if (state != kerf::v1::JobState::SUCCEEDED && state != kerf::v1::JobState::FAILED &&
+            state != kerf::v1::JobState::CANCELLED) {
           send_error(connection, request, 409,
-                     "job '" + job_id + "' is " + kerf::v1::JobState::Value_Name(answer.job().state()) +
-                         ": it has no result yet");
+                     "job '" + job_id + "' is " + kerf::v1::JobState::Value_Name(state) + ": it has no result yet");
           return;
         }
         send_json(connection, request, 200, to_json(answer));
       });
     } else if (what == "events") {
       events(request, connection, job_id);
+    } else if (what == "snapshot") {
+      guarded(connection, request, [&] { recorded_snapshot(request, connection, job_id); });
     } else {
       send_error(connection, request, 404, "no such resource: " + path);
     }
@@ -188,21 +209,38 @@ void Gateway::list(const Request& request, Connection& connection) {
       (*list.mutable_labels())[label.substr(0, eq)] = label.substr(eq + 1);
     }
     for (const std::string& limit : request.query_values("limit")) {
-      std::size_t used = 0;
-      long value = -1;
-      try {
-        value = std::stol(limit, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != limit.size() || value < 0 || value > 1'000'000) {
-        throw ServiceError(ErrorKind::kInvalidArgument, "limit = " + limit + " is not a whole number in [0, 1000000]");
-      }
-      list.set_limit(static_cast<int>(value));
+      list.set_limit(static_cast<int>(whole_number("limit", limit, 0, 1'000'000)));
     }
     for (const std::string& token : request.query_values("page_token")) list.set_page_token(token);
     send_json(connection, request, 200, to_json(manager_.list(list)));
   });
+}
+
+void Gateway::recorded_snapshot(const Request& request, Connection& connection, const std::string& job_id) {
+  const std::string path = manager_.artifact_path(job_id);  // a succeeded job's, or why not
+  const std::vector<std::string> given = request.query_values("index");
+  constexpr long long kFar = 1LL << 53;
+  const long long index = given.empty() ? -1 : whole_number("index", given.back(), -kFar, kFar);
+  RecordedSnapshotAt at;
+  try {
+    at = read_recorded_snapshot(path, index);
+  } catch (const std::runtime_error& e) {
+    throw ServiceError(ErrorKind::kInternal, e.what());
+  }
+  if (at.count == 0) {
+    throw ServiceError(ErrorKind::kNotFound, "job '" + job_id +
+                                                 "' recorded no snapshots (its scene's output.snapshot_interval_s is 0)");
+  }
+  if (!at.snapshot) {
+    throw ServiceError(ErrorKind::kInvalidArgument,
+                       "index = " + std::to_string(index) + " is not a snapshot of job '" + job_id + "': its record holds " +
+                           std::to_string(at.count) + ", 0 to " + std::to_string(at.count - 1) + " (or -" +
+                           std::to_string(at.count) + " to -1 from the end)");
+  }
+  const double window_m = manager_.get(job_id).scene().window().length_um() * 1e-6;
+  send_json(connection, request, 200,
+            "{\"index\":" + std::to_string(at.index) + ",\"count\":" + std::to_string(at.count) +
+                ",\"snapshot\":" + to_json(to_message(*at.snapshot, window_m)) + "}");
 }
 
 void Gateway::events(const Request& request, Connection& connection, const std::string& job_id) {

@@ -6,6 +6,9 @@
 //                                  &limit=N &page_token=T; the ListResponse as JSON
 //   GET /api/jobs/ID               the Job
 //   GET /api/jobs/ID/result        the ResultResponse (409 while the job is not finished)
+//   GET /api/jobs/ID/snapshot      one snapshot from a succeeded job's run record: ?index=K
+//                                  (0 the first, negative from the end; default -1, the
+//                                  last) as {"index", "count", "snapshot"}
 //   GET /api/jobs/ID/events        Watch as Server-Sent Events: `job`, `progress`, `snapshot`,
 //                                  `result`, each a JSON message; then `end` (the job is done)
 //                                  or `closed` (the server is stopping). ?snapshots=0 leaves
@@ -40,6 +43,7 @@ class Gateway {
  private:
   void list(const Request& request, Connection& connection);
   void events(const Request& request, Connection& connection, const std::string& job_id);
+  void recorded_snapshot(const Request& request, Connection& connection, const std::string& job_id);
 
   JobManager& manager_;
   std::span<const Asset> assets_;

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 #include <stdexcept>
 
@@ -161,7 +162,14 @@ void Server::accept_loop() {
     pollfd ready{listen_fd_, POLLIN, 0};
     if (poll(&ready, 1, 200) <= 0) continue;  // wakes to look at stopping_
     const int fd = accept4(listen_fd_, nullptr, nullptr, SOCK_CLOEXEC);
-    if (fd < 0) continue;
+    if (fd < 0) {
+      // Out of descriptors (EMFILE) leaves the connection waiting and poll ready at once: pause
+      // rather than spin until one is freed.
+      if (errno == EMFILE || errno == ENFILE || errno == ENOBUFS || errno == ENOMEM) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      }
+      continue;
+    }
     set_timeout(fd, SO_RCVTIMEO, options_.read_timeout_ms);
     set_timeout(fd, SO_SNDTIMEO, options_.send_timeout_ms);
     std::lock_guard lock(mutex_);

@@ -15,6 +15,15 @@ void fill(kerf::v1::Polygon& out, const ConvexPolygon& polygon) {
   }
 }
 
+void fill(kerf::v1::Polygon& out, const Ring& ring) {
+  out.mutable_x()->Reserve(static_cast<int>(ring.size()));
+  out.mutable_y()->Reserve(static_cast<int>(ring.size()));
+  for (const auto& [x, y] : ring) {
+    out.add_x(x);
+    out.add_y(y);
+  }
+}
+
 }  // namespace
 
 kerf::v1::Progress to_message(const RunProgress& p) {
@@ -38,6 +47,16 @@ kerf::v1::Snapshot to_message(const RunSnapshot& s) {
   for (const ConvexPolygon& p : s.grains) fill(*out.add_grains(), p);
   fill(*out.mutable_wire(), s.wire);
   out.set_window_length_m(s.window_length_m);
+  return out;
+}
+
+kerf::v1::Snapshot to_message(const RecordedSnapshot& s, double window_length_m) {
+  kerf::v1::Snapshot out;
+  out.set_t(s.t);
+  for (const Ring& p : s.surface) fill(*out.add_surface(), p);
+  for (const Ring& p : s.grains) fill(*out.add_grains(), p);
+  fill(*out.mutable_wire(), s.wire);
+  out.set_window_length_m(window_length_m);
   return out;
 }
 

@@ -225,8 +225,8 @@ std::vector<v1::Job> Store::jobs_in_states(const std::vector<v1::JobState::Value
 
 v1::ListResponse Store::list_jobs(const v1::ListRequest& request, int max_rows) {
   // Checked before the lock and the query: a bad token is an error, not an empty page.
-  const std::optional<std::int64_t> after =
-      request.page_token().empty() ? std::nullopt : std::optional(decode_job_page_token(request.page_token()));
+  const bool after_a_page = !request.page_token().empty();
+  const std::int64_t after_seq = after_a_page ? decode_job_page_token(request.page_token()) : 0;
   const int page = std::min(request.limit() > 0 ? request.limit() : kDefaultListRows, max_rows);
   // Only the message is read (and seq, for the token): the other columns are copies of its
   // fields, for SQL to select on.
@@ -237,13 +237,13 @@ v1::ListResponse Store::list_jobs(const v1::ListRequest& request, int max_rows) 
   for (std::size_t k = 0; k < request.labels().size(); ++k) {
     sql.append(" AND EXISTS (SELECT 1 FROM job_labels l WHERE l.job_id = jobs.job_id AND l.key = ? AND l.value = ?)");
   }
-  if (after) sql.append(" AND seq < ?");
+  if (after_a_page) sql.append(" AND seq < ?");
   sql.append(" ORDER BY seq DESC LIMIT ?");
   std::lock_guard lock(mutex_);
   Statement s(db_, path_, sql);
   for (int state : request.states()) s.bind_int(state);
   for (const auto& [key, value] : request.labels()) s.bind_text(key).bind_text(value);
-  if (after) s.bind_int(*after);
+  if (after_a_page) s.bind_int(after_seq);
   s.bind_int(page + 1);  // one more than the page: whether there is a next one
 
   v1::ListResponse response;

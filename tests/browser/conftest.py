@@ -2,13 +2,12 @@
 and a headless chromium. ctest runs it with Debian's /usr/bin/python3 and sets KERF_SERVER_BIN
 and KERF_CLI; deploy/install-deps.sh installs chromium and chromium-driver."""
 import pathlib
-import subprocess
 import sys
 
 import pytest
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "service"))
-from server_process import Server, binary  # noqa: E402
+from server_process import Server, cli_runner  # noqa: E402
 
 from webdriver import CHROMEDRIVER, CHROMIUM, Browser  # noqa: E402
 
@@ -35,10 +34,4 @@ def browser():
 
 @pytest.fixture
 def kerf():
-    path = binary("KERF_CLI")
-
-    def run(srv, *args, timeout=300):
-        return subprocess.run([path, "--server", srv.address, *args], capture_output=True, text=True,
-                              timeout=timeout)
-
-    return run
+    return cli_runner()

@@ -43,6 +43,24 @@ def test_the_dashboard_follows_a_job_live_to_its_result(dashboard_server, browse
     assert figures["state digest"] == result["state_digest"]
     assert figures["steps"] == f"{result['steps']:,}"
     assert browser.run("return document.getElementById('job-progress-bar').style.width") == "100%"
+    # Finished, the kerf comes from the run record, and a slider steps through its snapshots.
+    last = browser.wait_for("""const c = document.getElementById('record-controls');
+                               return !c.hidden && document.getElementById('snapshot-label').textContent;""")
+    count = int(last.split(" of ")[1])
+    assert last == f"{count} of {count}" and 590 <= count <= 610  # 6e-5 s recorded every 1e-7 s (the default)
+    late_caption = browser.run("return document.getElementById('kerf-caption').textContent")
+    browser.run("""const s = document.getElementById('snapshot-index');
+                   s.value = '0'; s.dispatchEvent(new Event('input'));""")
+    assert browser.wait_for("""const l = document.getElementById('snapshot-label').textContent;
+                               return l.startsWith('1 of') && l;""") == f"1 of {count}"
+    early_caption = browser.run("return document.getElementById('kerf-caption').textContent")
+    assert early_caption != late_caption and early_caption.startswith("t = ")
     browser.screenshot(tmp_path / "finished.png")
     # The page said nothing was wrong.
     assert browser.run("return document.getElementById('job-error').hidden") is True
+
+    # A job the server does not know: the page says so, in the server's words.
+    browser.open(f"http://{dashboard_server.http}/?job=job-nosuchjob")
+    error = browser.wait_for("""const e = document.getElementById('job-error');
+                                return !e.hidden && e.textContent;""")
+    assert "job-nosuchjob" in error and "not known to this server" in error

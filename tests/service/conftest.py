@@ -2,11 +2,10 @@
 real clients. ctest runs them with Debian's /usr/bin/python3 and sets KERF_SERVER_BIN,
 KERF_CLI (the kerf executable) and KERF_SIM."""
 import pathlib
-import subprocess
 
 import pytest
 
-from server_process import Server, binary
+from server_process import Server, binary, cli_runner
 
 SCENES = pathlib.Path(__file__).resolve().parents[2] / "engine" / "scenes"
 
@@ -38,13 +37,7 @@ def make_server(tmp_path):
 @pytest.fixture
 def kerf():
     """Runs the kerf CLI: kerf(server, *args) -> CompletedProcess."""
-    path = binary("KERF_CLI")
-
-    def run(srv, *args, timeout=300):
-        return subprocess.run([path, "--server", srv.address, *args], capture_output=True, text=True,
-                              timeout=timeout)
-
-    return run
+    return cli_runner()
 
 
 @pytest.fixture

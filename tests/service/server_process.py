@@ -54,3 +54,14 @@ class Server:
         if self.alive():
             self.proc.kill()
             self.proc.wait()
+
+
+def cli_runner():
+    """The kerf CLI ($KERF_CLI) as a function: run(server, *args) -> CompletedProcess."""
+    path = binary("KERF_CLI")
+
+    def run(srv, *args, timeout=300):
+        return subprocess.run([path, "--server", srv.address, *args], capture_output=True, text=True,
+                              timeout=timeout)
+
+    return run

@@ -137,6 +137,43 @@ def test_an_event_stream_follows_a_job_to_its_end(kerf, gateway):
     assert code == 404 and b"job-nosuchjob" in body
 
 
+def test_a_finished_jobs_snapshots_come_from_its_run_record(kerf, gateway, tmp_path):
+    import h5py
+    import numpy as np
+
+    job = submit(kerf, gateway, "--set", "run.sim_time_s=1e-5", "--set", "seed=38",
+                 "--set", "output.snapshot_interval_s=2e-6", "--watch")
+    assert job["state"] == "SUCCEEDED"
+    record = tmp_path / "run.h5"
+    assert kerf(gateway, "download", job["job_id"], "--out", str(record)).returncode == 0
+    with h5py.File(record, "r") as f:
+        count = int(f["snapshots"].attrs["count"])
+        first_t = float(f["snapshots/0"].attrs["t"])
+        last = f[f"snapshots/{count - 1}"]
+        last_grains = np.asarray(last["grain_vertices"][()])
+        last_t = float(last.attrs["t"])
+    assert count >= 3
+    latest = get_json(gateway, f"/api/jobs/{job['job_id']}/snapshot")
+    assert (latest["index"], latest["count"]) == (count - 1, count)
+    snap = latest["snapshot"]
+    assert snap["t"] == last_t and snap["window_length_m"] == pytest.approx(200e-6, rel=1e-15)
+    xs = np.concatenate([g["x"] for g in snap["grains"]])
+    ys = np.concatenate([g["y"] for g in snap["grains"]])
+    assert np.array_equal(np.column_stack([xs, ys]), last_grains)  # the record's vertices, to the bit
+    assert get_json(gateway, f"/api/jobs/{job['job_id']}/snapshot?index=0")["snapshot"]["t"] == first_t
+    assert get_json(gateway, f"/api/jobs/{job['job_id']}/snapshot?index=-{count}")["index"] == 0
+    for bad, words in ((str(count), f"index = {count} is not a snapshot"), ("x", "index = x is not a whole number")):
+        error = get_json(gateway, f"/api/jobs/{job['job_id']}/snapshot?index={bad}", status=400)["error"]
+        assert words in error and (bad == "x" or f"0 to {count - 1}" in error), error
+
+    # A scene that records no snapshots still records its end: one, at the final time.
+    none = submit(kerf, gateway, "--set", "run.sim_time_s=2e-6", "--set", "seed=39",
+                  "--set", "output.snapshot_interval_s=0", "--watch")
+    only = get_json(gateway, f"/api/jobs/{none['job_id']}/snapshot")
+    assert (only["index"], only["count"]) == (0, 1) and only["snapshot"]["t"] == pytest.approx(2e-6, rel=1e-3)
+    assert "job-nosuchjob" in get_json(gateway, "/api/jobs/job-nosuchjob/snapshot", status=404)["error"]
+
+
 def raw(server, data):
     host, port = server.http.rsplit(":", 1)
     with socket.create_connection((host, int(port)), timeout=30) as s:
@@ -176,6 +213,9 @@ def test_a_stopping_server_ends_its_streams_with_closed(kerf, gateway):
     seen = events(gateway, f"/api/jobs/{job['job_id']}/events",
                   until=lambda got: any(n == "progress" and d["steps"] != "0" for n, d in got))
     assert seen[0][0] == "job"
+    early = get_json(gateway, f"/api/jobs/{job['job_id']}/result", status=409)["error"]
+    assert "RUNNING" in early and "no result yet" in early
+    assert "RUNNING" in get_json(gateway, f"/api/jobs/{job['job_id']}/snapshot", status=409)["error"]
     connection = http.client.HTTPConnection(gateway.http, timeout=60)
     connection.request("GET", f"/api/jobs/{job['job_id']}/events")
     answer = connection.getresponse()

@@ -356,3 +356,58 @@ TEST(RunRecord, RingsOfConvexPolygons) {
 
 }  // namespace
 }  // namespace kerf
+
+namespace kerf {
+namespace {
+
+void expect_rings(const std::vector<Ring>& got, const std::vector<Ring>& want) {
+  ASSERT_EQ(got.size(), want.size());
+  for (std::size_t p = 0; p < want.size(); ++p) {
+    ASSERT_EQ(got[p].size(), want[p].size()) << p;
+    for (std::size_t v = 0; v < want[p].size(); ++v) {
+      EXPECT_EQ(got[p][v][0], want[p][v][0]);
+      EXPECT_EQ(got[p][v][1], want[p][v][1]);
+    }
+  }
+}
+
+TEST(RunRecord, OneSnapshotReadsBackByNumberFromEitherEnd) {
+  const std::string path = record_path("one_snapshot");
+  write_known_record(path);
+  const RecordedSnapshotAt last = read_recorded_snapshot(path, -1);
+  ASSERT_TRUE(last.snapshot.has_value());
+  EXPECT_EQ(last.index, 1);
+  EXPECT_EQ(last.count, 2);
+  EXPECT_EQ(last.snapshot->t, sample(2500).t);
+  expect_rings(last.snapshot->surface, kSurface1);
+  expect_rings(last.snapshot->grains, kGrains1);
+  expect_rings({last.snapshot->wire}, {kWire1});
+  for (std::int64_t index : {std::int64_t{0}, std::int64_t{-2}}) {
+    const RecordedSnapshotAt first = read_recorded_snapshot(path, index);
+    ASSERT_TRUE(first.snapshot.has_value()) << index;
+    EXPECT_EQ(first.index, 0);
+    EXPECT_EQ(first.snapshot->t, sample(1000).t);
+    expect_rings(first.snapshot->surface, kSurface0);
+    expect_rings(first.snapshot->grains, kGrains0);
+    expect_rings({first.snapshot->wire}, {kWire0});
+  }
+  // The same as the whole history's, to the bit.
+  const RecordedHistory history = read_recorded_history(path, 1.0);
+  ASSERT_EQ(history.snapshots.size(), 2u);
+  expect_rings(history.snapshots[0].surface, kSurface0);
+  for (std::int64_t beyond : {std::int64_t{2}, std::int64_t{-3}, std::int64_t{1000}}) {
+    const RecordedSnapshotAt none = read_recorded_snapshot(path, beyond);
+    EXPECT_FALSE(none.snapshot.has_value()) << beyond;
+    EXPECT_EQ(none.count, 2);
+  }
+  try {
+    read_recorded_snapshot(path + ".missing", -1);
+    ADD_FAILURE() << "a missing file was read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ".missing"), std::string::npos) << e.what();
+  }
+  std::remove(path.c_str());
+}
+
+}  // namespace
+}  // namespace kerf

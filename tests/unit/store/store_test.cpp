@@ -115,6 +115,25 @@ std::vector<std::string> ids(const Jobs& jobs) {
 
 std::vector<std::string> ids(const v1::ListResponse& page) { return ids(page.jobs()); }
 
+// Every page of a paged call (List, QueryResults), followed to the end: `page_of(request)`
+// answers one, `keys_of(page)` names its items, of which there are at most `largest` a page.
+// The token each page ended with goes to `tokens`.
+template <class Request, class PageOf, class KeysOf>
+std::vector<std::string> follow_pages(Request request, int largest, PageOf page_of, KeysOf keys_of,
+                                      std::vector<std::string>& tokens) {
+  std::vector<std::string> out;
+  for (int guard = 0; guard < 100; ++guard) {
+    const auto page = page_of(request);
+    const std::vector<std::string> keys = keys_of(page);
+    EXPECT_LE(static_cast<int>(keys.size()), largest);
+    out.insert(out.end(), keys.begin(), keys.end());
+    tokens.push_back(page.next_page_token());
+    if (page.next_page_token().empty()) break;
+    request.set_page_token(page.next_page_token());
+  }
+  return out;
+}
+
 std::vector<std::string> hashes(const v1::QueryResultsResponse& page) {
   std::vector<std::string> out;
   for (const v1::ResultRow& r : page.rows()) out.push_back(r.hash());
@@ -348,18 +367,12 @@ TEST(StoreJobs, ListLimitDefaultsTo100AndIsCappedByThePageSize) {
 
 // Every page of a List (at most `limit` jobs, `max_rows` the page size), followed to the end;
 // the token each page ended with in `tokens`.
-std::vector<std::string> all_job_pages(Store& store, v1::ListRequest request, int max_rows,
+std::vector<std::string> all_job_pages(Store& store, const v1::ListRequest& request, int max_rows,
                                        std::vector<std::string>& tokens) {
-  std::vector<std::string> out;
-  for (int guard = 0; guard < 100; ++guard) {
-    const v1::ListResponse page = store.list_jobs(request, max_rows);
-    EXPECT_LE(page.jobs_size(), std::min(request.limit() > 0 ? request.limit() : 100, max_rows));
-    for (const std::string& id : ids(page)) out.push_back(id);
-    tokens.push_back(page.next_page_token());
-    if (page.next_page_token().empty()) break;
-    request.set_page_token(page.next_page_token());
-  }
-  return out;
+  const int largest = std::min(request.limit() > 0 ? request.limit() : 100, max_rows);
+  return follow_pages(
+      request, largest, [&](const v1::ListRequest& r) { return store.list_jobs(r, max_rows); },
+      [](const v1::ListResponse& page) { return ids(page); }, tokens);
 }
 
 TEST(StoreJobs, ListPagesFollowOneAnotherToTheEndWithoutRepeatsOrGaps) {
@@ -538,16 +551,9 @@ TEST_F(StoreQuery, NoFilterIsEverySuccessOfOwnVersionNewestFirst) {
 Hashes all_pages(Store& store, int max_rows, int limit, std::vector<std::string>& tokens) {
   v1::QueryResultsRequest request;
   request.set_limit(limit);
-  Hashes out;
-  for (int guard = 0; guard < 100; ++guard) {
-    const v1::QueryResultsResponse page = store.query(request, "m1", max_rows);
-    EXPECT_LE(page.rows_size(), limit > 0 ? std::min(limit, max_rows) : max_rows);
-    for (const std::string& h : hashes(page)) out.push_back(h);
-    tokens.push_back(page.next_page_token());
-    if (page.next_page_token().empty()) break;
-    request.set_page_token(page.next_page_token());
-  }
-  return out;
+  return follow_pages(
+      request, limit > 0 ? std::min(limit, max_rows) : max_rows,
+      [&](const v1::QueryResultsRequest& r) { return store.query(r, "m1", max_rows); }, hashes, tokens);
 }
 
 TEST_F(StoreQuery, PagesFollowOneAnotherToTheEndWithoutRepeatsOrGaps) {
