@@ -11,6 +11,7 @@ add_library(kerf_service STATIC
   service/job_manager.cpp
   service/job_service.cpp
   service/limits.cpp
+  service/record_pruner.cpp
   service/status.cpp
   service/watch_reactor.cpp
 )

@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
   config.limits = options.limits;
   config.host = host_name();
   config.checkpoint_interval_wall_s = options.checkpoint_interval_s;
+  config.max_record_bytes = options.max_record_bytes;
   std::unique_ptr<kerf::server::JobManager> manager;
   try {
     manager = std::make_unique<kerf::server::JobManager>(*store, config);

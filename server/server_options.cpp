@@ -12,7 +12,8 @@ namespace {
 const char* const kUsage =
     "usage: kerf-server [--listen HOST:PORT] [--db FILE] [--data-dir DIR] [--workers N]\n"
     "                   [--max-queue N] [--max-grains N] [--max-sim-time SECONDS]\n"
-    "                   [--max-query-rows N] [--checkpoint-interval SECONDS] [--http HOST:PORT]\n"
+    "                   [--max-query-rows N] [--checkpoint-interval SECONDS] [--max-record-gb G]\n"
+    "                   [--http HOST:PORT]\n"
     "  --listen      where to serve gRPC (default 127.0.0.1:50051; port 0 picks a free one)\n"
     "  --db          the SQLite database: job queue and result store (default kerf.db)\n"
     "  --data-dir    where run records (HDF5) are kept (default kerf-data)\n"
@@ -20,6 +21,8 @@ const char* const kUsage =
     "  --max-queue, --max-grains, --max-sim-time: limits on what a submit may ask\n"
     "  --max-query-rows: rows in one QueryResults or List answer (default 1000; more come in pages)\n"
     "  --checkpoint-interval: wall time between checkpoints of a running job (default 30)\n"
+    "  --max-record-gb: disk for the run records of finished jobs, oldest deleted first (default 0:\n"
+    "                no limit)\n"
     "  --http        also serve the web dashboard and its read-only JSON API there (default: not)\n"
     "SIGTERM or SIGINT stop it; running jobs are checkpointed and go on after a restart.\n";
 
@@ -66,6 +69,10 @@ int parse_server_options(int argc, char** argv, ServerOptions& o) {
       ok = parse_number(value, o.limits.max_query_rows) && o.limits.max_query_rows >= 1;
     } else if (flag == "--checkpoint-interval") {
       ok = parse_number(value, o.checkpoint_interval_s) && o.checkpoint_interval_s >= 0.0;
+    } else if (flag == "--max-record-gb") {
+      double gb = 0.0;
+      ok = parse_number(value, gb) && gb >= 0.0 && gb <= 1e6;
+      if (ok) o.max_record_bytes = static_cast<std::uintmax_t>(gb * 1e9);
     } else if (flag == "--http") {
       o.http_listen = value;
       ok = !o.http_listen.empty();

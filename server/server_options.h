@@ -1,6 +1,7 @@
 // The command line of kerf-server.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "service/limits.h"
@@ -14,6 +15,7 @@ struct ServerOptions {
   int workers = 0;  // 0: one per core
   double checkpoint_interval_s = 30.0;
   std::string http_listen;  // --http HOST:PORT; empty: no HTTP gateway
+  std::uintmax_t max_record_bytes = 0;  // --max-record-gb, in bytes; 0: no limit
   ServerLimits limits;
 };
 

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <future>
 #include <random>
+#include <set>
 
 #include "io/run_record.h"
 #include "run/checkpoint_file.h"
@@ -16,6 +17,7 @@
 #include "scene_spec/scene_error.h"
 #include "scene_spec/scene_file.h"
 #include "service/conversions.h"
+#include "service/record_pruner.h"
 #include "service/service_error.h"
 #include "store/cache_key.h"
 #include "util/format.h"
@@ -80,16 +82,20 @@ JobManager::JobManager(store::Store& store, JobManagerConfig config) : store_(st
 JobManager::~JobManager() { shutdown(); }
 
 void JobManager::start() {
-  std::lock_guard lock(mutex_);
-  if (started_) return;
-  started_ = true;
-  for (Job& job : store_.jobs_in_states({JobState::CACHE_CHECK, JobState::QUEUED, JobState::RUNNING})) {
-    if (job.state() != JobState::QUEUED) {
-      job.set_state(JobState::QUEUED);
-      save(job);
+  {
+    std::lock_guard lock(mutex_);
+    if (started_) return;
+    started_ = true;
+    for (Job& job : store_.jobs_in_states({JobState::CACHE_CHECK, JobState::QUEUED, JobState::RUNNING})) {
+      if (job.state() != JobState::QUEUED) {
+        job.set_state(JobState::QUEUED);
+        save(job);
+      }
+      admit_locked(job);
     }
-    admit_locked(job);
   }
+  prune_records();  // a restart with a smaller budget; the jobs to resume are active, so kept
+  std::lock_guard lock(mutex_);
   for (int w = 0; w < config_.workers; ++w) threads_.emplace_back([this] { worker_loop(); });
 }
 
@@ -481,6 +487,50 @@ void JobManager::run_job(const std::shared_ptr<Active>& active) {
   }
   if (!requeued) active->feed->finish(final_job, std::move(message));
   for (const CancelAnswer& answer : cancel_answers) answer(final_job);
+  if (!requeued) {
+    remove_earlier_attempts(final_job);
+    prune_records();
+  }
+}
+
+void JobManager::remove_earlier_attempts(const Job& job) {
+  for (int attempt = 1; attempt < job.attempts(); ++attempt) {
+    std::error_code ignored;  // none there (a run that died before writing): nothing to do
+    std::filesystem::remove(record_path(job, attempt), ignored);
+  }
+}
+
+void JobManager::prune_records() {
+  if (config_.max_record_bytes == 0) return;
+  std::lock_guard prune(prune_mutex_);
+  // Listed before the active jobs are read: a record made after the listing is not in it, and
+  // one in it whose job is active now is kept.
+  const std::vector<RecordFile> records = list_records(std::filesystem::path(config_.data_dir) / "runs");
+  std::set<std::string> active_ids;
+  {
+    std::lock_guard lock(mutex_);
+    for (const auto& [id, active] : active_) active_ids.insert(id);
+  }
+  const std::vector<RecordFile> doomed = records_over_budget(
+      records, config_.max_record_bytes, [&](const RecordFile& r) { return active_ids.count(record_job_id(r.path)) > 0; });
+  std::size_t deleted = 0;
+  std::uintmax_t freed = 0;
+  for (const RecordFile& record : doomed) {
+    std::error_code error;
+    if (!std::filesystem::remove(record.path, error) || error) continue;
+    ++deleted;
+    freed += record.bytes;
+    try {
+      store_.forget_artifact(record.path.string());
+    } catch (const store::StoreError& e) {
+      std::fprintf(stderr, "kerf-server: %s\n", e.what());
+    }
+  }
+  if (deleted > 0) {
+    std::fprintf(stderr, "kerf-server: run records over --max-record-gb %s: deleted the oldest %zu (%s MB)\n",
+                 format_number(static_cast<double>(config_.max_record_bytes) / 1e9).c_str(), deleted,
+                 format_number(static_cast<double>(freed) / 1e6).c_str());
+  }
 }
 
 }  // namespace kerf::server

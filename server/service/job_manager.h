@@ -31,6 +31,8 @@ struct JobManagerConfig {
   ServerLimits limits;
   std::string host;             // recorded with each result
   double checkpoint_interval_wall_s = 30.0;  // checkpoints into a running job's record
+  // The disk the run records of finished work may take (record_pruner.h); 0: no limit.
+  std::uintmax_t max_record_bytes = 0;
 };
 
 class JobManager {
@@ -96,6 +98,10 @@ class JobManager {
   std::size_t queued_locked() const;
   void save(const kerf::v1::Job& job);
   std::string record_path(const kerf::v1::Job& job, int attempt) const;
+  // A finished job's earlier attempts' records: its last one carries what they held.
+  void remove_earlier_attempts(const kerf::v1::Job& job);
+  // Deletes the oldest records of finished work while <data-dir>/runs is over its budget.
+  void prune_records();
   kerf::v1::Job finished_job(const std::string& job_id);  // from the store; kNotFound
   std::optional<store::ResultRecord> stored_result(const kerf::v1::Job& job);  // a succeeded one
 
@@ -109,6 +115,7 @@ class JobManager {
   long long next_seq_ = 0;
   bool stopping_ = false;
   bool started_ = false;
+  std::mutex prune_mutex_;  // one pruning at a time (two workers may finish together)
   std::vector<std::thread> threads_;
 };
 

@@ -272,6 +272,14 @@ void Store::put_result(const ResultRecord& record) {
   s.run();
 }
 
+int Store::forget_artifact(const std::string& artifact_path) {
+  std::lock_guard lock(mutex_);
+  Statement s(db_, path_, "UPDATE results SET artifact_path = '', artifact_bytes = 0 WHERE artifact_path = ?");
+  s.bind_text(artifact_path);
+  s.run();
+  return sqlite3_changes(db_);
+}
+
 std::optional<ResultRecord> Store::cached_result(const std::string& hash) {
   std::lock_guard lock(mutex_);
   Statement s(db_, path_,

@@ -79,6 +79,9 @@ class Store {
   void put_result(const ResultRecord& record);
   // The succeeded result of `hash`, if there is one.
   std::optional<ResultRecord> cached_result(const std::string& hash);
+  // The run record at `artifact_path` was deleted: the results that named it keep their numbers
+  // and lose the path (artifact_path "", artifact_bytes 0). Returns how many rows said it.
+  int forget_artifact(const std::string& artifact_path);
   // Succeeded results matching every range and grit, of `model_version` ("" = `own_version`,
   // "*" = all), newest first (ties in hash order), a page at a time: the rows after
   // request.page_token, at most request.limit of them and never more than `max_rows` (limit 0:

@@ -14,6 +14,7 @@
 #include "scene_spec/scene_defaults.h"
 #include "scene_spec/scene_file.h"
 #include "service/job_manager.h"
+#include "service/record_pruner.h"
 #include "service/service_error.h"
 #include "store/cache_key.h"
 
@@ -307,6 +308,110 @@ TEST(JobManager, ARestartRunsQueuedJobsAndResumesRunningOnesToTheSameState) {
     EXPECT_EQ(got.samples[i].steps, expected.samples[i].steps) << i;
   }
   EXPECT_EQ(got.snapshots.size(), expected.snapshots.size());
+  // The first attempt's record went once the second, which carries it, was done.
+  EXPECT_FALSE(std::filesystem::exists(dir + "/data/runs/" + running_id + "-1.h5"));
+  EXPECT_TRUE(std::filesystem::exists(dir + "/data/runs/" + running_id + "-2.h5"));
+}
+
+// True if `f` throws a ServiceError of `kind`.
+template <class F>
+bool throws_kind(F&& f, ErrorKind kind) {
+  try {
+    f();
+  } catch (const ServiceError& e) {
+    return e.kind() == kind;
+  }
+  return false;
+}
+
+TEST(JobManager, RunRecordsOverTheBudgetAreDeletedOldestFirstAndTheResultsStay) {
+  const std::string dir = fresh_dir("budget");
+  // One record's size, from the same run outside the server (the seed does not change it).
+  kerf::v1::Scene scene = fluid_job(2e-6).scene();
+  apply_override(scene, "run.sim_time_s=2e-6");
+  RunControl probe;
+  probe.record_path = dir + "/probe.h5";
+  run_scene(resolve_defaults(scene), probe);
+  const std::uintmax_t one = std::filesystem::file_size(probe.record_path);
+  ASSERT_GT(one, 1000u);
+
+  JobManagerConfig config = Fixture::config(dir, 1);
+  config.max_record_bytes = one * 3 / 2;  // room for one record, not two
+  std::vector<std::string> ids;
+  {
+    store::Store store(dir + "/kerf.db");
+    JobManager manager(store, config);
+    manager.start();
+    for (int seed : {71, 72, 73}) {
+      kerf::v1::SubmitRequest request = fluid_job(2e-6);
+      request.add_overrides("seed=" + std::to_string(seed));
+      ids.push_back(manager.submit(request).job_id());
+      ASSERT_EQ(wait_until(manager, ids.back(), finished).state(), JobState::SUCCEEDED);
+      // After each job, only the newest record is left.
+      EXPECT_TRUE(std::filesystem::exists(manager.artifact_path(ids.back())));
+      EXPECT_LE(std::filesystem::file_size(manager.artifact_path(ids.back())), config.max_record_bytes);
+    }
+    for (std::size_t k = 0; k + 1 < ids.size(); ++k) {
+      EXPECT_TRUE(throws_kind([&] { manager.artifact_path(ids[k]); }, ErrorKind::kNotFound)) << k;
+      EXPECT_GT(manager.result(ids[k]).result().steps(), 0) << k;  // the numbers stay
+    }
+    // The database says which results still have a record.
+    const kerf::v1::QueryResultsResponse rows = manager.query({});
+    ASSERT_EQ(rows.rows_size(), 3);
+    int with_record = 0;
+    for (const kerf::v1::ResultRow& row : rows.rows()) with_record += row.artifact_bytes() > 0 ? 1 : 0;
+    EXPECT_EQ(with_record, 1);
+    EXPECT_EQ(rows.rows(0).job_id(), ids.back());  // the newest, which kept its record
+    EXPECT_GT(rows.rows(0).artifact_bytes(), 0);
+  }
+  // A restart with a smaller budget prunes before it runs anything.
+  config.max_record_bytes = one / 2;
+  store::Store store(dir + "/kerf.db");
+  JobManager manager(store, config);
+  manager.start();
+  EXPECT_TRUE(throws_kind([&] { manager.artifact_path(ids.back()); }, ErrorKind::kNotFound));
+  EXPECT_TRUE(list_records(dir + "/data/runs").empty());
+}
+
+TEST(RecordPruner, DeletesTheOldestNotInUseUntilTheRestFit) {
+  const auto at = [](int seconds) { return std::filesystem::file_time_type(std::chrono::seconds(seconds)); };
+  const std::vector<RecordFile> records = {{"runs/job-a-1.h5", 40, at(1)}, {"runs/job-b-1.h5", 30, at(2)},
+                                           {"runs/job-c-2.h5", 20, at(3)}, {"runs/job-d-1.h5", 10, at(4)}};
+  const auto none = [](const RecordFile&) { return false; };
+  const auto names = [](const std::vector<RecordFile>& files) {
+    std::vector<std::string> out;
+    for (const RecordFile& f : files) out.push_back(f.path.filename().string());
+    return out;
+  };
+  EXPECT_TRUE(records_over_budget(records, 0, none).empty());    // no budget, no limit
+  EXPECT_TRUE(records_over_budget(records, 100, none).empty());  // 100 fit in 100
+  EXPECT_EQ(names(records_over_budget(records, 99, none)), (std::vector<std::string>{"job-a-1.h5"}));
+  EXPECT_EQ(names(records_over_budget(records, 30, none)), (std::vector<std::string>{"job-a-1.h5", "job-b-1.h5"}));
+  EXPECT_EQ(names(records_over_budget(records, 1, none)).size(), 4u);
+  // A record in use is passed over; the next oldest goes instead.
+  const auto a_runs = [](const RecordFile& f) { return record_job_id(f.path) == "job-a"; };
+  EXPECT_EQ(names(records_over_budget(records, 70, a_runs)), (std::vector<std::string>{"job-b-1.h5"}));
+  EXPECT_EQ(names(records_over_budget(records, 60, a_runs)), (std::vector<std::string>{"job-b-1.h5", "job-c-2.h5"}));
+  EXPECT_EQ(names(records_over_budget(records, 1, a_runs)).size(), 3u);  // over budget still, by job-a's
+  EXPECT_EQ(record_job_id("runs/job-1a2b-3.h5"), "job-1a2b");
+  EXPECT_EQ(record_job_id("job-x-12.h5"), "job-x");
+}
+
+TEST(RecordPruner, ListsRecordsOldestFirstAndNothingElse) {
+  const std::string dir = fresh_dir("list-records");
+  for (const char* name : {"job-b-1.h5", "job-a-1.h5", "notes.txt"}) {
+    std::FILE* f = std::fopen((dir + "/" + name).c_str(), "w");
+    std::fputs("0123456789", f);
+    std::fclose(f);
+  }
+  std::filesystem::last_write_time(dir + "/job-b-1.h5", std::filesystem::file_time_type(std::chrono::seconds(100)));
+  std::filesystem::last_write_time(dir + "/job-a-1.h5", std::filesystem::file_time_type(std::chrono::seconds(200)));
+  const std::vector<RecordFile> records = list_records(dir);
+  ASSERT_EQ(records.size(), 2u);
+  EXPECT_EQ(records[0].path.filename(), "job-b-1.h5");  // older, though later by name
+  EXPECT_EQ(records[1].path.filename(), "job-a-1.h5");
+  EXPECT_EQ(records[0].bytes, 10u);
+  EXPECT_TRUE(list_records(dir + "/missing").empty());
 }
 
 }  // namespace
