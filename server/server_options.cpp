@@ -50,7 +50,9 @@ int parse_server_options(int argc, char** argv, ServerOptions& o) {
     if (k + 1 >= argc) return usage_error("'" + flag + "' needs a value, or is not an option");
     const char* value = argv[++k];
     bool ok = true;
+    std::string allowed;  // what the flag takes, for the error
     if (flag == "--listen") {
+      allowed = "HOST:PORT";
       o.listen = value;
       ok = o.listen.rfind(':') != std::string::npos;
     } else if (flag == "--db") {
@@ -58,28 +60,36 @@ int parse_server_options(int argc, char** argv, ServerOptions& o) {
     } else if (flag == "--data-dir") {
       o.data_dir = value;
     } else if (flag == "--workers") {
+      allowed = "a whole number in [1, 256]";
       ok = parse_number(value, o.workers) && o.workers >= 1 && o.workers <= 256;
     } else if (flag == "--max-queue") {
+      allowed = "a whole number >= 1";
       ok = parse_number(value, o.limits.max_queued) && o.limits.max_queued >= 1;
     } else if (flag == "--max-grains") {
+      allowed = "a whole number >= 1";
       ok = parse_number(value, o.limits.max_grains) && o.limits.max_grains >= 1;
     } else if (flag == "--max-sim-time") {
+      allowed = "seconds > 0";
       ok = parse_number(value, o.limits.max_sim_time_s) && o.limits.max_sim_time_s > 0.0;
     } else if (flag == "--max-query-rows") {
+      allowed = "a whole number >= 1";
       ok = parse_number(value, o.limits.max_query_rows) && o.limits.max_query_rows >= 1;
     } else if (flag == "--checkpoint-interval") {
+      allowed = "seconds >= 0";
       ok = parse_number(value, o.checkpoint_interval_s) && o.checkpoint_interval_s >= 0.0;
     } else if (flag == "--max-record-gb") {
+      allowed = "gigabytes in [0, 1e6] (0: no limit)";
       double gb = 0.0;
       ok = parse_number(value, gb) && gb >= 0.0 && gb <= 1e6;
       if (ok) o.max_record_bytes = static_cast<std::uintmax_t>(gb * 1e9);
     } else if (flag == "--http") {
+      allowed = "HOST:PORT";
       o.http_listen = value;
       ok = !o.http_listen.empty();
     } else {
       return usage_error("unknown option '" + flag + "'");
     }
-    if (!ok) return usage_error(flag + " " + value + ": not a valid value");
+    if (!ok) return usage_error(flag + " " + value + ": not a valid value; it takes " + allowed);
   }
   if (o.workers == 0) o.workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   return -1;

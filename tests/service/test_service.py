@@ -237,3 +237,18 @@ def test_a_killed_server_resumes_from_its_last_periodic_checkpoint(kerf, make_se
     assert "resumes from its checkpoint" in (second.work / "server.log").read_text()
     straight = straight_run(kerf_sim, "run.sim_time_s=1.5e-4", "output.progress_interval_s=0.1", "seed=61")
     assert resumed["result"]["state_digest"] == straight["state_digest"]
+
+
+def test_a_bad_server_option_names_the_flag_its_value_and_what_it_takes(tmp_path):
+    from server_process import binary
+
+    cases = {("--workers", "0"): "a whole number in [1, 256]", ("--max-sim-time", "-1"): "seconds > 0",
+             ("--max-record-gb", "lots"): "gigabytes in [0, 1e6] (0: no limit)", ("--listen", "nowhere"): "HOST:PORT",
+             ("--max-query-rows", "0"): "a whole number >= 1"}
+    for (flag, value), allowed in cases.items():
+        run = subprocess.run([binary("KERF_SERVER_BIN"), "--db", str(tmp_path / "x.db"), "--data-dir",
+                              str(tmp_path / "x"), flag, value], capture_output=True, text=True, timeout=60)
+        assert run.returncode == 2, (flag, run.stderr)
+        first = run.stderr.splitlines()[0]
+        assert first == f"kerf-server: {flag} {value}: not a valid value; it takes {allowed}", first
+    assert not (tmp_path / "x.db").exists()  # refused before anything was opened
