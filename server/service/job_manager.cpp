@@ -420,6 +420,18 @@ void JobManager::run_job(const std::shared_ptr<Active>& active) {
     failure = e.what();
   }
 
+  // The records are tidied before the job's end is published, so that whoever sees it done
+  // sees them as they stay. This job is still active, so its own records are kept. A run
+  // stopped for a restart keeps its earlier attempts (a cancel can only make it end instead,
+  // and leave them to the budget).
+  bool stopped_for_restart = false;
+  {
+    std::lock_guard lock(mutex_);
+    stopped_for_restart = failure.empty() && result.stop_reason == "interrupted" && !active->cancel_requested;
+  }
+  if (!stopped_for_restart) remove_earlier_attempts(job);
+  prune_records();
+
   std::optional<kerf::v1::RunResult> message;
   bool requeued = false;
   std::vector<CancelAnswer> cancel_answers;
@@ -487,10 +499,6 @@ void JobManager::run_job(const std::shared_ptr<Active>& active) {
   }
   if (!requeued) active->feed->finish(final_job, std::move(message));
   for (const CancelAnswer& answer : cancel_answers) answer(final_job);
-  if (!requeued) {
-    remove_earlier_attempts(final_job);
-    prune_records();
-  }
 }
 
 void JobManager::remove_earlier_attempts(const Job& job) {
