@@ -153,7 +153,8 @@ function drawKerf(snapshot) {
   document.getElementById("snapshot-note").hidden = true;
 }
 
-let followed = null;  // {id, source}
+let followed = null;  // the job followed: {id, source (its EventSource), result (once it came)}
+let recordRequests = 0;  // a slider dragged fast asks many; only the newest answer is drawn
 
 function showJob(job) {
   document.getElementById("job-state").textContent = job.cached ? `${job.state} (cached)` : job.state;
@@ -205,10 +206,12 @@ function follow(id) {
   });
   on("snapshot", drawKerf);
   on("result", showResult);
-  // A succeeded job: its run record's snapshots, the last first (a finished job streams none).
-  on("end", () => { if (followed?.source === source && followed.result) showRecorded(id, -1); });
   // The stream ends when the job does (or the server stops): an EventSource would reconnect.
-  on("end", () => source.close());
+  // A succeeded job then shows its run record's snapshots, the last first.
+  on("end", () => {
+    source.close();
+    if (followed.result) showRecorded(id, -1);
+  });
   on("closed", () => { source.close(); setTimeout(() => followed?.source === source && follow(id), 3000); });
   // A refused stream (an unknown job) is not retried by the browser: say why, in the server's words.
   source.addEventListener("error", async () => {
@@ -224,9 +227,11 @@ function follow(id) {
 
 // Draws snapshot `index` of a succeeded job's run record and sets the slider to it.
 async function showRecorded(id, index) {
+  const ticket = ++recordRequests;
   const answer = await fetch(`/api/jobs/${encodeURIComponent(id)}/snapshot?index=${index}`).catch(() => null);
-  if (!answer || !answer.ok || followed?.id !== id) return;  // no record (an old job): nothing to show
+  if (!answer || !answer.ok) return;  // no record (deleted over the server's budget): nothing to show
   const {index: at, count, snapshot} = await answer.json();
+  if (ticket !== recordRequests || followed?.id !== id) return;  // a newer request, or another job
   drawKerf(snapshot);
   const slider = document.getElementById("snapshot-index");
   slider.max = String(count - 1);

@@ -160,7 +160,11 @@ void Server::reap_finished_locked() {
 void Server::accept_loop() {
   while (!stopping_.load()) {
     pollfd ready{listen_fd_, POLLIN, 0};
-    if (poll(&ready, 1, 200) <= 0) continue;  // wakes to look at stopping_
+    if (poll(&ready, 1, 200) <= 0) {  // wakes to look at stopping_, and to close finished connections
+      std::lock_guard lock(mutex_);
+      reap_finished_locked();
+      continue;
+    }
     const int fd = accept4(listen_fd_, nullptr, nullptr, SOCK_CLOEXEC);
     if (fd < 0) {
       // Out of descriptors (EMFILE) leaves the connection waiting and poll ready at once: pause

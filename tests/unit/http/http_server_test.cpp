@@ -11,6 +11,8 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <filesystem>
+#include <iterator>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -76,6 +78,26 @@ TEST(HttpServer, AnswersOneRequestAConnectionOnAPortItPicked) {
   EXPECT_EQ(status_line(head), "HTTP/1.1 200 OK");
   EXPECT_NE(head.find("Content-Length: 7\r\n"), std::string::npos) << head;
   EXPECT_EQ(body_of(head), "");
+}
+
+// The descriptors this process has open.
+int open_descriptors() {
+  return static_cast<int>(std::distance(std::filesystem::directory_iterator("/proc/self/fd"),
+                                        std::filesystem::directory_iterator{}));
+}
+
+TEST(HttpServer, AFinishedConnectionIsClosedWithoutWaitingForTheNext) {
+  Server server("127.0.0.1:0", echo);
+  server.start();
+  const int before = open_descriptors();
+  for (int k = 0; k < 5; ++k) EXPECT_EQ(body_of(exchange(server.port(), "GET /x HTTP/1.1\r\n\r\n")), "GET /x");
+  // The accept loop wakes every 200 ms: within a second every finished connection is closed.
+  int now = open_descriptors();
+  for (int wait = 0; wait < 50 && now > before; ++wait) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    now = open_descriptors();
+  }
+  EXPECT_EQ(now, before);
 }
 
 TEST(HttpServer, RefusesMalformedAndOversizedHeadsAndKeepsServing) {
