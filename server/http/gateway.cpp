@@ -25,24 +25,6 @@ std::string to_json(const google::protobuf::Message& message) {
   return out;
 }
 
-std::string json_string(std::string_view text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') {
-      out.push_back('\\');
-      out.push_back(c);
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      static constexpr char kHex[] = "0123456789abcdef";
-      out.append("\\u00").push_back(kHex[(c >> 4) & 0xf]);
-      out.push_back(kHex[c & 0xf]);
-    } else {
-      out.push_back(c);
-    }
-  }
-  out.push_back('"');
-  return out;
-}
-
 int http_status(ErrorKind kind) {
   switch (kind) {
     case ErrorKind::kInvalidArgument: return 400;
@@ -60,8 +42,9 @@ void send_json(Connection& connection, const Request& request, int status, const
   send_response(connection, request, status, "application/json", body + "\n");
 }
 
-void send_error(Connection& connection, const Request& request, int status, std::string_view message) {
-  send_json(connection, request, status, "{\"error\": " + json_string(message) + "}");
+void send_error(Connection& connection, const Request& request, int status, std::string_view message,
+                const Headers& extra = {}) {
+  send_response(connection, request, status, "application/json", error_json(message), extra);
 }
 
 // Runs `body`; a ServiceError (or anything else) it throws becomes the error answer.
@@ -137,9 +120,8 @@ std::string sse(std::string_view event, std::string_view json) {
 
 void Gateway::handle(const Request& request, Connection& connection) {
   if (request.method != "GET" && request.method != "HEAD") {
-    const std::string body =
-        "{\"error\": " + json_string(request.method + " is not served here: the gateway is read-only (GET, HEAD)") + "}\n";
-    send_response(connection, request, 405, "application/json", body, {{"Allow", "GET, HEAD"}});
+    send_error(connection, request, 405, request.method + " is not served here: the gateway is read-only (GET, HEAD)",
+               {{"Allow", "GET, HEAD"}});
     return;
   }
   const std::string& path = request.path;

@@ -11,6 +11,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "util/json_string.h"
+
 namespace kerf::server::http {
 
 namespace {
@@ -66,8 +68,7 @@ int listen_on(const std::string& address, int& port) {
 
 // A short answer for a request that never reaches the handler.
 void refuse(Connection& connection, int status, std::string_view why) {
-  std::string body = "{\"error\": \"";
-  body.append(why).append("\"}\n");
+  const std::string body = error_json(why);
   connection.write(response_head(status, "application/json", static_cast<long long>(body.size())) + body);
 }
 
@@ -85,6 +86,8 @@ bool Connection::write(std::string_view bytes) {
   }
   return !broken_;
 }
+
+std::string error_json(std::string_view message) { return "{\"error\": " + json_string(message) + "}\n"; }
 
 std::string_view reason_phrase(int status) {
   switch (status) {

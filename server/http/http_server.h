@@ -44,6 +44,8 @@ using Headers = std::vector<std::pair<std::string, std::string>>;
 // connection closes (Server-Sent Events).
 std::string response_head(int status, std::string_view content_type, long long content_length,
                           const Headers& extra = {});
+// The body of an error answer: {"error": "<message>"} and a newline.
+std::string error_json(std::string_view message);
 // The reason phrase of a status the gateway sends ("Not Found").
 std::string_view reason_phrase(int status);
 // A whole answer: head and body (only the head for a HEAD request).

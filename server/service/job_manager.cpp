@@ -76,7 +76,7 @@ bool JobManager::QueueEntry::operator<(const QueueEntry& other) const {
 
 JobManager::JobManager(store::Store& store, JobManagerConfig config) : store_(store), config_(std::move(config)) {
   if (config_.workers < 1) config_.workers = 1;
-  std::filesystem::create_directories(std::filesystem::path(config_.data_dir) / "runs");
+  std::filesystem::create_directories(runs_dir());
 }
 
 JobManager::~JobManager() { shutdown(); }
@@ -328,9 +328,10 @@ std::size_t JobManager::running() const {
   return std::count_if(active_.begin(), active_.end(), [](const auto& a) { return a.second->running; });
 }
 
+std::filesystem::path JobManager::runs_dir() const { return std::filesystem::path(config_.data_dir) / "runs"; }
+
 std::string JobManager::record_path(const Job& job, int attempt) const {
-  return (std::filesystem::path(config_.data_dir) / "runs" / (job.job_id() + "-" + std::to_string(attempt) + ".h5"))
-      .string();
+  return (runs_dir() / record_file_name(job.job_id(), attempt)).string();
 }
 
 void JobManager::worker_loop() {
@@ -513,7 +514,7 @@ void JobManager::prune_records() {
   std::lock_guard prune(prune_mutex_);
   // Listed before the active jobs are read: a record made after the listing is not in it, and
   // one in it whose job is active now is kept.
-  const std::vector<RecordFile> records = list_records(std::filesystem::path(config_.data_dir) / "runs");
+  const std::vector<RecordFile> records = list_records(runs_dir());
   std::set<std::string> active_ids;
   {
     std::lock_guard lock(mutex_);

@@ -10,6 +10,7 @@
 
 #include <atomic>
 #include <condition_variable>
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <memory>
@@ -97,6 +98,7 @@ class JobManager {
   void enqueue_locked(std::shared_ptr<Active> active);
   std::size_t queued_locked() const;
   void save(const kerf::v1::Job& job);
+  std::filesystem::path runs_dir() const;  // <data-dir>/runs, where the run records are
   std::string record_path(const kerf::v1::Job& job, int attempt) const;
   // A finished job's earlier attempts' records: its last one carries what they held.
   void remove_earlier_attempts(const kerf::v1::Job& job);

@@ -38,6 +38,10 @@ std::vector<RecordFile> records_over_budget(const std::vector<RecordFile>& recor
   return doomed;
 }
 
+std::string record_file_name(const std::string& job_id, int attempt) {
+  return job_id + "-" + std::to_string(attempt) + ".h5";
+}
+
 std::string record_job_id(const std::filesystem::path& record) {
   const std::string stem = record.stem().string();
   const std::size_t dash = stem.rfind('-');

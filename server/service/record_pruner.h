@@ -27,7 +27,9 @@ std::vector<RecordFile> list_records(const std::filesystem::path& runs);
 std::vector<RecordFile> records_over_budget(const std::vector<RecordFile>& records, std::uintmax_t budget_bytes,
                                             const std::function<bool(const RecordFile&)>& in_use);
 
-// The job id a record's name starts with: "job-1a2b-3.h5" is attempt 3 of job "job-1a2b".
+// The name of attempt `attempt` of a job's record, "job-1a2b-3.h5", and the job id such a name
+// starts with: both sides of the one naming scheme.
+std::string record_file_name(const std::string& job_id, int attempt);
 std::string record_job_id(const std::filesystem::path& record);
 
 }  // namespace kerf::server

@@ -395,6 +395,8 @@ TEST(RecordPruner, DeletesTheOldestNotInUseUntilTheRestFit) {
   EXPECT_EQ(names(records_over_budget(records, 1, a_runs)).size(), 3u);  // over budget still, by job-a's
   EXPECT_EQ(record_job_id("runs/job-1a2b-3.h5"), "job-1a2b");
   EXPECT_EQ(record_job_id("job-x-12.h5"), "job-x");
+  EXPECT_EQ(record_file_name("job-1a2b", 3), "job-1a2b-3.h5");  // what record_job_id reads back
+  EXPECT_EQ(record_job_id(record_file_name("job-x-y", 12)), "job-x-y");
 }
 
 TEST(RecordPruner, ListsRecordsOldestFirstAndNothingElse) {
