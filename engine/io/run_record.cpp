@@ -389,6 +389,26 @@ RecordedSnapshot read_snapshot_group(const std::string& path, const H5::Group& g
   return s;
 }
 
+// Rows `rows` (ascending) of a record's time series, every column of TimeSample.
+std::vector<TimeSample> read_sample_rows(const std::string& path, const H5::Group& series,
+                                         const std::vector<std::size_t>& rows) {
+  std::vector<TimeSample> out(rows.size());
+  const std::size_t needed = rows.empty() ? 0 : rows.back() + 1;
+  for (const FieldSpec<TimeSample>& field : kSampleFields) {
+    const H5::DataSet column = series.openDataSet(field.name);
+    const auto pick = [&](const auto& values, auto member) {
+      if (values.size() < needed) throw malformed(path, std::string("time_series/") + field.name + " is short");
+      for (std::size_t i = 0; i < rows.size(); ++i) out[i].*member = values[rows[i]];
+    };
+    if (const auto* d = std::get_if<double TimeSample::*>(&field.member)) {
+      pick(read_whole<double>(column, float64_type()), *d);
+    } else {
+      pick(read_whole<std::int64_t>(column, int64_type()), std::get<std::int64_t TimeSample::*>(field.member));
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 RecordedHistory read_recorded_history(const std::string& path, double before_t) {
@@ -397,22 +417,9 @@ RecordedHistory read_recorded_history(const std::string& path, double before_t) 
     H5::H5File file(path, H5F_ACC_RDONLY);
     const H5::Group series = file.openGroup("time_series");
     const std::vector<double> t = read_whole<double>(series.openDataSet("t"), float64_type());
-    std::size_t rows = 0;
-    while (rows < t.size() && t[rows] < before_t) ++rows;
-    out.samples.resize(rows);
-    for (const FieldSpec<TimeSample>& field : kSampleFields) {
-      const H5::DataSet column = series.openDataSet(field.name);
-      if (const auto* d = std::get_if<double TimeSample::*>(&field.member)) {
-        const std::vector<double> values = read_whole<double>(column, float64_type());
-        if (values.size() < rows) throw malformed(path, std::string("time_series/") + field.name + " is short");
-        for (std::size_t i = 0; i < rows; ++i) out.samples[i].**d = values[i];
-      } else {
-        const auto n = std::get<std::int64_t TimeSample::*>(field.member);
-        const std::vector<std::int64_t> values = read_whole<std::int64_t>(column, int64_type());
-        if (values.size() < rows) throw malformed(path, std::string("time_series/") + field.name + " is short");
-        for (std::size_t i = 0; i < rows; ++i) out.samples[i].*n = values[i];
-      }
-    }
+    std::vector<std::size_t> rows;
+    while (rows.size() < t.size() && t[rows.size()] < before_t) rows.push_back(rows.size());
+    out.samples = read_sample_rows(path, series, rows);
     const H5::Group snapshots = file.openGroup("snapshots");
     for (int k = 0;; ++k) {
       const std::string name = std::to_string(k);
@@ -439,6 +446,28 @@ RecordedSnapshotAt read_recorded_snapshot(const std::string& path, std::int64_t 
     double t = 0.0;
     group.openAttribute("t").read(float64_type(), &t);
     out.snapshot = read_snapshot_group(path, group, t);
+  });
+  return out;
+}
+
+RecordedTimeSeries read_recorded_time_series(const std::string& path, std::int64_t max_rows) {
+  if (max_rows < 2) {
+    throw std::invalid_argument("read_recorded_time_series: max_rows = " + std::to_string(max_rows) +
+                                " is below 2 (a curve needs its first and last rows)");
+  }
+  RecordedTimeSeries out;
+  guarded(path, "read_recorded_time_series", [&] {
+    H5::H5File file(path, H5F_ACC_RDONLY);
+    const H5::Group series = file.openGroup("time_series");
+    out.count = series.openDataSet("t").getSpace().getSimpleExtentNpoints();
+    if (out.count == 0) return;
+    // ceil((count - 1) / (max_rows - 1)) rows a step: the steps below the last row, and the last,
+    // make at most max_rows.
+    out.stride = out.count <= max_rows ? 1 : (out.count - 1 + max_rows - 2) / (max_rows - 1);
+    std::vector<std::size_t> rows;
+    for (std::int64_t r = 0; r < out.count - 1; r += out.stride) rows.push_back(static_cast<std::size_t>(r));
+    rows.push_back(static_cast<std::size_t>(out.count - 1));
+    out.samples = read_sample_rows(path, series, rows);
   });
   return out;
 }

@@ -130,6 +130,17 @@ struct RecordedSnapshotAt {
 };
 RecordedSnapshotAt read_recorded_snapshot(const std::string& path, std::int64_t index);
 
+// A record's time series thinned for a plot: at most `max_rows` rows (at least 2), every
+// `stride`-th row from the first and always the last, so that a curve starts and ends where the
+// run did; `count` is the record's own number of rows. Throws std::invalid_argument for
+// max_rows < 2 and std::runtime_error naming the file when it cannot be read.
+struct RecordedTimeSeries {
+  std::vector<TimeSample> samples;
+  std::int64_t count = 0;
+  std::int64_t stride = 1;
+};
+RecordedTimeSeries read_recorded_time_series(const std::string& path, std::int64_t max_rows);
+
 class RunRecorder {
  public:
   // Rows buffered per table before they are written (and the chunk size of the datasets).

@@ -409,5 +409,77 @@ TEST(RunRecord, OneSnapshotReadsBackByNumberFromEitherEnd) {
   std::remove(path.c_str());
 }
 
+void expect_sample_equals(const TimeSample& got, const TimeSample& want, int row) {
+  EXPECT_EQ(got.t, want.t) << row;
+  EXPECT_EQ(got.steps, want.steps) << row;
+  EXPECT_EQ(got.surface_position_m, want.surface_position_m) << row;
+  EXPECT_EQ(got.removal_rate_m_per_s, want.removal_rate_m_per_s) << row;
+  EXPECT_EQ(got.removal_rate_stderr_m_per_s, want.removal_rate_stderr_m_per_s) << row;
+  EXPECT_EQ(got.kinetic_j, want.kinetic_j) << row;
+  EXPECT_EQ(got.energy_residual, want.energy_residual) << row;
+  EXPECT_EQ(got.wire_y_m, want.wire_y_m) << row;
+  EXPECT_EQ(got.events, want.events) << row;
+}
+
+TEST(RunRecord, TimeSeriesThinsToEvenRowsWithTheFirstAndTheLast) {
+  const std::string path = record_path("thinned");
+  write_known_record(path);
+  // 3000 rows into 100: every 31st (ceil(2999 / 99)), rows 0 to 2976, then the last, 2999.
+  const RecordedTimeSeries thinned = read_recorded_time_series(path, 100);
+  EXPECT_EQ(thinned.count, kSamples);
+  EXPECT_EQ(thinned.stride, 31);
+  ASSERT_EQ(thinned.samples.size(), 98u);
+  for (std::size_t k = 0; k + 1 < thinned.samples.size(); ++k) {
+    expect_sample_equals(thinned.samples[k], sample(static_cast<int>(31 * k)), static_cast<int>(31 * k));
+  }
+  expect_sample_equals(thinned.samples.back(), sample(kSamples - 1), kSamples - 1);
+
+  // Every budget gives at most that many rows, evenly spaced, ending on the last.
+  for (std::int64_t budget : {2, 3, 7, 99, 1000, 1500, 2999, 3000, 5000}) {
+    const RecordedTimeSeries s = read_recorded_time_series(path, budget);
+    ASSERT_LE(static_cast<std::int64_t>(s.samples.size()), budget) << budget;
+    ASSERT_GE(s.samples.size(), 2u) << budget;
+    EXPECT_EQ(s.samples.front().t, sample(0).t) << budget;
+    EXPECT_EQ(s.samples.back().t, sample(kSamples - 1).t) << budget;
+    if (budget >= kSamples) {
+      EXPECT_EQ(s.samples.size(), static_cast<std::size_t>(kSamples)) << budget;
+    }
+    // Fewer than half the budget would mean the stride was chosen too coarse.
+    EXPECT_GE(2 * static_cast<std::int64_t>(s.samples.size()), std::min<std::int64_t>(budget, kSamples)) << budget;
+    for (std::size_t k = 1; k + 1 < s.samples.size(); ++k) {
+      EXPECT_EQ(s.samples[k].steps - s.samples[k - 1].steps, 7 * s.stride) << budget << " row " << k;
+    }
+  }
+  // The whole series, thinned by nothing, is the history's.
+  const RecordedHistory history = read_recorded_history(path, 1.0);
+  const RecordedTimeSeries whole = read_recorded_time_series(path, kSamples);
+  ASSERT_EQ(whole.samples.size(), history.samples.size());
+  for (std::size_t k = 0; k < whole.samples.size(); ++k) {
+    expect_sample_equals(whole.samples[k], history.samples[k], static_cast<int>(k));
+  }
+
+  EXPECT_THROW(read_recorded_time_series(path, 1), std::invalid_argument);
+  try {
+    read_recorded_time_series(path + ".missing", 10);
+    ADD_FAILURE() << "a missing file was read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ".missing"), std::string::npos) << e.what();
+  }
+  std::remove(path.c_str());
+}
+
+TEST(RunRecord, TimeSeriesOfARecordWithoutSamplesIsEmpty) {
+  const std::string path = record_path("no_samples");
+  {
+    RunRecorder recorder(path);
+    recorder.set_scene(kScene);
+    recorder.close();
+  }
+  const RecordedTimeSeries none = read_recorded_time_series(path, 10);
+  EXPECT_EQ(none.count, 0);
+  EXPECT_TRUE(none.samples.empty());
+  std::remove(path.c_str());
+}
+
 }  // namespace
 }  // namespace kerf
