@@ -32,7 +32,8 @@ add_custom_command(
   DEPENDS ${kerf_web_paths} ${CMAKE_CURRENT_SOURCE_DIR}/http/embed_web_assets.cmake
   COMMENT "Embedding the web dashboard (clients/web)"
   VERBATIM)
-add_library(kerf_http STATIC http/http_request.cpp http/http_server.cpp http/gateway.cpp ${kerf_web_cpp})
+add_library(kerf_http STATIC http/http_request.cpp http/http_server.cpp http/gateway.cpp http/time_series_json.cpp
+  ${kerf_web_cpp})
 target_include_directories(kerf_http PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kerf_http PUBLIC kerf_service PRIVATE kerf_options)
 

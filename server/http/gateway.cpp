@@ -8,6 +8,7 @@
 
 #include "io/run_record.h"
 #include "service/conversions.h"
+#include "http/time_series_json.h"
 #include "service/service_error.h"
 
 namespace kerf::server::http {
@@ -157,6 +158,8 @@ void Gateway::handle(const Request& request, Connection& connection) {
       events(request, connection, job_id);
     } else if (what == "snapshot") {
       guarded(connection, request, [&] { recorded_snapshot(request, connection, job_id); });
+    } else if (what == "time_series") {
+      guarded(connection, request, [&] { recorded_time_series(request, connection, job_id); });
     } else {
       send_error(connection, request, 404, "no such resource: " + path);
     }
@@ -223,6 +226,20 @@ void Gateway::recorded_snapshot(const Request& request, Connection& connection, 
   send_json(connection, request, 200,
             "{\"index\":" + std::to_string(at.index) + ",\"count\":" + std::to_string(at.count) +
                 ",\"snapshot\":" + to_json(to_message(*at.snapshot, window_m)) + "}");
+}
+
+void Gateway::recorded_time_series(const Request& request, Connection& connection, const std::string& job_id) {
+  const std::string path = manager_.artifact_path(job_id);  // a succeeded job's, or why not
+  const std::vector<std::string> given = request.query_values("max_points");
+  const long long max_points =
+      given.empty() ? kDefaultTimeSeriesPoints : whole_number("max_points", given.back(), 2, kMostTimeSeriesPoints);
+  RecordedTimeSeries series;
+  try {
+    series = read_recorded_time_series(path, max_points);
+  } catch (const std::runtime_error& e) {
+    throw ServiceError(ErrorKind::kInternal, e.what());
+  }
+  send_json(connection, request, 200, time_series_json(series));
 }
 
 void Gateway::events(const Request& request, Connection& connection, const std::string& job_id) {

@@ -174,6 +174,54 @@ def test_a_finished_jobs_snapshots_come_from_its_run_record(kerf, gateway, tmp_p
     assert "job-nosuchjob" in get_json(gateway, "/api/jobs/job-nosuchjob/snapshot", status=404)["error"]
 
 
+def test_a_finished_jobs_time_series_comes_from_its_run_record(kerf, gateway, tmp_path):
+    import h5py
+    import numpy as np
+
+    job = submit(kerf, gateway, "--set", "run.sim_time_s=2e-5", "--set", "seed=40", "--watch")
+    assert job["state"] == "SUCCEEDED"
+    record = tmp_path / "run.h5"
+    assert kerf(gateway, "download", job["job_id"], "--out", str(record)).returncode == 0
+    with h5py.File(record, "r") as f:
+        columns = {name: np.asarray(f["time_series"][name][()]) for name in f["time_series"]}
+    rows = len(columns["t"])
+    assert rows >= 20, rows
+    url = f"/api/jobs/{job['job_id']}/time_series"
+
+    whole = get_json(gateway, f"{url}?max_points={rows}")
+    assert (whole["count"], whole["stride"]) == (rows, 1)
+    assert set(whole) == set(columns) | {"count", "stride"}
+    for name, values in columns.items():
+        # To the bit; a rate not yet defined (the first row's NaN) comes as null.
+        assert np.array_equal(np.asarray(whole[name], dtype=values.dtype), values, equal_nan=True), name
+
+    # Thinned: evenly spaced rows from the first, and the last, never more than asked.
+    thinned = get_json(gateway, f"{url}?max_points=7")
+    stride = thinned["stride"]
+    picked = list(range(0, rows - 1, stride)) + [rows - 1]
+    assert len(picked) <= 7 and stride == -(-(rows - 1) // 6)
+    assert thinned["t"] == columns["t"][picked].tolist()
+    assert thinned["steps"] == columns["steps"][picked].tolist()
+    # The default is a plot's worth: every row of a run this short.
+    assert get_json(gateway, url)["count"] == rows and len(get_json(gateway, url)["t"]) == rows
+
+    # The curve ends on the result: the last row is the run's final removal rate.
+    result = get_json(gateway, f"/api/jobs/{job['job_id']}/result")["result"]
+    assert whole["removal_rate_m_per_s"][-1] == result["removal_rate_m_per_s"]
+    assert whole["t"][-1] == pytest.approx(result["sim_time_s"], rel=1e-12)
+
+    for bad in ("1", "x", "100001"):
+        error = get_json(gateway, f"{url}?max_points={bad}", status=400)["error"]
+        assert f"max_points = {bad} is not a whole number in [2, 100000]" in error, error
+    assert "job-nosuchjob" in get_json(gateway, "/api/jobs/job-nosuchjob/time_series", status=404)["error"]
+    # A job still waiting or running has no record to read yet (live, its progress events are the curve).
+    long = submit(kerf, gateway, "--set", "run.sim_time_s=0.05", "--set", "seed=41",
+                  "--set", "output.snapshot_interval_s=1e-4")
+    error = get_json(gateway, f"/api/jobs/{long['job_id']}/time_series", status=409)["error"]
+    assert "once the job has succeeded" in error, error
+    assert kerf(gateway, "cancel", long["job_id"]).returncode == 0
+
+
 def raw(server, data):
     host, port = server.http.rsplit(":", 1)
     with socket.create_connection((host, int(port)), timeout=30) as s:

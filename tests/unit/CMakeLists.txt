@@ -113,7 +113,7 @@ kerf_unit_test(test_service service/job_feed_test.cpp service/job_manager_test.c
 target_link_libraries(test_service PRIVATE kerf_service)
 target_compile_definitions(test_service PRIVATE KERF_SCENES_DIR="${PROJECT_SOURCE_DIR}/engine/scenes")
 # The HTTP gateway's parser and server, over loopback sockets.
-kerf_unit_test(test_http http/http_request_test.cpp http/http_server_test.cpp)
+kerf_unit_test(test_http http/http_request_test.cpp http/http_server_test.cpp http/time_series_json_test.cpp)
 target_link_libraries(test_http PRIVATE kerf_http)
 # The kerf CLI's pure parts (clients/cpp): options, values, JSON, CSV, tables, exit codes,
 # progress lines, scene files, downloads. No server is needed.
