@@ -1,6 +1,7 @@
 // kerf's web dashboard: the server's jobs, and one job followed live (state, progress, the
-// running removal rate, and the kerf itself from its surface snapshots). It reads the
-// gateway's read-only API (server/http/gateway.h); it submits and cancels nothing.
+// running removal rate and its curve against time, and the kerf itself from its surface
+// snapshots). It reads the gateway's read-only API (server/http/gateway.h); it submits and
+// cancels nothing.
 //
 // The functions above the DOM part are pure, exported, and tested under Node
 // (tests/web/dashboard.test.mjs); the DOM part runs only in a browser.
@@ -122,12 +123,85 @@ export function polygonPath(points, box, width, height) {
     .join(" ") + " Z";
 }
 
+// Tick values at 1, 2 or 5 times a power of ten, about `count` of them, from at or below lo to
+// at or above hi (the axis then spans the first to the last). An empty range (hi <= lo) is
+// widened upwards by |lo|, or by 1 when lo is 0.
+export function niceTicks(lo, hi, count = 5) {
+  if (!(hi > lo)) hi = lo + (Math.abs(lo) || 1);
+  const raw = (hi - lo) / count;
+  const power = 10 ** Math.floor(Math.log10(raw));
+  const step = [1, 2, 5, 10].map((m) => m * power).find((candidate) => candidate >= raw * (1 - 1e-12));
+  const ticks = [];
+  for (let k = Math.floor(lo / step + 1e-9); ; ++k) {
+    const value = Number((k * step).toPrecision(12));  // 0.30000000000000004 is 0.3
+    ticks.push(value);
+    if (value >= hi * (1 - Math.sign(hi) * 1e-12)) break;
+  }
+  return ticks;
+}
+
+// The removal rate of the time-series JSON (/api/jobs/ID/time_series) as [{t, rate, stderr}]
+// (s, m/s); a rate not yet defined (null) is NaN.
+export function samplesFromTimeSeries(series) {
+  const rates = series.removal_rate_m_per_s ?? [], errors = series.removal_rate_stderr_m_per_s ?? [];
+  return (series.t ?? []).map((t, k) => ({t, rate: rates[k] ?? NaN, stderr: errors[k] ?? 0}));
+}
+
+export function sampleFromProgress(progress) {
+  return {t: progress.sim_time_s ?? 0, rate: progress.removal_rate_m_per_s ?? 0,
+    stderr: progress.removal_rate_stderr_m_per_s ?? 0};
+}
+
+// The live curve grown by one progress sample: only later times are added (a stream replays
+// the last progress), and past `most` samples every other one is dropped, the first and the
+// newest kept, so that a long run's curve stays a bounded drawing.
+export function appendSample(samples, sample, most = 2000) {
+  if (samples.length && !(sample.t > samples.at(-1).t)) return samples;
+  const grown = [...samples, sample];
+  if (grown.length <= most) return grown;
+  return grown.filter((_, k) => k % 2 === 0 || k === grown.length - 1);
+}
+
+// What the chart of a removal-rate curve draws, in a width x height picture inside `margin`:
+// the rate's line, the band of rate ± its standard error (where there is one), and the ticks
+// of both axes with their labels. The rate axis takes in 0, every rate and both edges of the
+// band. Null when no sample has a rate.
+export function rateChart(samples, width, height, margin = {left: 80, right: 30, top: 12, bottom: 34}) {
+  const points = samples.filter((s) => Number.isFinite(s.t) && Number.isFinite(s.rate));
+  if (points.length === 0) return null;
+  const errorOf = (s) => (Number.isFinite(s.stderr) && s.stderr > 0 ? s.stderr : 0);
+  // Time from 0 to the last sample exactly (a run ends a step past its target, and an axis to the
+  // next nice tick would leave a blank stretch); the rate axis out to nice ticks.
+  const tEnd = Math.max(...points.map((s) => s.t));
+  const xTicks = niceTicks(0, tEnd).filter((v) => !(tEnd > 0) || v <= tEnd * (1 + 1e-9));
+  const rateLow = Math.min(0, ...points.map((s) => s.rate - errorOf(s)));
+  const rateHigh = Math.max(0, ...points.map((s) => s.rate + errorOf(s)));
+  // A run that has removed nothing is drawn on a 1 nm/s axis (a rate's scale), not on 1 m/s.
+  const yTicks = niceTicks(rateLow, rateHigh > rateLow ? rateHigh : rateLow + 1e-9, 4);
+  const box = {x0: 0, x1: tEnd > 0 ? tEnd : xTicks.at(-1), y0: yTicks[0], y1: yTicks.at(-1)};
+  const plot = {left: margin.left, top: margin.top, width: width - margin.left - margin.right,
+    height: height - margin.top - margin.bottom};
+  const px = (t) => plot.left + ((t - box.x0) / (box.x1 - box.x0)) * plot.width;
+  const py = (v) => plot.top + ((box.y1 - v) / (box.y1 - box.y0)) * plot.height;
+  const path = (pairs) => pairs.map(([x, y], k) => `${k ? "L" : "M"}${x.toFixed(2)} ${y.toFixed(2)}`).join(" ");
+  const banded = points.filter((s) => errorOf(s) > 0);
+  const band = banded.length < 2 ? "" : path([...banded.map((s) => [px(s.t), py(s.rate + s.stderr)]),
+    ...[...banded].reverse().map((s) => [px(s.t), py(s.rate - s.stderr)])]) + " Z";
+  return {
+    line: path(points.map((s) => [px(s.t), py(s.rate)])),
+    band,
+    xTicks: xTicks.map((v) => ({at: px(v), label: si(v, "s")})),
+    yTicks: yTicks.map((v) => ({at: py(v), label: si(v, "m/s")})),
+    box, plot, points: points.length, removed: rateHigh > 0 || rateLow < 0,
+  };
+}
+
 // --- the page (browser only) --------------------------------------------------------------
 
 const WIDTH = 1000, SVG = "http://www.w3.org/2000/svg";
 
 function element(tag, attributes = {}, text = "") {
-  const e = ["svg", "path", "line"].includes(tag) ? document.createElementNS(SVG, tag) : document.createElement(tag);
+  const e = ["svg", "path", "line", "text", "g"].includes(tag) ? document.createElementNS(SVG, tag) : document.createElement(tag);
   for (const [k, v] of Object.entries(attributes)) e.setAttribute(k, v);
   if (text) e.textContent = text;
   return e;
@@ -153,7 +227,34 @@ function drawKerf(snapshot) {
   document.getElementById("snapshot-note").hidden = true;
 }
 
-let followed = null;  // the job followed: {id, source (its EventSource), result (once it came)}
+const CHART_HEIGHT = 260;
+
+// Draws the removal-rate curve; `source` says where it came from ("live": the progress
+// events; "record": the run record) and is left on the chart for a reader and the tests.
+function drawRate(samples, source) {
+  const chart = rateChart(samples, WIDTH, CHART_HEIGHT);
+  const view = document.getElementById("rate-chart");
+  document.getElementById("rate-figure").hidden = !chart;
+  if (!chart) return;
+  const {plot, box} = chart;
+  const axes = element("g", {class: "axes"});
+  for (const tick of chart.xTicks) {
+    axes.append(element("line", {class: "grid", x1: tick.at, x2: tick.at, y1: plot.top, y2: plot.top + plot.height}),
+      element("text", {x: tick.at, y: plot.top + plot.height + 20, "text-anchor": "middle"}, tick.label));
+  }
+  for (const tick of chart.yTicks) {
+    axes.append(element("line", {class: "grid", x1: plot.left, x2: plot.left + plot.width, y1: tick.at, y2: tick.at}),
+      element("text", {x: plot.left - 8, y: tick.at + 4, "text-anchor": "end"}, tick.label));
+  }
+  view.replaceChildren(axes, element("path", {class: "band", d: chart.band}), element("path", {class: "rate", d: chart.line}));
+  Object.assign(view.dataset, {source, points: chart.points, rateLow: box.y0, rateHigh: box.y1,
+    plotTop: plot.top, plotHeight: plot.height});
+  document.getElementById("rate-caption").textContent = "removal rate so far against simulated time, " +
+    `\u00b1 its standard error shaded; ${source === "record" ? "from the run record" : "live, from the progress"}, ` +
+    `${chart.points} points${chart.removed ? "" : "; no material removed (yet)"}`;
+}
+
+let followed = null;  // the job followed: {id, source (its EventSource), result (once it came), samples}
 let recordRequests = 0;  // a slider dragged fast asks many; only the newest answer is drawn
 
 function showJob(job) {
@@ -192,25 +293,32 @@ function follow(id) {
   document.getElementById("kerf-caption").textContent = "";
   document.getElementById("job-error").hidden = true;
   document.getElementById("record-controls").hidden = true;
+  document.getElementById("rate-figure").hidden = true;
   document.getElementById("job-state").textContent = "";
   showFigures([]);
   document.getElementById("snapshot-note").hidden = false;
   const source = new EventSource(`/api/jobs/${encodeURIComponent(id)}/events`);
-  followed = {id, source, result: null};
+  followed = {id, source, result: null, samples: []};
   const on = (name, show) => source.addEventListener(name, (e) => { if (followed?.source === source) show(JSON.parse(e.data)); });
   on("job", showJob);
   on("progress", (progress) => {
     showProgress(progress);
+    if (followed.result) return;  // a finished job's last progress: its record draws the curve
+    followed.samples = appendSample(followed.samples, sampleFromProgress(progress));
+    drawRate(followed.samples, "live");
     const row = document.querySelector(`#jobs tr[data-job="${CSS.escape(id)}"]`);
     if (row) row.cells[2].textContent = `${Math.round(100 * progressFraction(progress))} %`;
   });
   on("snapshot", drawKerf);
   on("result", showResult);
   // The stream ends when the job does (or the server stops): an EventSource would reconnect.
-  // A succeeded job then shows its run record's snapshots, the last first.
+  // A succeeded job then shows its run record's snapshots, the last first, and its curve.
   on("end", () => {
     source.close();
-    if (followed.result) showRecorded(id, -1);
+    if (followed.result) {
+      showRecorded(id, -1);
+      showRecordedRate(id);
+    }
   });
   on("closed", () => { source.close(); setTimeout(() => followed?.source === source && follow(id), 3000); });
   // A refused stream (an unknown job) is not retried by the browser: say why, in the server's words.
@@ -238,6 +346,14 @@ async function showRecorded(id, index) {
   slider.value = String(at);
   document.getElementById("snapshot-label").textContent = `${at + 1} of ${count}`;
   document.getElementById("record-controls").hidden = false;
+}
+
+// Draws a succeeded job's removal-rate curve from its run record (every row of a short run,
+// an even thinning of a long one), in place of the live one.
+async function showRecordedRate(id) {
+  const answer = await fetch(`/api/jobs/${encodeURIComponent(id)}/time_series?max_points=${WIDTH}`).catch(() => null);
+  if (!answer || !answer.ok || followed?.id !== id) return;  // no record: the live curve stays
+  drawRate(samplesFromTimeSeries(await answer.json()), "record");
 }
 
 async function refreshJobs() {

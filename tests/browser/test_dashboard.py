@@ -1,12 +1,16 @@
 """The dashboard in a real browser (headless chromium): what a user would check by eye. The
 job appears in the table; following it, the state, progress and figures come live, the kerf is
 drawn from its snapshots with its shapes unsquashed, and the finished job shows the result
-`kerf result` gives. A screenshot of the page is left in the test's folder."""
+`kerf result` gives. The removal-rate curve grows while a job runs, and a finished job's ends
+on its result's rate. A screenshot of the page is left in the test's folder."""
 import json
+import re
+import urllib.request
 
 from conftest import SCENES
 
 FLUID = str(SCENES / "fluid_only.json")
+FRACTURE = str(SCENES / "fracture_only.json")
 
 
 def test_the_dashboard_follows_a_job_live_to_its_result(dashboard_server, browser, kerf, tmp_path):
@@ -55,6 +59,17 @@ def test_the_dashboard_follows_a_job_live_to_its_result(dashboard_server, browse
                                return l.startsWith('1 of') && l;""") == f"1 of {count}"
     early_caption = browser.run("return document.getElementById('kerf-caption').textContent")
     assert early_caption != late_caption and early_caption.startswith("t = ")
+    # The removal-rate curve, finished, is the run record's: one point a recorded row (the
+    # first row's rate is not defined yet, and is not drawn).
+    series = json.loads(urllib.request.urlopen(
+        f"http://{dashboard_server.http}/api/jobs/{job_id}/time_series?max_points=1000", timeout=30).read())
+    chart = browser.wait_for("""const c = document.getElementById('rate-chart');
+                                return c.dataset.source === 'record' && {...c.dataset};""")
+    drawn = sum(1 for rate in series["removal_rate_m_per_s"] if rate is not None)
+    assert int(chart["points"]) == drawn and drawn >= 20, (chart, drawn)
+    # This slurry-only scene removes nothing: the caption says so, on a rate's scale.
+    assert "no material removed" in browser.run("return document.getElementById('rate-caption').textContent")
+    assert float(chart["rateHigh"]) == 1e-9
     browser.screenshot(tmp_path / "finished.png")
     # The page said nothing was wrong.
     assert browser.run("return document.getElementById('job-error').hidden") is True
@@ -64,3 +79,45 @@ def test_the_dashboard_follows_a_job_live_to_its_result(dashboard_server, browse
     error = browser.wait_for("""const e = document.getElementById('job-error');
                                 return !e.hidden && e.textContent;""")
     assert "job-nosuchjob" in error and "not known to this server" in error
+
+
+def rate_at_curve_end(browser):
+    """The removal rate where the drawn curve ends, read back from the picture: its last
+    vertex's height on the chart's rate axis."""
+    chart = browser.run("const c = document.getElementById('rate-chart'); return {...c.dataset};")
+    line = browser.run("return document.querySelector('#rate-chart path.rate').getAttribute('d')")
+    y = float(re.findall(r"[ML]([-\d.]+) ([-\d.]+)", line)[-1][1])
+    low, high = float(chart["rateLow"]), float(chart["rateHigh"])
+    top, height = float(chart["plotTop"]), float(chart["plotHeight"])
+    return high - (y - top) / height * (high - low), (high - low) / height  # the rate, and one unit of the picture
+
+
+def test_the_rate_curve_grows_live_and_ends_on_the_result(dashboard_server, browser, kerf, tmp_path):
+    # Live: a long job's curve gains points from its progress as it runs.
+    long = json.loads(kerf(dashboard_server, "submit", FLUID, "--set", "run.sim_time_s=0.05", "--set", "seed=43",
+                           "--set", "output.snapshot_interval_s=1e-4", "--json").stdout)["job_id"]
+    browser.open(f"http://{dashboard_server.http}/?job={long}")
+    first = int(browser.wait_for("""const c = document.getElementById('rate-chart');
+                                    return c.dataset.source === 'live' && Number(c.dataset.points) >= 2 &&
+                                           c.dataset.points;""", timeout_s=60))
+    assert int(browser.wait_for(f"""const n = Number(document.getElementById('rate-chart').dataset.points);
+                                    return n > {first} && n;""", timeout_s=60)) > first
+    assert browser.run("return document.getElementById('rate-caption').textContent").count("live") == 1
+    assert kerf(dashboard_server, "cancel", long).returncode == 0
+
+    # Finished: a run with removal draws its recorded curve, which ends on the result's rate.
+    done = kerf(dashboard_server, "submit", FRACTURE, "--set", "run.sim_time_s=6e-5", "--set", "seed=44",
+                "--watch", "--json")
+    assert done.returncode == 0, done.stderr
+    finished = json.loads(done.stdout)
+    result = finished["result"]
+    assert result["removal_events"] >= 1 and result["removal_rate_m_per_s"] > 0
+    browser.open(f"http://{dashboard_server.http}/?job={finished['job_id']}")
+    browser.wait_for("return document.getElementById('rate-chart').dataset.source === 'record'")
+    rate, unit = rate_at_curve_end(browser)
+    assert abs(rate - result["removal_rate_m_per_s"]) <= unit, (rate, unit, result["removal_rate_m_per_s"])
+    labels = browser.run("return [...document.querySelectorAll('#rate-chart text')].map((t) => t.textContent)")
+    assert "0 s" in labels and "0 m/s" in labels, labels
+    assert "no material removed" not in browser.run("return document.getElementById('rate-caption').textContent")
+    assert browser.run("return document.querySelector('#rate-chart path.band').getAttribute('d')").endswith("Z")
+    browser.screenshot(tmp_path / "rate.png")

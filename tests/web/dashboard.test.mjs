@@ -4,7 +4,8 @@
 import assert from "node:assert/strict";
 import {test} from "node:test";
 
-import {int64, jobCells, jobProgress, kerfScene, polygonPath, progressFigures, progressFraction, rateWithError, resultFigures, si}
+import {appendSample, int64, jobCells, jobProgress, kerfScene, niceTicks, polygonPath, progressFigures, progressFraction, rateChart,
+  rateWithError, resultFigures, sampleFromProgress, samplesFromTimeSeries, si}
   from "../../clients/web/dashboard.mjs";
 
 test("si prints three significant digits with the prefix of the value", () => {
@@ -94,4 +95,72 @@ test("a job without progress yet has none done of its scene's time", () => {
   assert.equal(Object.fromEntries(progressFigures(jobProgress(fresh))).simulated, "0 s of 60 \u00b5s");
   assert.equal(jobCells(fresh)[2], "0 %");
   assert.equal(Object.fromEntries(resultFigures({preston_m2_per_n: 0}))["Preston coefficient"], "0 m\u00b2/N");
+});
+
+test("ticks are 1, 2 or 5 times a power of ten and cover the range", () => {
+  assert.deepEqual(niceTicks(0, 6e-5), [0, 2e-5, 4e-5, 6e-5]);
+  assert.deepEqual(niceTicks(0, 1.19e-3, 4), [0, 5e-4, 1e-3, 1.5e-3]);
+  assert.deepEqual(niceTicks(-2.3e-9, 4.1e-9, 4), [-4e-9, -2e-9, 0, 2e-9, 4e-9, 6e-9]);
+  assert.deepEqual(niceTicks(0.1, 0.3, 2), [0.1, 0.2, 0.3]);  // no 0.30000000000000004
+  assert.deepEqual(niceTicks(0, 0), [0, 0.2, 0.4, 0.6, 0.8, 1]);  // an empty range is widened
+  for (const [lo, hi] of [[0, 7.7e-6], [-1, 1e-3], [3e-10, 3.3e-10], [0, 123456]]) {
+    const ticks = niceTicks(lo, hi);
+    assert.ok(ticks[0] <= lo && ticks.at(-1) >= hi, `${ticks} covers [${lo}, ${hi}]`);
+    assert.ok(ticks.length >= 3 && ticks.length <= 12, `${ticks}`);
+    const step = ticks[1] - ticks[0];
+    const mantissa = step / 10 ** Math.floor(Math.log10(step));
+    assert.ok([1, 2, 5].some((m) => Math.abs(mantissa - m) < 1e-9), `step ${step}`);
+  }
+});
+
+test("the rate chart maps the curve's ends to the axes and shades the error band", () => {
+  const samples = [{t: 0, rate: NaN, stderr: 0}, {t: 1e-5, rate: 0, stderr: 0}, {t: 3e-5, rate: 1e-3, stderr: 2e-4},
+    {t: 6e-5, rate: 8e-4, stderr: 1e-4}];
+  const chart = rateChart(samples, 1000, 260, {left: 80, right: 20, top: 10, bottom: 50});
+  assert.equal(chart.points, 3);  // the NaN rate of t = 0 is not drawn
+  assert.deepEqual(chart.box, {x0: 0, x1: 6e-5, y0: 0, y1: 1.5e-3});
+  // (t, rate) = (1e-5, 0) is at x 80 + 900/6, on the bottom; the last at the right edge.
+  assert.equal(chart.line, "M230.00 210.00 L530.00 76.67 L980.00 103.33");
+  // The band runs along rate + stderr, then back along rate - stderr, over the rows with one.
+  assert.equal(chart.band, "M530.00 50.00 L980.00 90.00 L980.00 116.67 L530.00 103.33 Z");
+  assert.deepEqual(chart.xTicks.map((k) => k.label), ["0 s", "20 \u00b5s", "40 \u00b5s", "60 \u00b5s"]);
+  assert.deepEqual(chart.yTicks.map((k) => [k.at.toFixed(2), k.label]),
+    [["210.00", "0 m/s"], ["143.33", "500 \u00b5m/s"], ["76.67", "1 mm/s"], ["10.00", "1.5 mm/s"]]);
+  assert.equal(rateChart([{t: 0, rate: NaN, stderr: 0}], 1000, 260), null);
+  // A run ends a step past its target: the time axis ends there too, its ticks inside.
+  const past = rateChart([{t: 0, rate: 0, stderr: 0}, {t: 6.00001e-5, rate: 1e-3, stderr: 0}], 1000, 260);
+  assert.equal(past.box.x1, 6.00001e-5);
+  assert.deepEqual(past.xTicks.map((k) => k.label), ["0 s", "20 \u00b5s", "40 \u00b5s", "60 \u00b5s"]);
+  assert.ok(past.line.endsWith(`L${(1000 - 30).toFixed(2)} 12.00`), past.line);
+  // A run without removal: a flat line on the bottom of the rate axis.
+  const flat = rateChart([{t: 0, rate: 0, stderr: 0}, {t: 2e-6, rate: 0, stderr: 0}], 1000, 260);
+  assert.equal(flat.band, "");
+  assert.equal(flat.removed, false);
+  assert.equal(chart.removed, true);
+  assert.deepEqual(flat.yTicks.map((k) => k.label), ["0 m/s", "500 pm/s", "1 nm/s"]);
+  assert.ok(flat.line.endsWith(` ${(260 - 34).toFixed(2)}`), flat.line);
+});
+
+test("the live curve adds only later samples and thins itself past its bound", () => {
+  let samples = [];
+  for (let k = 0; k < 10; ++k) samples = appendSample(samples, {t: k, rate: k, stderr: 0}, 8);
+  // 9 samples thinned to 0, 2, 4, 6, 8; then 9 added.
+  assert.deepEqual(samples.map((s) => s.t), [0, 2, 4, 6, 8, 9]);
+  assert.equal(appendSample(samples, {t: 9, rate: 1, stderr: 0}, 8), samples);  // a replayed progress
+  assert.equal(appendSample(samples, {t: 3, rate: 1, stderr: 0}, 8), samples);
+  const long = Array.from({length: 5000}, (_, k) => ({t: k, rate: 0, stderr: 0}))
+    .reduce((s, sample) => appendSample(s, sample, 1000), []);
+  assert.ok(long.length <= 1000 && long.length >= 500, `${long.length}`);
+  assert.equal(long[0].t, 0);
+  assert.equal(long.at(-1).t, 4999);
+});
+
+test("a recorded time series and a progress become the chart's samples", () => {
+  const series = {t: [0, 1e-6, 2e-6], removal_rate_m_per_s: [null, 0, 1e-3], removal_rate_stderr_m_per_s: [0, 0, 1e-4]};
+  const samples = samplesFromTimeSeries(series);
+  assert.ok(Number.isNaN(samples[0].rate));
+  assert.deepEqual(samples.slice(1), [{t: 1e-6, rate: 0, stderr: 0}, {t: 2e-6, rate: 1e-3, stderr: 1e-4}]);
+  assert.deepEqual(sampleFromProgress({sim_time_s: 3e-6, removal_rate_m_per_s: 2e-3, removal_rate_stderr_m_per_s: 5e-4}),
+    {t: 3e-6, rate: 2e-3, stderr: 5e-4});
+  assert.deepEqual(sampleFromProgress({}), {t: 0, rate: 0, stderr: 0});  // protobuf's JSON leaves zeros out
 });
