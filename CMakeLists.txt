@@ -36,6 +36,26 @@ add_subdirectory(engine)
 add_subdirectory(server)
 add_subdirectory(clients)
 
+# Installing (cmake --install BUILD --prefix /usr/local): the three programs, the scenes, the
+# Python package with its generated messages, the systemd unit and the manual. The Python
+# package goes where Debian's /usr/bin/python3 looks under the prefix
+# (lib/python3.11/dist-packages), so that `python3 -m kerf` works without PYTHONPATH.
+include(GNUInstallDirs)
+install(TARGETS kerf-sim kerf-server kerf RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY engine/scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/kerf/scenes FILES_MATCHING PATTERN "*.json")
+install(FILES deploy/kerf-server.service deploy/kerf-server.default DESTINATION ${CMAKE_INSTALL_DATADIR}/kerf/deploy)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+# Debian's interpreter, the one with python3-grpcio (not whatever python3 is first on PATH).
+set(KERF_PYTHON_VERSION 3.11)
+if(EXISTS /usr/bin/python3)
+  execute_process(COMMAND /usr/bin/python3 -c "import sys; print('%d.%d' % sys.version_info[:2])"
+                  OUTPUT_VARIABLE KERF_PYTHON_VERSION OUTPUT_STRIP_TRAILING_WHITESPACE)
+endif()
+set(KERF_INSTALL_PYTHONDIR lib/python${KERF_PYTHON_VERSION}/dist-packages CACHE STRING
+    "Where the kerf Python package is installed, under the prefix")
+install(DIRECTORY clients/python/kerf DESTINATION ${KERF_INSTALL_PYTHONDIR} PATTERN "__pycache__" EXCLUDE)
+install(DIRECTORY ${CMAKE_BINARY_DIR}/python/kerf/v1 DESTINATION ${KERF_INSTALL_PYTHONDIR}/kerf)
+
 if(KERF_BUILD_TESTS OR KERF_BUILD_BENCH)
   enable_testing()
   add_subdirectory(tests)

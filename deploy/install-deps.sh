@@ -23,6 +23,7 @@ packages=(
   nodejs              # the web dashboard's unit tests (node --test)
   chromium            # the web dashboard's browser test, headless
   chromium-driver     # ... driven over WebDriver (tests/browser/webdriver.py)
+  systemd             # systemd-analyze, which checks deploy/kerf-server.service (tests/deploy)
 )
 
 missing=()

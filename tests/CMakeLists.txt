@@ -21,6 +21,10 @@ if(KERF_BUILD_TESTS)
   set_tests_properties(service.kerf_server PROPERTIES
     ENVIRONMENT "KERF_SERVER_BIN=$<TARGET_FILE:kerf-server>;KERF_CLI=$<TARGET_FILE:kerf>;KERF_SIM=$<TARGET_FILE:kerf-sim>;PYTHONPATH=${PROJECT_SOURCE_DIR}/clients/python;KERF_PROTO_PYTHON=${CMAKE_BINARY_DIR}/python"
     TIMEOUT 1200)
+  # cmake --install and the systemd unit (deploy/kerf-server.service), from this build.
+  add_test(NAME deploy.install
+           COMMAND ${KERF_PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/deploy)
+  set_tests_properties(deploy.install PROPERTIES ENVIRONMENT "KERF_BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 600)
   # The web dashboard: its pure functions under Node, and the page in headless chromium
   # (deploy/install-deps.sh installs nodejs, chromium and chromium-driver).
   find_program(KERF_NODE NAMES node nodejs REQUIRED)

@@ -2,8 +2,9 @@
 (proto/CMakeLists.txt), never into the source tree. This module adds that folder to the
 package path, so that `from kerf.v1 import service_pb2` works.
 
-It looks, in order, at $KERF_PROTO_PYTHON (a folder holding kerf/v1/*_pb2.py), then at
-build/release/python and build/ci/python of this checkout, then any build/*/python.
+It looks, in order, at $KERF_PROTO_PYTHON (a folder holding kerf/v1/*_pb2.py), then beside
+the package itself (where `cmake --install` puts them), then at build/release/python and
+build/ci/python of this checkout, then any build/*/python.
 """
 import glob
 import os
@@ -15,6 +16,7 @@ def _candidates():
     given = os.environ.get("KERF_PROTO_PYTHON")
     if given:
         yield given
+    yield os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))  # installed: kerf/v1 inside
     for preset in ("release", "ci"):
         yield os.path.join(_REPO, "build", preset, "python")
     yield from sorted(glob.glob(os.path.join(_REPO, "build", "*", "python")))

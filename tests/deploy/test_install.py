@@ -1,0 +1,126 @@
+"""`cmake --install` and the systemd unit, as a lab's administrator would use them: the installed
+programs run from the prefix alone, the installed Python package finds its generated messages
+without PYTHONPATH tricks, the unit passes `systemd-analyze verify`, and the command line the
+unit runs (with /etc/default/kerf-server's options, as systemd expands them) starts a server
+that answers and stops cleanly on SIGTERM. ctest sets KERF_BUILD_DIR; Debian's /usr/bin/python3
+runs it (the package needs python3-grpcio)."""
+import json
+import os
+import pathlib
+import re
+import shlex
+import shutil
+import signal
+import subprocess
+
+import pytest
+
+REPO = pathlib.Path(__file__).resolve().parents[2]
+PYTHON = "/usr/bin/python3"
+
+
+@pytest.fixture(scope="module")
+def prefix(tmp_path_factory):
+    build = os.environ.get("KERF_BUILD_DIR")
+    if not build or not pathlib.Path(build, "CMakeCache.txt").exists():
+        pytest.fail("KERF_BUILD_DIR must be a configured and built build folder (ctest sets it)")
+    where = tmp_path_factory.mktemp("install") / "prefix"
+    done = subprocess.run(["cmake", "--install", build, "--prefix", str(where)], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    return where
+
+
+def clean_env(**extra):
+    """The environment of a user of the installed kerf: no checkout on any path."""
+    env = {k: v for k, v in os.environ.items() if not k.startswith("KERF_") and k != "PYTHONPATH"}
+    env.update(extra)
+    return env
+
+
+def python_dir(prefix):
+    found = list(prefix.glob("lib/python3*/dist-packages"))
+    assert len(found) == 1, found
+    return found[0]
+
+
+def test_the_installed_programs_run_from_the_prefix(prefix, tmp_path):
+    for program in ("kerf-sim", "kerf-server", "kerf"):
+        path = prefix / "bin" / program
+        assert path.is_file() and os.access(path, os.X_OK), path
+    assert not (prefix / "bin" / "kerf-bench").exists()  # a developer's tool, not installed
+    scene = prefix / "share" / "kerf" / "scenes" / "reference.json"
+    assert scene.is_file() and (prefix / "share" / "doc" / "kerf" / "README.md").is_file()
+    run = subprocess.run([prefix / "bin" / "kerf-sim", "run", scene, "--set", "run.sim_time_s=1e-6", "--json"],
+                         capture_output=True, text=True, cwd=tmp_path, env=clean_env(), timeout=120)
+    assert run.returncode == 0, run.stderr
+    assert json.loads(run.stdout)["sim_time_s"] == pytest.approx(1e-6, rel=1e-3)
+
+
+def test_the_installed_python_package_finds_its_messages(prefix, tmp_path):
+    site = python_dir(prefix)
+    assert (site / "kerf" / "v1" / "service_pb2_grpc.py").is_file()
+    assert not list(site.glob("kerf/**/__pycache__"))
+    probe = ("import kerf, kerf.v1.service_pb2 as s, kerf.client; "
+             "print(kerf.__file__); print(s.__file__)")
+    done = subprocess.run([PYTHON, "-c", probe], capture_output=True, text=True, cwd=tmp_path,
+                          env=clean_env(PYTHONPATH=str(site)))
+    assert done.returncode == 0, done.stderr
+    for line in done.stdout.split():
+        assert pathlib.Path(line).is_relative_to(site), done.stdout  # the installed copy, not the checkout's
+    usage = subprocess.run([PYTHON, "-m", "kerf", "--help"], capture_output=True, text=True, cwd=tmp_path,
+                           env=clean_env(PYTHONPATH=str(site)))
+    assert usage.returncode == 0 and "submit" in usage.stdout, usage.stderr
+
+
+def installed_unit(prefix, tmp_path):
+    """The installed unit with its paths moved into the test's folders."""
+    text = (prefix / "share" / "kerf" / "deploy" / "kerf-server.service").read_text()
+    assert "/usr/local/bin/kerf-server" in text
+    return text.replace("/usr/local", str(prefix)).replace("/var/lib/kerf", str(tmp_path / "state"))
+
+
+def test_the_unit_passes_systemd_verify(prefix, tmp_path):
+    analyze = shutil.which("systemd-analyze")
+    assert analyze, "systemd-analyze is missing: deploy/install-deps.sh installs systemd"
+    unit = tmp_path / "kerf-server.service"
+    unit.write_text(installed_unit(prefix, tmp_path))
+    done = subprocess.run([analyze, "verify", str(unit)], capture_output=True, text=True)
+    # Any warning (an unknown key, a command that is not there) fails: verify only warns on many.
+    unit_lines = [l for l in done.stderr.splitlines() if "kerf-server.service" in l]
+    assert done.returncode == 0 and not unit_lines, done.stderr
+
+
+def systemd_words(exec_start, environment):
+    """ExecStart's words as systemd expands them: $NAME (unbraced, a word of its own) becomes
+    the variable's value split at whitespace; ${NAME} would stay one word."""
+    words = []
+    for word in shlex.split(exec_start):
+        name = re.fullmatch(r"\$([A-Za-z_][A-Za-z0-9_]*)", word)
+        words.extend(environment.get(name.group(1), "").split() if name else [word])
+    return words
+
+
+def test_the_units_command_starts_a_server_that_stops_cleanly(prefix, tmp_path):
+    unit = installed_unit(prefix, tmp_path)
+    exec_start = re.search(r"^ExecStart=(.*)$", unit, re.M).group(1)
+    defaults = (prefix / "share" / "kerf" / "deploy" / "kerf-server.default").read_text()
+    environment = dict(re.findall(r"^([A-Z_]+)=(.*)$", defaults, re.M))
+    assert "--listen 127.0.0.1:" in environment["KERF_SERVER_OPTIONS"]  # loopback unless told
+    # Free ports instead of the defaults, which another server here may hold.
+    environment = {k: re.sub(r"127\.0\.0\.1:\d+", "127.0.0.1:0", v) for k, v in environment.items()}
+    (tmp_path / "state").mkdir()  # systemd's StateDirectory=
+    server = subprocess.Popen(systemd_words(exec_start, environment), stdout=subprocess.PIPE,
+                              stderr=subprocess.PIPE, text=True, cwd=tmp_path / "state", env=clean_env())
+    try:
+        line = server.stdout.readline()
+        assert "listening on " in line and ", dashboard http://" in line, (line, server.stderr.read())
+        address = line.split("listening on ")[1].split(",")[0]
+        listed = subprocess.run([prefix / "bin" / "kerf", "--server", address, "list"], capture_output=True,
+                                text=True, timeout=60, env=clean_env())
+        assert listed.returncode == 0, listed.stderr
+        server.send_signal(signal.SIGTERM)  # the unit's KillSignal
+        assert server.wait(timeout=60) == 0  # well inside TimeoutStopSec
+    finally:
+        if server.poll() is None:
+            server.kill()
+    assert (tmp_path / "state" / "kerf.db").is_file()  # the unit's --db, in its state directory
