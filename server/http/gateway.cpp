@@ -135,6 +135,10 @@ void Gateway::handle(const Request& request, Connection& connection) {
     list(request, connection);
     return;
   }
+  if (path == "/api/results" || path == "/api/results/") {
+    results(request, connection);
+    return;
+  }
   if (path.rfind("/api/jobs/", 0) == 0) {
     const std::string rest = path.substr(api.size() + 1);
     const std::size_t slash = rest.find('/');
@@ -198,6 +202,52 @@ void Gateway::list(const Request& request, Connection& connection) {
     }
     for (const std::string& token : request.query_values("page_token")) list.set_page_token(token);
     send_json(connection, request, 200, to_json(manager_.list(list)));
+  });
+}
+
+namespace {
+
+// "FIELD=MIN:MAX" (either bound may be left out: "FIELD=5:", "FIELD=:20"), as `kerf query --range`.
+kerf::v1::Range parse_range(const std::string& text) {
+  const auto refuse = [&] {
+    return ServiceError(ErrorKind::kInvalidArgument,
+                        "range = " + text + " is not FIELD=MIN:MAX (a bound may be left out, as in FIELD=5:)");
+  };
+  const std::size_t eq = text.find('=');
+  const std::size_t colon = eq == std::string::npos ? eq : text.find(':', eq);
+  if (eq == std::string::npos || eq == 0 || colon == std::string::npos) throw refuse();
+  kerf::v1::Range range;
+  range.set_field(text.substr(0, eq));
+  const auto bound = [&](const std::string& number, auto set) {
+    if (number.empty()) return;
+    std::size_t used = 0;
+    double value = 0.0;
+    try {
+      value = std::stod(number, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != number.size()) throw refuse();
+    set(value);
+  };
+  bound(text.substr(eq + 1, colon - eq - 1), [&](double v) { range.set_min(v); });
+  bound(text.substr(colon + 1), [&](double v) { range.set_max(v); });
+  return range;
+}
+
+}  // namespace
+
+void Gateway::results(const Request& request, Connection& connection) {
+  guarded(connection, request, [&] {
+    kerf::v1::QueryResultsRequest query;
+    for (const std::string& range : request.query_values("range")) *query.add_ranges() = parse_range(range);
+    for (const std::string& grit : request.query_values("grit")) query.add_grits(grit);
+    for (const std::string& version : request.query_values("model_version")) query.set_model_version(version);
+    for (const std::string& limit : request.query_values("limit")) {
+      query.set_limit(static_cast<int>(whole_number("limit", limit, 0, 1'000'000)));
+    }
+    for (const std::string& token : request.query_values("page_token")) query.set_page_token(token);
+    send_json(connection, request, 200, to_json(manager_.query(query)));
   });
 }
 

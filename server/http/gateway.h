@@ -4,6 +4,10 @@
 //   GET /                          the dashboard (clients/web, built into the server)
 //   GET /api/jobs                  List: ?state=RUNNING (repeatable) &label=KEY=VALUE (repeatable)
 //                                  &limit=N &page_token=T; the ListResponse as JSON
+//   GET /api/results               QueryResults, the lab's result database: ?range=FIELD=MIN:MAX
+//                                  (repeatable; a bound may be left out) &grit=F500
+//                                  (repeatable) &model_version=V ("*": all) &limit=N
+//                                  &page_token=T; the QueryResultsResponse as JSON
 //   GET /api/jobs/ID               the Job
 //   GET /api/jobs/ID/result        the ResultResponse (409 while the job is not finished)
 //   GET /api/jobs/ID/snapshot      one snapshot from a succeeded job's run record: ?index=K
@@ -50,6 +54,7 @@ class Gateway {
 
  private:
   void list(const Request& request, Connection& connection);
+  void results(const Request& request, Connection& connection);
   void events(const Request& request, Connection& connection, const std::string& job_id);
   void recorded_snapshot(const Request& request, Connection& connection, const std::string& job_id);
   void recorded_time_series(const Request& request, Connection& connection, const std::string& job_id);

@@ -106,6 +106,37 @@ def test_the_api_answers_what_the_grpc_service_does(kerf, gateway):
     assert "job-nosuchjob" in get_json(gateway, "/api/jobs/job-nosuchjob/result", status=404)["error"]
 
 
+def test_the_result_database_answers_as_query_does(kerf, gateway):
+    ids = {}
+    for speed in (5, 10, 20):
+        outcome = submit(kerf, gateway, *SHORT, "--set", f"wire.speed_m_per_s={speed}", "--set", "seed=45", "--watch")
+        assert outcome["state"] == "SUCCEEDED"
+        ids[speed] = outcome["job_id"]
+    every = get_json(gateway, "/api/results")
+    cli = json.loads(kerf(gateway, "query", "--json").stdout)
+    assert [r["job_id"] for r in every["rows"]] == [r["job_id"] for r in cli] == [ids[20], ids[10], ids[5]]
+    assert every["next_page_token"] == ""
+    row = every["rows"][0]
+    assert row["scene"]["wire"]["speed_m_per_s"] == 20 and row["result"]["sim_time_s"] > 0
+    assert row["result"]["removal_rate_m_per_s"] == cli[0]["removal_rate_m_per_s"]  # to the bit
+
+    # Ranges with either bound, grits, pages: QueryResults' own filters.
+    def job_ids(query):
+        return [r["job_id"] for r in get_json(gateway, f"/api/results?{query}")["rows"]]
+    assert job_ids("range=wire.speed_m_per_s%3D6%3A") == [ids[20], ids[10]]
+    assert job_ids("range=wire.speed_m_per_s=:10") == [ids[10], ids[5]]
+    assert job_ids("range=wire.speed_m_per_s=6:12&range=sim_time_s=0:1") == [ids[10]]
+    grit = row["scene"]["grains"]["grit"]
+    assert len(job_ids(f"grit={grit}")) == 3 and job_ids("grit=F1200") == []
+    page = get_json(gateway, "/api/results?limit=2")
+    assert [r["job_id"] for r in page["rows"]] == [ids[20], ids[10]] and page["next_page_token"]
+    assert job_ids(f"limit=2&page_token={page['next_page_token']}") == [ids[5]]
+    for bad, words in (("range=speed", "range = speed is not FIELD=MIN:MAX"),
+                       ("range=wire.speed_m_per_s=a:b", "range = wire.speed_m_per_s=a:b is not"),
+                       ("range=colour=1:2", "colour"), ("limit=x", "limit = x")):
+        assert words in get_json(gateway, f"/api/results?{bad}", status=400)["error"], bad
+
+
 def test_an_event_stream_follows_a_job_to_its_end(kerf, gateway):
     job = submit(kerf, gateway, "--set", "run.sim_time_s=2e-5", "--set", "seed=34", "--snapshots", "2e-6")
     stream = events(gateway, f"/api/jobs/{job['job_id']}/events")
