@@ -32,7 +32,7 @@ if(KERF_BUILD_TESTS)
   add_test(NAME browser.dashboard
            COMMAND ${KERF_PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/browser)
   set_tests_properties(browser.dashboard PROPERTIES
-    ENVIRONMENT "KERF_SERVER_BIN=$<TARGET_FILE:kerf-server>;KERF_CLI=$<TARGET_FILE:kerf>"
+    ENVIRONMENT "KERF_SERVER_BIN=$<TARGET_FILE:kerf-server>;KERF_CLI=$<TARGET_FILE:kerf>;PYTHONPATH=${PROJECT_SOURCE_DIR}/clients/python;KERF_PROTO_PYTHON=${CMAKE_BINARY_DIR}/python"
     TIMEOUT 600)
 endif()
 

@@ -196,12 +196,89 @@ export function rateChart(samples, width, height, margin = {left: 80, right: 30,
   };
 }
 
+// What the results chart can put on its axes: key, label, unit, the value of a result row
+// (QueryResults' ResultRow as JSON), and for y the standard error when there is one.
+export const RESULT_X = [
+  ["pv", "pressure \u00d7 wire speed", "Pa\u00b7m/s", (r) => r.scene?.wire?.pressure_pa * r.scene?.wire?.speed_m_per_s],
+  ["wire.speed_m_per_s", "wire speed", "m/s", (r) => r.scene?.wire?.speed_m_per_s],
+  ["wire.pressure_pa", "pressure", "Pa", (r) => r.scene?.wire?.pressure_pa],
+  ["grains.count", "grains", "", (r) => r.scene?.grains?.count],
+  ["slurry.viscosity_pa_s", "slurry viscosity", "Pa\u00b7s", (r) => r.scene?.slurry?.viscosity_pa_s],
+];
+export const RESULT_Y = [
+  ["removal_rate_m_per_s", "removal rate", "m/s", (r) => r.result?.removal_rate_m_per_s,
+    (r) => r.result?.removal_rate_stderr_m_per_s],
+  ["rz_m", "roughness Rz", "m", (r) => r.result?.rz_m],
+  ["preston_m2_per_n", "Preston coefficient", "m\u00b2/N", (r) => r.result?.preston_m2_per_n],
+  ["removal_events", "removal events", "", (r) => int64(r.result?.removal_events)],
+];
+
+// The points of the results chart: one a row whose x and y are numbers, with its standard
+// error (0 when the metric has none), grit and job.
+export function resultPoints(rows, xKey, yKey) {
+  const [, , , xOf] = RESULT_X.find(([key]) => key === xKey);
+  const [, , , yOf, errorOf] = RESULT_Y.find(([key]) => key === yKey);
+  return rows.map((row) => ({x: xOf(row), y: yOf(row), err: errorOf ? errorOf(row) ?? 0 : 0,
+    grit: row.scene?.grains?.grit ?? "", job_id: row.job_id}))
+    .filter((p) => Number.isFinite(p.x) && Number.isFinite(p.y));
+}
+
+// Student t 97.5 % quantiles, the table of kerf.fit (clients/python/kerf/fit.py): between
+// entries the next lower degree of freedom, beyond 30 the normal 1.96.
+const T975 = [[1, 12.706], [2, 4.303], [3, 3.182], [4, 2.776], [5, 2.571], [6, 2.447], [7, 2.365], [8, 2.306],
+  [9, 2.262], [10, 2.228], [15, 2.131], [20, 2.086], [30, 2.042]];
+export function t975(dof) {
+  if (!(dof >= 1)) return NaN;
+  if (dof > 30) return 1.96;
+  return T975.filter(([d]) => d <= dof).at(-1)[1];
+}
+
+// Unweighted least squares of y = k x, kerf.fit.through_origin: the slope and the half-width
+// of its 95 % interval (NaN for one point); null when every x is 0.
+export function throughOrigin(xs, ys) {
+  const sxx = xs.reduce((sum, x) => sum + x * x, 0);
+  if (!(sxx > 0)) return null;
+  const k = xs.reduce((sum, x, i) => sum + x * ys[i], 0) / sxx;
+  const dof = xs.length - 1;
+  if (dof < 1) return {k, half: NaN};
+  const s2 = xs.reduce((sum, x, i) => sum + (ys[i] - k * x) ** 2, 0) / dof;
+  return {k, half: t975(dof) * Math.sqrt(s2 / sxx)};
+}
+
+// What the results chart draws, in a width x height picture inside `margin`: a dot and its
+// error bar (\u00b1 one standard error) a point, both axes from 0 (or below, for a negative
+// value) to a nice tick above the largest, and the line y = k x when a slope is given.
+export function scatterChart(points, width, height, slope = null, margin = {left: 80, right: 50, top: 12, bottom: 34}) {
+  if (points.length === 0) return null;
+  const xTicks = niceTicks(Math.min(0, ...points.map((p) => p.x)), Math.max(0, ...points.map((p) => p.x)));
+  const yLow = Math.min(0, ...points.map((p) => p.y - p.err)), yHigh = Math.max(0, ...points.map((p) => p.y + p.err));
+  const yTicks = niceTicks(yLow, yHigh, 4);
+  const box = {x0: xTicks[0], x1: xTicks.at(-1), y0: yTicks[0], y1: yTicks.at(-1)};
+  const plot = {left: margin.left, top: margin.top, width: width - margin.left - margin.right,
+    height: height - margin.top - margin.bottom};
+  const px = (x) => plot.left + ((x - box.x0) / (box.x1 - box.x0)) * plot.width;
+  const py = (y) => plot.top + ((box.y1 - y) / (box.y1 - box.y0)) * plot.height;
+  let line = "";
+  if (slope !== null && Number.isFinite(slope)) {
+    // From the origin to where y = k x leaves the box (at its right edge or its top).
+    const xEnd = slope > 0 ? Math.min(box.x1, box.y1 / slope) : slope < 0 ? Math.min(box.x1, box.y0 / slope) : box.x1;
+    line = `M${px(0).toFixed(2)} ${py(0).toFixed(2)} L${px(xEnd).toFixed(2)} ${py(slope * xEnd).toFixed(2)}`;
+  }
+  return {
+    dots: points.map((p) => ({cx: px(p.x), cy: py(p.y), top: py(p.y + p.err), bottom: py(p.y - p.err),
+      grit: p.grit, job_id: p.job_id})),
+    xTicks: xTicks.map((v) => ({at: px(v), value: v})),
+    yTicks: yTicks.map((v) => ({at: py(v), value: v})),
+    box, plot, line,
+  };
+}
+
 // --- the page (browser only) --------------------------------------------------------------
 
 const WIDTH = 1000, SVG = "http://www.w3.org/2000/svg";
 
 function element(tag, attributes = {}, text = "") {
-  const e = ["svg", "path", "line", "text", "g"].includes(tag) ? document.createElementNS(SVG, tag) : document.createElement(tag);
+  const e = ["svg", "path", "line", "text", "g", "circle", "title"].includes(tag) ? document.createElementNS(SVG, tag) : document.createElement(tag);
   for (const [k, v] of Object.entries(attributes)) e.setAttribute(k, v);
   if (text) e.textContent = text;
   return e;
@@ -318,6 +395,7 @@ function follow(id) {
     if (followed.result) {
       showRecorded(id, -1);
       showRecordedRate(id);
+      loadResults();  // its result is in the database now
     }
   });
   on("closed", () => { source.close(); setTimeout(() => followed?.source === source && follow(id), 3000); });
@@ -356,6 +434,92 @@ async function showRecordedRate(id) {
   drawRate(samplesFromTimeSeries(await answer.json()), "record");
 }
 
+const RESULTS_HEIGHT = 320, MOST_RESULT_PAGES = 10;
+const GRIT_COLOURS = [["#1565c0", "blue"], ["#c62828", "red"], ["#2e7d32", "green"], ["#ef6c00", "orange"],
+  ["#6a1b9a", "purple"], ["#00838f", "teal"]];
+let resultRows = [], resultsTruncated = false;
+
+// The result database, every page up to MOST_RESULT_PAGES (the server's page size each).
+async function loadResults() {
+  const caption = document.getElementById("results-caption");
+  let rows = [], token = "", pages = 0;
+  try {
+    do {
+      const answer = await fetch(`/api/results${token ? `?page_token=${encodeURIComponent(token)}` : ""}`);
+      if (!answer.ok) throw new Error((await answer.json()).error);
+      const page = await answer.json();
+      rows = rows.concat(page.rows ?? []);
+      token = page.next_page_token ?? "";
+    } while (token && ++pages < MOST_RESULT_PAGES);
+  } catch (e) {
+    caption.textContent = `the result database could not be read: ${e.message}`;
+    return;
+  }
+  resultRows = rows;
+  resultsTruncated = Boolean(token);
+  const grits = [...new Set(rows.map((r) => r.scene?.grains?.grit ?? ""))].sort();
+  const select = document.getElementById("results-grit");
+  const chosen = select.value;
+  select.replaceChildren(element("option", {value: ""}, "all"), ...grits.map((g) => element("option", {value: g}, g)));
+  select.value = grits.includes(chosen) ? chosen : "";
+  drawResults();
+}
+
+function drawResults() {
+  const xKey = document.getElementById("results-x").value, yKey = document.getElementById("results-y").value;
+  const grit = document.getElementById("results-grit").value;
+  const [, xLabel, xUnit] = RESULT_X.find(([key]) => key === xKey);
+  const [, yLabel, yUnit] = RESULT_Y.find(([key]) => key === yKey);
+  const points = resultPoints(resultRows.filter((r) => !grit || r.scene?.grains?.grit === grit), xKey, yKey);
+  // Preston's law, rr = kp p v: the fit through the origin over every point shown.
+  const preston = xKey === "pv" && yKey === "removal_rate_m_per_s" ? throughOrigin(points.map((p) => p.x), points.map((p) => p.y)) : null;
+  const chart = scatterChart(points, WIDTH, RESULTS_HEIGHT, preston?.k ?? null);
+  const view = document.getElementById("results-chart");
+  view.replaceChildren();
+  const caption = document.getElementById("results-caption");
+  Object.assign(view.dataset, {points: points.length});
+  if (!chart) {
+    caption.textContent = "No results to show yet: a job that succeeds adds its result here.";
+    return;
+  }
+  const {plot} = chart;
+  const axes = element("g", {class: "axes"});
+  for (const tick of chart.xTicks) {
+    axes.append(element("line", {class: "grid", x1: tick.at, x2: tick.at, y1: plot.top, y2: plot.top + plot.height}),
+      element("text", {x: tick.at, y: plot.top + plot.height + 20, "text-anchor": "middle"}, si(tick.value, xUnit).trim()));
+  }
+  for (const tick of chart.yTicks) {
+    axes.append(element("line", {class: "grid", x1: plot.left, x2: plot.left + plot.width, y1: tick.at, y2: tick.at}),
+      element("text", {x: plot.left - 8, y: tick.at + 4, "text-anchor": "end"}, si(tick.value, yUnit).trim()));
+  }
+  view.append(axes);
+  if (chart.line) view.append(element("path", {class: "fit", d: chart.line}));
+  const grits = [...new Set(chart.dots.map((d) => d.grit))].sort();
+  const colour = (g, part = 0) => GRIT_COLOURS[grits.indexOf(g) % GRIT_COLOURS.length][part];
+  for (const dot of chart.dots) {
+    const group = element("g", {class: "result", "data-job": dot.job_id});
+    if (dot.bottom - dot.top > 0.5) {
+      group.append(element("line", {class: "error-bar", x1: dot.cx, x2: dot.cx, y1: dot.top, y2: dot.bottom, stroke: colour(dot.grit)}));
+    }
+    const circle = element("circle", {cx: dot.cx, cy: dot.cy, r: 4, fill: colour(dot.grit)});
+    circle.append(element("title", {}, `${dot.job_id} (${dot.grit}): click to follow`));
+    group.append(circle);
+    group.addEventListener("click", () => follow(dot.job_id));
+    view.append(group);
+  }
+  Object.assign(view.dataset, {xLow: chart.box.x0, xHigh: chart.box.x1, yLow: chart.box.y0, yHigh: chart.box.y1,
+    plotLeft: plot.left, plotTop: plot.top, plotWidth: plot.width, plotHeight: plot.height});
+  const legend = grits.map((g) => `${g || "?"} ${colour(g, 1)}`).join(", ");
+  let text = `${yLabel} against ${xLabel}, ${points.length} runs${resultsTruncated ? " (the newest; more in the database)" : ""}: ${legend}`;
+  if (yKey === "removal_rate_m_per_s") text += "; bars \u00b1 one standard error";
+  if (preston) {
+    text += `. Preston fit through the origin: kp = ${preston.k.toPrecision(3)} m\u00b2/N` +
+      (Number.isFinite(preston.half) ? ` \u00b1 ${preston.half.toPrecision(2)} (95 %)` : "");
+  }
+  document.getElementById("results-caption").textContent = text;
+  view.dataset.kp = preston ? String(preston.k) : "";
+}
+
 async function refreshJobs() {
   const state = document.getElementById("state-filter").value;
   const status = document.getElementById("server-status");
@@ -382,6 +546,13 @@ async function refreshJobs() {
 
 if (typeof document !== "undefined") {
   document.getElementById("state-filter").addEventListener("change", refreshJobs);
+  const fill = (id, axes) => document.getElementById(id).replaceChildren(
+    ...axes.map(([key, label]) => element("option", {value: key}, label)));
+  fill("results-x", RESULT_X);
+  fill("results-y", RESULT_Y);
+  for (const id of ["results-x", "results-y", "results-grit"]) document.getElementById(id).addEventListener("change", drawResults);
+  document.getElementById("results-refresh").addEventListener("click", loadResults);
+  loadResults();
   document.getElementById("snapshot-index").addEventListener("input", (e) => {
     if (followed) showRecorded(followed.id, Number(e.target.value));
   });

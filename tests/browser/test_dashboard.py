@@ -7,6 +7,8 @@ import json
 import re
 import urllib.request
 
+import pytest
+
 from conftest import SCENES
 
 FLUID = str(SCENES / "fluid_only.json")
@@ -121,3 +123,55 @@ def test_the_rate_curve_grows_live_and_ends_on_the_result(dashboard_server, brow
     assert "no material removed" not in browser.run("return document.getElementById('rate-caption').textContent")
     assert browser.run("return document.querySelector('#rate-chart path.band').getAttribute('d')").endswith("Z")
     browser.screenshot(tmp_path / "rate.png")
+
+
+def test_the_results_chart_shows_the_database_and_its_preston_fit(dashboard_server, browser, kerf, tmp_path):
+    from kerf import fit
+
+    grid = [(5, 1e5), (10, 1e5), (10, 2e5)]
+    ids = []
+    for speed, pressure in grid:
+        done = kerf(dashboard_server, "submit", FRACTURE, "--set", "run.sim_time_s=6e-5", "--set", "seed=46",
+                    "--set", f"wire.speed_m_per_s={speed}", "--set", f"wire.pressure_pa={pressure}", "--watch", "--json")
+        assert done.returncode == 0, done.stderr
+        ids.append(json.loads(done.stdout)["job_id"])
+    rows = json.loads(kerf(dashboard_server, "query", "--json").stdout)
+    assert sorted(r["job_id"] for r in rows) == sorted(ids)
+
+    browser.open(f"http://{dashboard_server.http}/")
+    chart = browser.wait_for("""const c = document.getElementById('results-chart');
+                                return c.dataset.points === '3' && {...c.dataset};""")
+    # The default view is Preston's: removal rate against p v, with the fit through the origin,
+    # the same number kerf.fit gives for these rows.
+    x = [r["wire.pressure_pa"] * r["wire.speed_m_per_s"] for r in rows]
+    kp, _ = fit.through_origin(x, [r["removal_rate_m_per_s"] for r in rows])
+    assert float(chart["kp"]) == pytest.approx(kp, rel=1e-12)
+    assert "Preston fit through the origin: kp = " in browser.run(
+        "return document.getElementById('results-caption').textContent")
+    browser.run("document.getElementById('results-section').scrollIntoView()")
+    browser.screenshot(tmp_path / "results.png")
+    # Each dot sits where its run's numbers put it on the axes.
+    dots = browser.run("""return [...document.querySelectorAll('#results-chart g.result')].map((g) => {
+                              const c = g.querySelector('circle');
+                              return [g.dataset.job, Number(c.getAttribute('cx')), Number(c.getAttribute('cy'))]; });""")
+    by_job = {r["job_id"]: r for r in rows}
+    left, width = float(chart["plotLeft"]), float(chart["plotWidth"])
+    top, height = float(chart["plotTop"]), float(chart["plotHeight"])
+    for job, cx, cy in dots:
+        r = by_job[job]
+        pv = r["wire.pressure_pa"] * r["wire.speed_m_per_s"]
+        assert cx == pytest.approx(left + (pv - float(chart["xLow"])) / (float(chart["xHigh"]) - float(chart["xLow"])) * width, abs=0.01)
+        assert cy == pytest.approx(top + (float(chart["yHigh"]) - r["removal_rate_m_per_s"]) /
+                                   (float(chart["yHigh"]) - float(chart["yLow"])) * height, abs=0.01)
+    # Another axis: roughness against wire speed, without a fit.
+    browser.run("""const x = document.getElementById('results-x'); x.value = 'wire.speed_m_per_s';
+                   const y = document.getElementById('results-y'); y.value = 'rz_m';
+                   y.dispatchEvent(new Event('change'));""")
+    assert browser.wait_for("return document.getElementById('results-chart').dataset.kp === '' && "
+                            "document.getElementById('results-caption').textContent").startswith(
+        "roughness Rz against wire speed, 3 runs")
+    assert browser.run("return document.querySelectorAll('#results-chart path.fit').length") == 0
+    # Clicking a run's dot follows that job.
+    browser.run(f"""document.querySelector('#results-chart g.result[data-job="{ids[1]}"]')
+                    .dispatchEvent(new MouseEvent('click', {{bubbles: true}}));""")
+    assert browser.wait_for("return document.getElementById('job-id').textContent") == ids[1]

@@ -5,7 +5,8 @@ import assert from "node:assert/strict";
 import {test} from "node:test";
 
 import {appendSample, int64, jobCells, jobProgress, kerfScene, niceTicks, polygonPath, progressFigures, progressFraction, rateChart,
-  rateWithError, resultFigures, sampleFromProgress, samplesFromTimeSeries, si}
+  rateWithError, resultFigures, resultPoints, sampleFromProgress, samplesFromTimeSeries, scatterChart, si, t975,
+  throughOrigin}
   from "../../clients/web/dashboard.mjs";
 
 test("si prints three significant digits with the prefix of the value", () => {
@@ -163,4 +164,53 @@ test("a recorded time series and a progress become the chart's samples", () => {
   assert.deepEqual(sampleFromProgress({sim_time_s: 3e-6, removal_rate_m_per_s: 2e-3, removal_rate_stderr_m_per_s: 5e-4}),
     {t: 3e-6, rate: 2e-3, stderr: 5e-4});
   assert.deepEqual(sampleFromProgress({}), {t: 0, rate: 0, stderr: 0});  // protobuf's JSON leaves zeros out
+});
+
+test("result rows become points of the chosen axes, the pressure times speed among them", () => {
+  const rows = [
+    {job_id: "job-a", scene: {grains: {grit: "F500", count: 40}, wire: {speed_m_per_s: 10, pressure_pa: 1e5}},
+      result: {removal_rate_m_per_s: 1e-3, removal_rate_stderr_m_per_s: 2e-4, rz_m: 1e-6, removal_events: "3"}},
+    {job_id: "job-b", scene: {grains: {grit: "F800", count: 40}, wire: {speed_m_per_s: 20, pressure_pa: 2e5}},
+      result: {removal_rate_m_per_s: 4e-3, removal_rate_stderr_m_per_s: 0, rz_m: 2e-6, removal_events: "9"}},
+    {job_id: "job-c", scene: {grains: {grit: "F500"}}, result: {removal_rate_m_per_s: 1e-3}},  // no wire: not drawn
+  ];
+  assert.deepEqual(resultPoints(rows, "pv", "removal_rate_m_per_s"), [
+    {x: 1e6, y: 1e-3, err: 2e-4, grit: "F500", job_id: "job-a"},
+    {x: 4e6, y: 4e-3, err: 0, grit: "F800", job_id: "job-b"}]);
+  assert.deepEqual(resultPoints(rows, "wire.speed_m_per_s", "removal_events").map((p) => [p.x, p.y, p.err]),
+    [[10, 3, 0], [20, 9, 0]]);  // protobuf's int64 strings read as numbers; no error for a count
+  assert.equal(resultPoints(rows, "grains.count", "rz_m").length, 2);
+});
+
+test("the fit through the origin is kerf.fit.through_origin's, with its Student-t interval", () => {
+  // y = 2x + (0.1, -0.1, 0.1): k = sum xy / sum xx = 28.2 / 14, s^2 = sum r^2 / 2.
+  const fit = throughOrigin([1, 2, 3], [2.1, 3.9, 6.1]);
+  assert.ok(Math.abs(fit.k - 28.2 / 14) < 1e-15, `${fit.k}`);
+  const residuals = [2.1 - fit.k, 3.9 - 2 * fit.k, 6.1 - 3 * fit.k];
+  const half = 4.303 * Math.sqrt(residuals.reduce((s, r) => s + r * r, 0) / 2 / 14);
+  assert.ok(Math.abs(fit.half - half) < 1e-15, `${fit.half} ${half}`);
+  assert.ok(Number.isNaN(throughOrigin([2], [4]).half));
+  assert.equal(throughOrigin([2], [4]).k, 2);
+  assert.equal(throughOrigin([0, 0], [1, 2]), null);
+  assert.equal(t975(1), 12.706);
+  assert.equal(t975(12), 2.228);  // between entries: the next lower
+  assert.equal(t975(30), 2.042);
+  assert.equal(t975(31), 1.96);
+  assert.ok(Number.isNaN(t975(0)));
+});
+
+test("the scatter chart maps points, error bars and the fit line into the box", () => {
+  const points = [{x: 1e6, y: 1e-3, err: 2e-4, grit: "F500", job_id: "a"}, {x: 4e6, y: 4e-3, err: 0, grit: "F800", job_id: "b"}];
+  const chart = scatterChart(points, 1000, 320, 1e-9, {left: 80, right: 20, top: 20, bottom: 50});
+  assert.deepEqual(chart.box, {x0: 0, x1: 4e6, y0: 0, y1: 4e-3});
+  // x: 80 + 900 x / 4e6; y: 20 + 250 (4e-3 - y) / 4e-3.
+  assert.deepEqual(chart.dots.map((d) => [d.cx, d.cy, d.top, d.bottom].map((v) => v.toFixed(2))),
+    [["305.00", "207.50", "195.00", "220.00"], ["980.00", "20.00", "20.00", "20.00"]]);
+  // y = 1e-9 x leaves the box at its top right corner, (4e6, 4e-3).
+  assert.equal(chart.line, "M80.00 270.00 L980.00 20.00");
+  // A steeper slope leaves through the top.
+  assert.equal(scatterChart(points, 1000, 320, 2e-9, {left: 80, right: 20, top: 20, bottom: 50}).line,
+    "M80.00 270.00 L530.00 20.00");
+  assert.equal(scatterChart(points, 1000, 320).line, "");
+  assert.equal(scatterChart([], 1000, 320), null);
 });
