@@ -14,7 +14,7 @@ protobuf_generate(TARGET kerf_proto LANGUAGE cpp
                   IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
                   PROTOC_OUT_DIR ${KERF_PROTO_OUT})
 
-add_library(kerf_service_proto STATIC kerf/v1/service.proto)
+add_library(kerf_service_proto STATIC kerf/v1/service.proto kerf/v1/worker.proto)
 target_link_libraries(kerf_service_proto PUBLIC kerf_proto gRPC::grpc++)
 protobuf_generate(TARGET kerf_service_proto LANGUAGE cpp
                   IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}

@@ -334,6 +334,30 @@ std::string JobManager::record_path(const Job& job, int attempt) const {
   return (runs_dir() / record_file_name(job.job_id(), attempt)).string();
 }
 
+std::shared_ptr<JobManager::Active> JobManager::take_next_locked(const std::string& worker) {
+  while (!queue_.empty()) {
+    std::pop_heap(queue_.begin(), queue_.end());
+    const std::string id = queue_.back().job_id;
+    queue_.pop_back();
+    auto it = active_.find(id);
+    if (it == active_.end() || it->second->running) continue;  // cancelled while queued, or raised
+    std::shared_ptr<Active> active = it->second;
+    active->running = true;
+    active->job.set_state(JobState::RUNNING);
+    active->job.set_attempts(active->job.attempts() + 1);
+    active->job.set_started_unix_s(unix_now_s());
+    active->job.set_worker(worker);
+    try {
+      save(active->job);
+    } catch (const ServiceError& e) {
+      std::fprintf(stderr, "kerf-server: %s\n", e.what());
+    }
+    active->feed->publish_state(active->job);
+    return active;
+  }
+  return nullptr;
+}
+
 void JobManager::worker_loop() {
   for (;;) {
     std::shared_ptr<Active> active;
@@ -341,24 +365,9 @@ void JobManager::worker_loop() {
       std::unique_lock lock(mutex_);
       work_ready_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
       if (stopping_) return;
-      std::pop_heap(queue_.begin(), queue_.end());
-      const std::string id = queue_.back().job_id;
-      queue_.pop_back();
-      auto it = active_.find(id);
-      if (it == active_.end() || it->second->running) continue;  // cancelled while queued
-      active = it->second;
-      active->running = true;
-      active->job.set_state(JobState::RUNNING);
-      active->job.set_attempts(active->job.attempts() + 1);
-      active->job.set_started_unix_s(unix_now_s());
-      try {
-        save(active->job);
-      } catch (const ServiceError& e) {
-        std::fprintf(stderr, "kerf-server: %s\n", e.what());
-      }
-      active->feed->publish_state(active->job);
+      active = take_next_locked(config_.host);
     }
-    run_job(active);
+    if (active) run_job(active);
   }
 }
 
@@ -407,9 +416,11 @@ void JobManager::run_job(const std::shared_ptr<Active>& active) {
                  job.job_id().c_str(), job.attempts());
   }
 
-  RunResult result;
-  std::string failure;
+  Outcome outcome;
+  outcome.record_path = control.record_path;
+  outcome.host = config_.host;
   try {
+    RunResult result;
     try {
       result = run_scene(job.scene(), control);
     } catch (const std::invalid_argument&) {
@@ -417,10 +428,21 @@ void JobManager::run_job(const std::shared_ptr<Active>& active) {
       control.resume_from.clear();  // a checkpoint of another build: start over
       result = run_scene(job.scene(), control);
     }
+    outcome.result = to_message(result);
+    outcome.unstable_error = result.error;
   } catch (const std::exception& e) {
-    failure = e.what();
+    outcome.failure = e.what();
   }
+  finish_job(active, outcome);
+}
 
+void JobManager::finish_job(const std::shared_ptr<Active>& active, const Outcome& outcome) {
+  Job job;
+  {
+    std::lock_guard lock(mutex_);
+    job = active->job;
+  }
+  const bool interrupted = outcome.failure.empty() && outcome.result.stop_reason() == "interrupted";
   // The records are tidied before the job's end is published, so that whoever sees it done
   // sees them as they stay. This job is still active, so its own records are kept. A run
   // stopped for a restart keeps its earlier attempts (a cancel can only make it end instead,
@@ -428,7 +450,7 @@ void JobManager::run_job(const std::shared_ptr<Active>& active) {
   bool stopped_for_restart = false;
   {
     std::lock_guard lock(mutex_);
-    stopped_for_restart = failure.empty() && result.stop_reason == "interrupted" && !active->cancel_requested;
+    stopped_for_restart = interrupted && !active->cancel_requested;
   }
   if (!stopped_for_restart) remove_earlier_attempts(job);
   prune_records();
@@ -440,32 +462,34 @@ void JobManager::run_job(const std::shared_ptr<Active>& active) {
   {
     std::lock_guard lock(mutex_);
     Job& done = active->job;
+    std::string failure = outcome.failure;
     done.set_finished_unix_s(unix_now_s());
     if (!failure.empty()) {
       done.set_state(JobState::FAILED);
       done.set_error(failure);
-    } else if (result.stop_reason == "interrupted" && active->cancel_requested) {
+    } else if (interrupted && active->cancel_requested) {
       done.set_state(JobState::CANCELLED);
-    } else if (result.stop_reason == "interrupted") {
-      // The server is stopping: the record holds a checkpoint, the next server goes on from it.
+    } else if (interrupted) {
+      // The server or the worker is stopping: the record holds a checkpoint, the next run of
+      // the job goes on from it.
       done.set_state(JobState::QUEUED);
       done.set_finished_unix_s(0.0);
       requeued = true;
     } else {
-      message = to_message(result);
+      message = outcome.result;
       store::ResultRecord record;
       record.hash = done.hash();
       record.model_version = done.model_version();
       record.job_id = done.job_id();
       record.scene = done.scene();
       record.result = *message;
-      record.succeeded = result.stop_reason != "unstable";
-      record.error = result.error;
-      record.artifact_path = control.record_path;
+      record.succeeded = outcome.result.stop_reason() != "unstable";
+      record.error = outcome.unstable_error;
+      record.artifact_path = outcome.record_path;
       std::error_code ignored;
-      record.artifact_bytes = static_cast<std::int64_t>(std::filesystem::file_size(control.record_path, ignored));
+      record.artifact_bytes = static_cast<std::int64_t>(std::filesystem::file_size(outcome.record_path, ignored));
       if (ignored) record.artifact_bytes = 0;
-      record.host = config_.host;
+      record.host = outcome.host;
       record.started_unix_s = done.started_unix_s();
       record.finished_unix_s = done.finished_unix_s();
       try {
@@ -481,7 +505,7 @@ void JobManager::run_job(const std::shared_ptr<Active>& active) {
         done.set_state(JobState::SUCCEEDED);
       } else {
         done.set_state(JobState::FAILED);
-        done.set_error(result.error);
+        done.set_error(outcome.unstable_error);
         message.reset();
       }
     }
@@ -494,11 +518,18 @@ void JobManager::run_job(const std::shared_ptr<Active>& active) {
     if (!requeued) {
       active_.erase(done.job_id());
       in_flight_.erase(done.hash());
+    } else if (!stopping_) {
+      enqueue_locked(active);  // a stopped worker's job, on a server that goes on: run it again
     }
     cancel_answers.swap(active->cancel_answers);
     final_job = done;
   }
-  if (!requeued) active->feed->finish(final_job, std::move(message));
+  if (requeued) {
+    active->feed->publish_state(final_job);
+    work_ready_.notify_one();
+  } else {
+    active->feed->finish(final_job, std::move(message));
+  }
   for (const CancelAnswer& answer : cancel_answers) answer(final_job);
 }
 

@@ -91,8 +91,22 @@ class JobManager {
     bool operator<(const QueueEntry& other) const;  // the max-heap order: priority, then FIFO
   };
 
+  // How a run ended, wherever it ran: what finish_job stores and publishes.
+  struct Outcome {
+    std::string failure;         // the run could not be done: why (then nothing else counts)
+    kerf::v1::RunResult result;  // otherwise its result, whatever the stop reason
+    std::string unstable_error;  // the stability guard's message, for stop_reason "unstable"
+    std::string record_path;     // the run record it wrote
+    std::string host;            // where it ran (the result's host)
+  };
+
   void worker_loop();
+  // The next job of the queue marked RUNNING on `worker` (one more attempt), or null.
+  std::shared_ptr<Active> take_next_locked(const std::string& worker);
   void run_job(const std::shared_ptr<Active>& active);
+  // Stores the outcome and publishes the job's end; a run interrupted by a stop (not a
+  // cancel) goes back to the queue instead. Answers the cancels waiting for it.
+  void finish_job(const std::shared_ptr<Active>& active, const Outcome& outcome);
   // A queued job into memory: its feed, the in-flight map, the queue.
   void admit_locked(const kerf::v1::Job& job);
   void enqueue_locked(std::shared_ptr<Active> active);
