@@ -9,6 +9,7 @@ add_library(kerf_service STATIC
   service/download_reactor.cpp
   service/job_feed.cpp
   service/job_manager.cpp
+  service/job_manager_leases.cpp
   service/job_service.cpp
   service/limits.cpp
   service/record_pruner.cpp

@@ -75,7 +75,7 @@ bool JobManager::QueueEntry::operator<(const QueueEntry& other) const {
 }
 
 JobManager::JobManager(store::Store& store, JobManagerConfig config) : store_(store), config_(std::move(config)) {
-  if (config_.workers < 1) config_.workers = 1;
+  if (config_.workers < 0) config_.workers = 0;  // 0: remote workers (kerf-worker) only
   std::filesystem::create_directories(runs_dir());
 }
 
@@ -97,6 +97,7 @@ void JobManager::start() {
   prune_records();  // a restart with a smaller budget; the jobs to resume are active, so kept
   std::lock_guard lock(mutex_);
   for (int w = 0; w < config_.workers; ++w) threads_.emplace_back([this] { worker_loop(); });
+  threads_.emplace_back([this] { lease_watch_loop(); });
 }
 
 void JobManager::shutdown() {
@@ -107,9 +108,11 @@ void JobManager::shutdown() {
     for (auto& [id, active] : active_) active->stop = true;
   }
   work_ready_.notify_all();
+  stopping_now_.notify_all();
   for (std::thread& t : threads_) t.join();
   threads_.clear();
   std::lock_guard lock(mutex_);
+  release_leases_locked();
   for (auto& [id, active] : active_) active->feed->close();
 }
 

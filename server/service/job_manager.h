@@ -9,6 +9,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <filesystem>
 #include <functional>
@@ -17,9 +18,11 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <vector>
 
+#include "kerf/v1/worker.pb.h"
 #include "service/job_feed.h"
 #include "service/limits.h"
 #include "store/store.h"
@@ -34,6 +37,8 @@ struct JobManagerConfig {
   double checkpoint_interval_wall_s = 30.0;  // checkpoints into a running job's record
   // The disk the run records of finished work may take (record_pruner.h); 0: no limit.
   std::uintmax_t max_record_bytes = 0;
+  // A remote worker's lease not reported on for this long expires (its job is queued again).
+  double lease_timeout_s = 30.0;
 };
 
 class JobManager {
@@ -71,6 +76,26 @@ class JobManager {
   // The path of a succeeded job's run record. Throws kNotFound / kFailedPrecondition.
   std::string artifact_path(const std::string& job_id);
 
+  // Remote workers (kerf-worker; worker.proto's calls, put on the network by
+  // worker_service.h). A worker leases the next queued job, reports on it, uploads its record
+  // and completes it; a lease not heard from for lease_timeout_s expires and its job is
+  // queued again (or ends CANCELLED, if a cancel waits). A call on a lease that is not held
+  // (expired, completed, or never given) is kFailedPrecondition.
+  struct WorkerLease {
+    std::string lease_id;
+    kerf::v1::Job job;
+  };
+  std::optional<WorkerLease> lease(const std::string& worker);  // none: no work now, or stopping
+  // Publishes the progress and snapshot (either may be null); true: stop the run.
+  bool report(const std::string& lease_id, const kerf::v1::Progress* progress, const kerf::v1::Snapshot* snapshot);
+  // Appends a piece of the record at `offset`, which must be the bytes received so far
+  // (kInvalidArgument otherwise); returns the bytes received.
+  std::int64_t upload(const std::string& lease_id, std::int64_t offset, std::string_view data);
+  // Ends the lease with the run's outcome; the job as it is then (QUEUED again for a run
+  // stopped without a cancel).
+  kerf::v1::Job complete(const kerf::v1::CompleteRequest& request);
+  double lease_timeout_s() const { return config_.lease_timeout_s; }
+
   int workers() const { return config_.workers; }
   std::size_t queued() const;
   std::size_t running() const;
@@ -83,6 +108,12 @@ class JobManager {
     bool cancel_requested = false;
     std::vector<CancelAnswer> cancel_answers;  // of cancels waiting for the run to stop
     bool running = false;
+    // Leased to a remote worker (empty: run here, or not running).
+    std::string lease_id;
+    std::chrono::steady_clock::time_point heard;  // the lease's last call
+    std::string upload_path;                      // the record as it arrives
+    std::int64_t uploaded = 0;
+    std::mutex upload_mutex;                      // one piece at a time
   };
   struct QueueEntry {
     int priority;
@@ -112,6 +143,12 @@ class JobManager {
   void enqueue_locked(std::shared_ptr<Active> active);
   std::size_t queued_locked() const;
   void save(const kerf::v1::Job& job);
+  // The leased job of `lease_id`, or kFailedPrecondition.
+  std::shared_ptr<Active> leased_locked(const std::string& lease_id);
+  // Expires the leases not heard from for lease_timeout_s, until the server stops.
+  void lease_watch_loop();
+  // Requeues, in the store, the jobs still leased when the server stops.
+  void release_leases_locked();
   std::filesystem::path runs_dir() const;  // <data-dir>/runs, where the run records are
   std::string record_path(const kerf::v1::Job& job, int attempt) const;
   // A finished job's earlier attempts' records: its last one carries what they held.
@@ -128,6 +165,8 @@ class JobManager {
   std::map<std::string, std::shared_ptr<Active>> active_;  // queued or running, by id
   std::map<std::string, std::string> in_flight_;           // hash -> job id
   std::vector<QueueEntry> queue_;                          // a heap
+  std::map<std::string, std::string> leases_;              // lease id -> job id
+  std::condition_variable stopping_now_;                   // wakes lease_watch_loop
   long long next_seq_ = 0;
   bool stopping_ = false;
   bool started_ = false;
