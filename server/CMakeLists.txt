@@ -15,6 +15,7 @@ add_library(kerf_service STATIC
   service/record_pruner.cpp
   service/status.cpp
   service/watch_reactor.cpp
+  service/worker_service.cpp
 )
 target_include_directories(kerf_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kerf_service PUBLIC kerf_store kerf_run kerf_service_proto PRIVATE kerf_options)

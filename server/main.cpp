@@ -18,6 +18,7 @@
 #include "server_options.h"
 #include "service/job_manager.h"
 #include "service/job_service.h"
+#include "service/worker_service.h"
 #include "store/store.h"
 
 namespace {
@@ -56,6 +57,7 @@ int main(int argc, char** argv) {
   config.host = host_name();
   config.checkpoint_interval_wall_s = options.checkpoint_interval_s;
   config.max_record_bytes = options.max_record_bytes;
+  config.lease_timeout_s = options.worker_timeout_s;
   std::unique_ptr<kerf::server::JobManager> manager;
   try {
     manager = std::make_unique<kerf::server::JobManager>(*store, config);
@@ -64,6 +66,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   kerf::server::JobService service(*manager);
+  kerf::server::WorkerService workers(*manager);  // remote kerf-worker processes pull from here
 
   grpc::EnableDefaultHealthCheckService(true);
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
@@ -71,6 +74,7 @@ int main(int argc, char** argv) {
   int port = 0;
   builder.AddListeningPort(options.listen, grpc::InsecureServerCredentials(), &port);
   builder.RegisterService(&service);
+  builder.RegisterService(&workers);
   // A scene is a few kB: a request far larger is a mistake or an attack. Answers (a query of
   // a thousand rows, a 1 MiB artifact chunk) fit well inside the send limit.
   builder.SetMaxReceiveMessageSize(1 << 20);

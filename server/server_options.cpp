@@ -13,17 +13,20 @@ const char* const kUsage =
     "usage: kerf-server [--listen HOST:PORT] [--db FILE] [--data-dir DIR] [--workers N]\n"
     "                   [--max-queue N] [--max-grains N] [--max-sim-time SECONDS]\n"
     "                   [--max-query-rows N] [--checkpoint-interval SECONDS] [--max-record-gb G]\n"
-    "                   [--http HOST:PORT]\n"
+    "                   [--http HOST:PORT] [--worker-timeout SECONDS]\n"
     "  --listen      where to serve gRPC (default 127.0.0.1:50051; port 0 picks a free one)\n"
     "  --db          the SQLite database: job queue and result store (default kerf.db)\n"
     "  --data-dir    where run records (HDF5) are kept (default kerf-data)\n"
-    "  --workers     simulations run at once (default: one per core)\n"
+    "  --workers     simulations run at once on this machine (default: one per core; 0: none,\n"
+    "                every job waits for a kerf-worker)\n"
     "  --max-queue, --max-grains, --max-sim-time: limits on what a submit may ask\n"
     "  --max-query-rows: rows in one QueryResults or List answer (default 1000; more come in pages)\n"
     "  --checkpoint-interval: wall time between checkpoints of a running job (default 30)\n"
     "  --max-record-gb: disk for the run records of finished jobs, oldest deleted first (default 0:\n"
     "                no limit)\n"
     "  --http        also serve the web dashboard and its read-only JSON API there (default: not)\n"
+    "  --worker-timeout: a kerf-worker's job goes back to the queue when the worker has not\n"
+    "                reported for this long (default 30)\n"
     "SIGTERM or SIGINT stop it; running jobs are checkpointed and go on after a restart.\n";
 
 int usage_error(const std::string& message) {
@@ -60,8 +63,11 @@ int parse_server_options(int argc, char** argv, ServerOptions& o) {
     } else if (flag == "--data-dir") {
       o.data_dir = value;
     } else if (flag == "--workers") {
-      allowed = "a whole number in [1, 256]";
-      ok = parse_number(value, o.workers) && o.workers >= 1 && o.workers <= 256;
+      allowed = "a whole number in [0, 256] (0: remote workers only)";
+      ok = parse_number(value, o.workers) && o.workers >= 0 && o.workers <= 256;
+    } else if (flag == "--worker-timeout") {
+      allowed = "seconds in [1, 3600]";
+      ok = parse_number(value, o.worker_timeout_s) && o.worker_timeout_s >= 1.0 && o.worker_timeout_s <= 3600.0;
     } else if (flag == "--max-queue") {
       allowed = "a whole number >= 1";
       ok = parse_number(value, o.limits.max_queued) && o.limits.max_queued >= 1;
@@ -91,7 +97,7 @@ int parse_server_options(int argc, char** argv, ServerOptions& o) {
     }
     if (!ok) return usage_error(flag + " " + value + ": not a valid value; it takes " + allowed);
   }
-  if (o.workers == 0) o.workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (o.workers < 0) o.workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   return -1;
 }
 

@@ -12,7 +12,8 @@ struct ServerOptions {
   std::string listen = "127.0.0.1:50051";
   std::string db_path = "kerf.db";
   std::string data_dir = "kerf-data";
-  int workers = 0;  // 0: one per core
+  int workers = -1;  // -1: one per core; 0: none here, remote workers (kerf-worker) only
+  double worker_timeout_s = 30.0;  // a remote worker's lease expires after this long unheard
   double checkpoint_interval_s = 30.0;
   std::string http_listen;  // --http HOST:PORT; empty: no HTTP gateway
   std::uintmax_t max_record_bytes = 0;  // --max-record-gb, in bytes; 0: no limit

@@ -6,17 +6,6 @@
 
 namespace kerf::server {
 
-namespace {
-
-template <class Body>
-grpc::ServerUnaryReactor* answer(grpc::CallbackServerContext* context, Body&& body) {
-  grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
-  reactor->Finish(guarded(std::forward<Body>(body), context));
-  return reactor;
-}
-
-}  // namespace
-
 grpc::ServerUnaryReactor* JobService::Submit(grpc::CallbackServerContext* context,
                                              const kerf::v1::SubmitRequest* request, kerf::v1::Job* response) {
   return answer(context, [&] { *response = manager_.submit(*request); });

@@ -2,10 +2,12 @@
 #pragma once
 
 #include <grpcpp/server_context.h>
+#include <grpcpp/support/server_callback.h>
 #include <grpcpp/support/status.h>
 
 #include <exception>
 #include <string>
+#include <utility>
 
 #include "service/service_error.h"
 
@@ -37,6 +39,14 @@ grpc::Status guarded(Body&& body, grpc::ServerContextBase* context = nullptr) {
   } catch (const std::exception& e) {
     return grpc::Status(grpc::StatusCode::INTERNAL, e.what());
   }
+}
+
+// A unary call answered at once: `body`'s outcome as the status of the context's reactor.
+template <class Body>
+grpc::ServerUnaryReactor* answer(grpc::CallbackServerContext* context, Body&& body) {
+  grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
+  reactor->Finish(guarded(std::forward<Body>(body), context));
+  return reactor;
 }
 
 // A request's job id must not be empty.

@@ -242,7 +242,8 @@ def test_a_killed_server_resumes_from_its_last_periodic_checkpoint(kerf, make_se
 def test_a_bad_server_option_names_the_flag_its_value_and_what_it_takes(tmp_path):
     from server_process import binary
 
-    cases = {("--workers", "0"): "a whole number in [1, 256]", ("--max-sim-time", "-1"): "seconds > 0",
+    cases = {("--workers", "-1"): "a whole number in [0, 256] (0: remote workers only)",
+             ("--worker-timeout", "0.5"): "seconds in [1, 3600]", ("--max-sim-time", "-1"): "seconds > 0",
              ("--max-record-gb", "lots"): "gigabytes in [0, 1e6] (0: no limit)", ("--listen", "nowhere"): "HOST:PORT",
              ("--max-query-rows", "0"): "a whole number >= 1"}
     for (flag, value), allowed in cases.items():

@@ -1,0 +1,30 @@
+// kerf.v1.WorkerService (worker.proto) on gRPC's callback API, over a JobManager's leases:
+// what a kerf-worker calls. Handlers only translate, as JobService's do; none waits.
+#pragma once
+
+#include "kerf/v1/worker.grpc.pb.h"
+#include "service/job_manager.h"
+
+namespace kerf::server {
+
+class WorkerService final : public kerf::v1::WorkerService::CallbackService {
+ public:
+  explicit WorkerService(JobManager& manager) : manager_(manager) {}
+
+  // How long an idle worker waits before it asks again.
+  static constexpr double kIdleRetryS = 0.5;
+
+  grpc::ServerUnaryReactor* Lease(grpc::CallbackServerContext* context, const kerf::v1::LeaseRequest* request,
+                                  kerf::v1::LeaseResponse* response) override;
+  grpc::ServerUnaryReactor* Report(grpc::CallbackServerContext* context, const kerf::v1::ReportRequest* request,
+                                   kerf::v1::ReportResponse* response) override;
+  grpc::ServerUnaryReactor* UploadRecord(grpc::CallbackServerContext* context, const kerf::v1::RecordChunk* request,
+                                         kerf::v1::UploadResponse* response) override;
+  grpc::ServerUnaryReactor* Complete(grpc::CallbackServerContext* context, const kerf::v1::CompleteRequest* request,
+                                     kerf::v1::CompleteResponse* response) override;
+
+ private:
+  JobManager& manager_;
+};
+
+}  // namespace kerf::server
