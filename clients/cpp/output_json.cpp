@@ -130,6 +130,7 @@ std::string jobs_json(const kerf::v1::ListResponse& response) {
     w.key("error");
     write_error(w, job.error());
     w.key("attempts").integer(job.attempts());
+    w.key("worker").string(job.worker());
     w.key("progress");
     write_progress(w, job.progress());
     w.end_object();
