@@ -36,14 +36,15 @@ add_subdirectory(engine)
 add_subdirectory(server)
 add_subdirectory(clients)
 
-# Installing (cmake --install BUILD --prefix /usr/local): the three programs, the scenes, the
-# Python package with its generated messages, the systemd unit and the manual. The Python
+# Installing (cmake --install BUILD --prefix /usr/local): the four programs, the scenes, the
+# Python package with its generated messages, the systemd units and the manual. The Python
 # package goes where Debian's /usr/bin/python3 looks under the prefix
 # (lib/python3.11/dist-packages), so that `python3 -m kerf` works without PYTHONPATH.
 include(GNUInstallDirs)
-install(TARGETS kerf-sim kerf-server kerf RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS kerf-sim kerf-server kerf-worker kerf RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY engine/scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/kerf/scenes FILES_MATCHING PATTERN "*.json")
-install(FILES deploy/kerf-server.service deploy/kerf-server.default DESTINATION ${CMAKE_INSTALL_DATADIR}/kerf/deploy)
+install(FILES deploy/kerf-server.service deploy/kerf-server.default deploy/kerf-worker.service deploy/kerf-worker.default
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/kerf/deploy)
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 # Debian's interpreter, the one with python3-grpcio (not whatever python3 is first on PATH).
 set(KERF_PYTHON_VERSION 3.11)

@@ -1,8 +1,8 @@
-"""`cmake --install` and the systemd unit, as a lab's administrator would use them: the installed
+"""`cmake --install` and the systemd units, as a lab's administrator would use them: the installed
 programs run from the prefix alone, the installed Python package finds its generated messages
-without PYTHONPATH tricks, the unit passes `systemd-analyze verify`, and the command line the
-unit runs (with /etc/default/kerf-server's options, as systemd expands them) starts a server
-that answers and stops cleanly on SIGTERM. ctest sets KERF_BUILD_DIR; Debian's /usr/bin/python3
+without PYTHONPATH tricks, the units pass `systemd-analyze verify`, and the command lines they
+run (with their /etc/default files' options, as systemd expands them) make a server and a
+worker that run a job and stop cleanly on SIGTERM. ctest sets KERF_BUILD_DIR; Debian's /usr/bin/python3
 runs it (the package needs python3-grpcio)."""
 import json
 import os
@@ -44,7 +44,7 @@ def python_dir(prefix):
 
 
 def test_the_installed_programs_run_from_the_prefix(prefix, tmp_path):
-    for program in ("kerf-sim", "kerf-server", "kerf"):
+    for program in ("kerf-sim", "kerf-server", "kerf-worker", "kerf"):
         path = prefix / "bin" / program
         assert path.is_file() and os.access(path, os.X_OK), path
     assert not (prefix / "bin" / "kerf-bench").exists()  # a developer's tool, not installed
@@ -72,21 +72,23 @@ def test_the_installed_python_package_finds_its_messages(prefix, tmp_path):
     assert usage.returncode == 0 and "submit" in usage.stdout, usage.stderr
 
 
-def installed_unit(prefix, tmp_path):
+def installed_unit(prefix, tmp_path, name):
     """The installed unit with its paths moved into the test's folders."""
-    text = (prefix / "share" / "kerf" / "deploy" / "kerf-server.service").read_text()
-    assert "/usr/local/bin/kerf-server" in text
-    return text.replace("/usr/local", str(prefix)).replace("/var/lib/kerf", str(tmp_path / "state"))
+    text = (prefix / "share" / "kerf" / "deploy" / name).read_text()
+    assert f"/usr/local/bin/{name.split('.')[0]}" in text
+    return (text.replace("/usr/local", str(prefix)).replace("/var/lib/kerf", str(tmp_path / "state"))
+            .replace("/var/cache/kerf-worker", str(tmp_path / "cache")))
 
 
-def test_the_unit_passes_systemd_verify(prefix, tmp_path):
+@pytest.mark.parametrize("name", ["kerf-server.service", "kerf-worker.service"])
+def test_the_units_pass_systemd_verify(prefix, tmp_path, name):
     analyze = shutil.which("systemd-analyze")
     assert analyze, "systemd-analyze is missing: deploy/install-deps.sh installs systemd"
-    unit = tmp_path / "kerf-server.service"
-    unit.write_text(installed_unit(prefix, tmp_path))
+    unit = tmp_path / name
+    unit.write_text(installed_unit(prefix, tmp_path, name))
     done = subprocess.run([analyze, "verify", str(unit)], capture_output=True, text=True)
     # Any warning (an unknown key, a command that is not there) fails: verify only warns on many.
-    unit_lines = [l for l in done.stderr.splitlines() if "kerf-server.service" in l]
+    unit_lines = [l for l in done.stderr.splitlines() if name in l]
     assert done.returncode == 0 and not unit_lines, done.stderr
 
 
@@ -100,27 +102,48 @@ def systemd_words(exec_start, environment):
     return words
 
 
-def test_the_units_command_starts_a_server_that_stops_cleanly(prefix, tmp_path):
-    unit = installed_unit(prefix, tmp_path)
+def unit_command(prefix, tmp_path, name, **replace):
+    """The command a unit runs, with the shipped /etc/default file's options, as systemd expands
+    them; `replace` maps a pattern of those options to what the test needs instead."""
+    unit = installed_unit(prefix, tmp_path, name)
     exec_start = re.search(r"^ExecStart=(.*)$", unit, re.M).group(1)
-    defaults = (prefix / "share" / "kerf" / "deploy" / "kerf-server.default").read_text()
+    defaults = (prefix / "share" / "kerf" / "deploy" / name.replace(".service", ".default")).read_text()
     environment = dict(re.findall(r"^([A-Z_]+)=(.*)$", defaults, re.M))
+    for pattern, value in replace.items():
+        environment = {k: re.sub(pattern, value, v) for k, v in environment.items()}
+    return systemd_words(exec_start, environment), environment
+
+
+def test_the_units_commands_make_a_lab_that_runs_a_job_and_stops_cleanly(prefix, tmp_path):
+    # The server, as its unit starts it, with the shipped options (loopback), on free ports, and
+    # running nothing itself, so that the job must go to the worker.
+    server_words, environment = unit_command(prefix, tmp_path, "kerf-server.service", **{r"127\.0\.0\.1:\d+": "127.0.0.1:0"})
     assert "--listen 127.0.0.1:" in environment["KERF_SERVER_OPTIONS"]  # loopback unless told
-    # Free ports instead of the defaults, which another server here may hold.
-    environment = {k: re.sub(r"127\.0\.0\.1:\d+", "127.0.0.1:0", v) for k, v in environment.items()}
     (tmp_path / "state").mkdir()  # systemd's StateDirectory=
-    server = subprocess.Popen(systemd_words(exec_start, environment), stdout=subprocess.PIPE,
-                              stderr=subprocess.PIPE, text=True, cwd=tmp_path / "state", env=clean_env())
+    (tmp_path / "cache").mkdir()  # and CacheDirectory=
+    server = subprocess.Popen(server_words + ["--workers", "0"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                              text=True, cwd=tmp_path / "state", env=clean_env())
+    worker = None
     try:
         line = server.stdout.readline()
         assert "listening on " in line and ", dashboard http://" in line, (line, server.stderr.read())
         address = line.split("listening on ")[1].split(",")[0]
-        listed = subprocess.run([prefix / "bin" / "kerf", "--server", address, "list"], capture_output=True,
-                                text=True, timeout=60, env=clean_env())
-        assert listed.returncode == 0, listed.stderr
-        server.send_signal(signal.SIGTERM)  # the unit's KillSignal
-        assert server.wait(timeout=60) == 0  # well inside TimeoutStopSec
+        worker_words, _ = unit_command(prefix, tmp_path, "kerf-worker.service", **{r"127\.0\.0\.1:\d+": address})
+        worker = subprocess.Popen(worker_words, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                                  cwd=tmp_path / "cache", env=clean_env())
+        assert f"pulling jobs from {address}" in worker.stdout.readline()
+        scene = prefix / "share" / "kerf" / "scenes" / "fluid_only.json"
+        done = subprocess.run([prefix / "bin" / "kerf", "--server", address, "submit", scene, "--set",
+                               "run.sim_time_s=2e-6", "--watch", "--json"], capture_output=True, text=True,
+                              timeout=300, env=clean_env())
+        assert done.returncode == 0, done.stderr
+        assert json.loads(done.stdout)["state"] == "SUCCEEDED"
+        for process in (worker, server):
+            process.send_signal(signal.SIGTERM)  # the units' KillSignal
+            assert process.wait(timeout=60) == 0  # well inside TimeoutStopSec
     finally:
-        if server.poll() is None:
-            server.kill()
+        for process in (worker, server):
+            if process is not None and process.poll() is None:
+                process.kill()
     assert (tmp_path / "state" / "kerf.db").is_file()  # the unit's --db, in its state directory
+    assert not list((tmp_path / "cache").iterdir())  # the worker leaves no record behind
