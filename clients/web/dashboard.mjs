@@ -48,7 +48,8 @@ export function jobCells(job) {
   const labels = Object.entries(job.labels ?? {}).map(([k, v]) => `${k}=${v}`).join(" ");
   const submitted = job.submitted_unix_s > 0 ? new Date(job.submitted_unix_s * 1000).toISOString().slice(0, 19).replace("T", " ") : "";
   return [job.job_id, job.cached ? `${job.state} (cached)` : job.state, `${Math.round(100 * fraction)} %`,
-    scene.grains?.grit ?? "", si(scene.wire?.speed_m_per_s, "m/s"), si(scene.wire?.pressure_pa, "Pa"), labels, submitted];
+    scene.grains?.grit ?? "", si(scene.wire?.speed_m_per_s, "m/s"), si(scene.wire?.pressure_pa, "Pa"), labels, submitted,
+    job.worker ?? ""];
 }
 
 // A job's progress; before its first, none done of the scene's simulated time (protobuf's

@@ -41,9 +41,10 @@ test("a job's row and figures read protobuf's JSON", () => {
     submitted_unix_s: 1797595127.5, progress: {sim_time_s: 1e-5, target_sim_time_s: 4e-5, steps: "1234567",
       removal_events: "3", removal_rate_m_per_s: 2e-9, removal_rate_stderr_m_per_s: 0, energy_relative_residual: -3.8e-5,
       wall_s: 5.02},
-    scene: {grains: {grit: "F500"}, wire: {speed_m_per_s: 10, pressure_pa: 1e5}}};
+    scene: {grains: {grit: "F500"}, wire: {speed_m_per_s: 10, pressure_pa: 1e5}}, worker: "lab-pc-7/4711"};
   assert.deepEqual(jobCells(job), ["job-1", "RUNNING", "25 %", "F500", "10 m/s", "100 kPa", "study=speed who=ana",
-    "2026-12-18 11:58:47"]);
+    "2026-12-18 11:58:47", "lab-pc-7/4711"]);
+  assert.equal(jobCells({...job, worker: undefined})[8], "");  // queued: nowhere yet
   assert.equal(jobCells({...job, state: "SUCCEEDED", cached: true})[1], "SUCCEEDED (cached)");
   const figures = Object.fromEntries(progressFigures(job.progress));
   assert.equal(figures.simulated, "10 \u00b5s of 40 \u00b5s");
