@@ -98,15 +98,17 @@ std::int64_t JobManager::upload(const std::string& lease_id, std::int64_t offset
 
 Job JobManager::complete(const kerf::v1::CompleteRequest& request) {
   std::shared_ptr<Active> active;
+  Outcome outcome;
+  std::string job_id;
   {
     std::lock_guard lock(mutex_);
     active = leased_locked(request.lease_id());
     leases_.erase(active->lease_id);
     active->lease_id.clear();
+    outcome.host = active->job.worker();
+    outcome.record_path = record_path(active->job, active->job.attempts());
+    job_id = active->job.job_id();
   }
-  Outcome outcome;
-  outcome.host = active->job.worker();
-  outcome.record_path = record_path(active->job, active->job.attempts());
   {
     std::lock_guard upload(active->upload_mutex);
     if (!request.failure().empty() || !request.has_result()) {
@@ -125,7 +127,6 @@ Job JobManager::complete(const kerf::v1::CompleteRequest& request) {
     }
     std::filesystem::remove(active->upload_path, ignored);
   }
-  const std::string job_id = active->job.job_id();
   finish_job(active, outcome);
   return get(job_id);
 }
