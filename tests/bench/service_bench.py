@@ -8,7 +8,10 @@ It starts a real kerf-server on loopback (one worker) and measures, from a Pytho
   2. the server's overhead on a running job against kerf-sim alone: the same scene run
      alternately by kerf-sim and by the server (with a watcher attached, snapshots streamed),
      5 times each, medians of the engine's wall time and of submit-to-result;
-  3. the server's memory (VmRSS) with 100 watchers on one job that do not read their streams.
+  3. the server's memory (VmRSS) with 100 watchers on one job that do not read their streams;
+  4. a remote worker's overhead: a second server that runs nothing itself (--workers 0) and one
+     kerf-worker on the same machine, the same scene alternately by kerf-sim and through the
+     worker, 5 times each, medians (the record's upload and the lease poll included).
 Uses Debian's /usr/bin/python3 (grpcio, protobuf).
 """
 import argparse
@@ -36,10 +39,10 @@ def rss_kib(pid):
     raise RuntimeError("no VmRSS")
 
 
-def start_server(bin_dir, work):
+def start_server(bin_dir, work, workers=1):
     proc = subprocess.Popen([os.path.join(bin_dir, "kerf-server"), "--listen", "127.0.0.1:0", "--db",
                              os.path.join(work, "kerf.db"), "--data-dir", os.path.join(work, "data"),
-                             "--workers", "1"], stdout=subprocess.PIPE, text=True)
+                             "--workers", str(workers)], stdout=subprocess.PIPE, text=True)
     line = proc.stdout.readline()
     address = line.split("listening on ")[1].split(",")[0]
     return proc, address
@@ -92,6 +95,26 @@ def overhead(stub, bin_dir, work, sets):
             "engine_overhead": m_served / m_sim - 1.0, "end_to_end_overhead": m_e2e / m_sim - 1.0}
 
 
+def remote_overhead(bin_dir, work, sets):
+    remote_work = os.path.join(work, "remote")
+    os.makedirs(remote_work)
+    server, address = start_server(bin_dir, remote_work, workers=0)
+    worker = subprocess.Popen([os.path.join(bin_dir, "kerf-worker"), "--server", address, "--name", "bench"],
+                              stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+    try:
+        worker.stdout.readline()
+        stub = service_pb2_grpc.JobServiceStub(grpc.insecure_channel(address))
+        report = overhead(stub, bin_dir, remote_work, sets)
+        return {"kerf_sim_wall_s": report["kerf_sim_wall_s"], "worker_engine_wall_s": report["server_engine_wall_s"],
+                "worker_submit_to_result_s": report["server_submit_to_result_s"],
+                "engine_overhead": report["engine_overhead"], "end_to_end_overhead": report["end_to_end_overhead"]}
+    finally:
+        worker.terminate()
+        worker.wait(timeout=30)
+        server.terminate()
+        server.wait(timeout=30)
+
+
 def watcher_memory(stub, pid):
     request = service_pb2.SubmitRequest(scene=scene("fluid_only.json"), overrides=["run.sim_time_s=2e-4",
                                         "output.progress_interval_s=0.1"], skip_cache=True, snapshot_interval_s=2e-8)
@@ -125,7 +148,8 @@ def main():
             stub = service_pb2_grpc.JobServiceStub(grpc.insecure_channel(address))
             report = {"cache_hit": cache_hit_latency(stub),
                       "overhead": overhead(stub, args.bin_dir, work, ["run.sim_time_s=1e-4"]),
-                      "memory": watcher_memory(stub, proc.pid)}
+                      "memory": watcher_memory(stub, proc.pid),
+                      "remote_worker": remote_overhead(args.bin_dir, work, ["run.sim_time_s=1e-4"])}
         finally:
             proc.terminate()
             proc.wait(timeout=30)
