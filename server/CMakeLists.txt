@@ -12,6 +12,7 @@ add_library(kerf_service STATIC
   service/job_manager_leases.cpp
   service/job_service.cpp
   service/limits.cpp
+  service/random_id.cpp
   service/record_pruner.cpp
   service/status.cpp
   service/watch_reactor.cpp

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <future>
-#include <random>
 #include <set>
 
 #include "io/run_record.h"
@@ -17,6 +16,7 @@
 #include "scene_spec/scene_error.h"
 #include "scene_spec/scene_file.h"
 #include "service/conversions.h"
+#include "service/random_id.h"
 #include "service/record_pruner.h"
 #include "service/service_error.h"
 #include "store/cache_key.h"
@@ -28,17 +28,6 @@ using kerf::v1::Job;
 using kerf::v1::JobState;
 
 namespace {
-
-// Job ids: random, so that ids from servers sharing a database never collide.
-std::string new_job_id() {
-  static std::mutex mutex;
-  static std::mt19937_64 generator{std::random_device{}()};
-  std::lock_guard lock(mutex);
-  char buffer[24];
-  std::snprintf(buffer, sizeof buffer, "job-%012llx",
-                static_cast<unsigned long long>(generator() & 0xffffffffffffULL));
-  return buffer;
-}
 
 kerf::v1::Scene resolved_scene(const kerf::v1::SubmitRequest& request) {
   kerf::v1::Scene scene = request.scene();
@@ -147,7 +136,7 @@ Job JobManager::submit(const kerf::v1::SubmitRequest& request) {
   check_limits(scene, request.snapshot_interval_s(), config_.limits);
 
   Job job;
-  job.set_job_id(new_job_id());
+  job.set_job_id(random_id("job-", 12));
   job.set_hash(store::cache_key(scene, kModelVersion));
   job.set_model_version(kModelVersion);
   job.set_priority(request.priority());

@@ -4,9 +4,9 @@
 // through the same finish_job as a local run.
 #include <cstdio>
 #include <fstream>
-#include <random>
 
 #include "service/job_manager.h"
+#include "service/random_id.h"
 #include "service/service_error.h"
 #include "util/format.h"
 
@@ -16,25 +16,12 @@ using kerf::v1::Job;
 using kerf::v1::JobState;
 using Clock = std::chrono::steady_clock;
 
-namespace {
-
-std::string new_lease_id() {
-  static std::mutex mutex;
-  static std::mt19937_64 generator{std::random_device{}()};
-  std::lock_guard lock(mutex);
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "lease-%016llx", static_cast<unsigned long long>(generator()));
-  return buffer;
-}
-
-}  // namespace
-
 std::optional<JobManager::WorkerLease> JobManager::lease(const std::string& worker) {
   std::lock_guard lock(mutex_);
   if (stopping_ || !started_) return std::nullopt;
   const std::shared_ptr<Active> active = take_next_locked(worker);
   if (!active) return std::nullopt;
-  active->lease_id = new_lease_id();
+  active->lease_id = random_id("lease-", 16);
   active->heard = Clock::now();
   active->upload_path = record_path(active->job, active->job.attempts()) + ".part";
   active->uploaded = 0;
