@@ -238,17 +238,29 @@ std::optional<Job> JobManager::cancel(const std::string& job_id, CancelAnswer an
       active->cancel_requested = true;
       active->cancel_answers.push_back(std::move(answer));
       active->stop = true;
-      return std::nullopt;
+      if (active->lease_id.empty()) return std::nullopt;
+      // A remote worker would hear of it only at its next report, which a lost worker never
+      // sends: the lease ends now, and the worker's next call is refused (it drops the run).
+      leases_.erase(active->lease_id);
+      active->lease_id.clear();
+    } else {
+      active->job.set_state(JobState::CANCELLED);
+      active->job.set_finished_unix_s(unix_now_s());
+      save(active->job);
+      active_.erase(job_id);
+      in_flight_.erase(active->job.hash());
+      // Its queue entry stays in the heap and is skipped when it comes up.
+      lock.unlock();
+      active->feed->finish(active->job, std::nullopt);
+      return active->job;
     }
-    active->job.set_state(JobState::CANCELLED);
-    active->job.set_finished_unix_s(unix_now_s());
-    save(active->job);
-    active_.erase(job_id);
-    in_flight_.erase(active->job.hash());
-    // Its queue entry stays in the heap and is skipped when it comes up.
   }
-  active->feed->finish(active->job, std::nullopt);
-  return active->job;
+  std::error_code ignored;
+  std::filesystem::remove(active->upload_path, ignored);
+  Outcome stopped;
+  stopped.result.set_stop_reason("interrupted");
+  finish_job(active, stopped);  // CANCELLED, and the answers given
+  return std::nullopt;
 }
 
 Job JobManager::cancel(const std::string& job_id) {

@@ -63,7 +63,8 @@ class JobManager {
   // server does not know the id). A queued or finished job is returned at once. A running one
   // returns nothing: its worker stops the run (within 256 steps), records it CANCELLED and
   // then calls `answer` with it, on the worker's thread, so that no caller (a gRPC thread)
-  // waits for the engine.
+  // waits for the engine. A job leased to a remote worker ends CANCELLED at once (`answer` is
+  // called before this returns); the worker's next call is refused and it drops the run.
   using CancelAnswer = std::function<void(const kerf::v1::Job&)>;
   std::optional<kerf::v1::Job> cancel(const std::string& job_id, CancelAnswer answer);
   // The same, waiting for a running job's answer.
@@ -79,8 +80,8 @@ class JobManager {
   // Remote workers (kerf-worker; worker.proto's calls, put on the network by
   // worker_service.h). A worker leases the next queued job, reports on it, uploads its record
   // and completes it; a lease not heard from for lease_timeout_s expires and its job is
-  // queued again (or ends CANCELLED, if a cancel waits). A call on a lease that is not held
-  // (expired, completed, or never given) is kFailedPrecondition.
+  // queued again. A call on a lease that is not held (expired, completed, cancelled, or never
+  // given) is kFailedPrecondition.
   struct WorkerLease {
     std::string lease_id;
     kerf::v1::Job job;

@@ -37,8 +37,8 @@ std::shared_ptr<JobManager::Active> JobManager::leased_locked(const std::string&
   const auto it = leases_.find(lease_id);
   if (it == leases_.end()) {
     throw ServiceError(ErrorKind::kFailedPrecondition,
-                       "lease '" + lease_id + "' is not held: it was completed, or it expired (no report for " +
-                           format_number(config_.lease_timeout_s) + " s) and its job went back to the queue");
+                       "lease '" + lease_id + "' is not held: it was completed, its job was cancelled, or it expired (no "
+                       "report for " + format_number(config_.lease_timeout_s) + " s) and its job went back to the queue");
   }
   std::shared_ptr<Active> active = active_.at(it->second);
   active->heard = Clock::now();

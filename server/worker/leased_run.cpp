@@ -107,7 +107,7 @@ class Reporter {
       last_report = Clock::now();
       if (status.ok() && response.stop()) stop_run_ = true;
       if (status.error_code() == grpc::StatusCode::FAILED_PRECONDITION) {
-        // The server gave the job to another worker: this run's work counts for nothing.
+        // The job was cancelled, or given to another worker: this run's work counts for nothing.
         std::fprintf(stderr, "kerf-worker: %s\n", status.error_message().c_str());
         lost_ = true;
         stop_run_ = true;
@@ -179,7 +179,7 @@ LeaseEnd run_lease(kerf::v1::WorkerService::Stub& stub, const kerf::v1::LeaseRes
     reporter.finish();
     if (reporter.lost()) {
       std::filesystem::remove(control.record_path);
-      return {false, "", "the lease was lost: the server gave the job to another worker"};
+      return {false, "", "the lease is no longer held: the job was cancelled, or given to another worker"};
     }
   }
 

@@ -1,7 +1,7 @@
 """Remote workers (kerf-worker) against a real kerf-server that runs nothing itself
 (--workers 0): a job run by a worker gives kerf-sim's bits and a record the server serves; a
-worker killed outright loses its lease and another finishes the job; a cancel reaches the
-worker; a stopped worker hands its job back; and bad options, or no server, are clear."""
+worker killed outright loses its lease and another finishes the job; a cancel ends a remote job
+at once and the worker drops it; a stopped worker hands its job back; and bad options, or no server, are clear."""
 import json
 import os
 import signal
@@ -137,9 +137,12 @@ def test_a_cancel_reaches_the_worker_and_a_stopped_worker_hands_its_job_back(rem
             "--set", "output.snapshot_interval_s=1e-4"]
     first = submit(kerf, remote_server, FLUID, *long, "--set", "seed=55")["job_id"]
     wait_for(lambda: job(kerf, remote_server, first)["state"] == "RUNNING", what="the job to start")
-    cancelled = kerf(remote_server, "cancel", first)  # answered once the worker has stopped the run
+    cancelled = kerf(remote_server, "cancel", first)  # answered at once, not after the worker's next report
     assert "CANCELLED" in cancelled.stdout, (cancelled.stdout, cancelled.stderr)
     assert job(kerf, remote_server, first)["state"] == "CANCELLED"
+    # The worker's next report is refused: it drops the run and takes the next job.
+    wait_for(lambda: f"{first}: dropped (the lease is no longer held" in worker.log.read_text(),
+             timeout_s=30, what="the worker to drop the cancelled run")
 
     second = submit(kerf, remote_server, FLUID, *long, "--set", "seed=56")["job_id"]
     wait_for(lambda: job(kerf, remote_server, second)["progress"]["steps"] > 0, what="the second job to run")

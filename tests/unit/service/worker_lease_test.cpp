@@ -15,6 +15,7 @@
 #include "scene_spec/scene_file.h"
 #include "service/conversions.h"
 #include "service/job_manager.h"
+#include "service/record_pruner.h"
 #include "service/service_error.h"
 
 namespace kerf::server {
@@ -76,6 +77,7 @@ struct WorkerRun {
   RunResult result;
   std::string record;  // the record's bytes
   bool told_to_stop = false;
+  bool lost = false;  // a report was refused: the lease ended (a cancel, an expiry)
 };
 WorkerRun run_leased(JobManager& manager, const JobManager::WorkerLease& lease, const std::string& scratch,
                      bool stop_at_first_report = false) {
@@ -87,8 +89,15 @@ WorkerRun run_leased(JobManager& manager, const JobManager::WorkerLease& lease, 
   control.snapshot_interval_s = lease.job.snapshot_interval_s();
   control.on_progress = [&](const RunProgress& p) {
     const kerf::v1::Progress message = to_message(p);
-    if (manager.report(lease.lease_id, &message, nullptr) || stop_at_first_report) {
-      run.told_to_stop = true;
+    if (run.lost) return;
+    try {
+      if (manager.report(lease.lease_id, &message, nullptr) || stop_at_first_report) {
+        run.told_to_stop = true;
+        stop = true;
+      }
+    } catch (const ServiceError& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::kFailedPrecondition) << e.what();
+      run.lost = true;
       stop = true;
     }
   };
@@ -160,20 +169,25 @@ TEST(WorkerLease, ALeasedJobEndsAsALocalRunToTheBitsWithItsRecord) {
   EXPECT_EQ(refusal([&] { f.manager.report("lease-nosuchlease", nullptr, nullptr); }), ErrorKind::kFailedPrecondition);
 }
 
-TEST(WorkerLease, ACancelReachesTheWorkerInItsNextReport) {
+TEST(WorkerLease, ACancelEndsTheJobAtOnceAndTheWorkersNextReportIsRefused) {
   Fixture f("cancel");
   const Job submitted = f.manager.submit(fluid_job(0.05));
   const auto lease = f.manager.lease("w");
   ASSERT_TRUE(lease.has_value());
   std::promise<Job> answered;
   ASSERT_FALSE(f.manager.cancel(submitted.job_id(), [&](const Job& job) { answered.set_value(job); }).has_value());
+  // Answered before the worker hears of it: a lost worker would never report again.
+  auto answer = answered.get_future();
+  ASSERT_EQ(answer.wait_for(std::chrono::seconds(0)), std::future_status::ready);
+  EXPECT_EQ(answer.get().state(), JobState::CANCELLED);
+  EXPECT_EQ(f.manager.get(submitted.job_id()).state(), JobState::CANCELLED);
   const WorkerRun run = run_leased(f.manager, *lease, f.dir);
-  EXPECT_TRUE(run.told_to_stop);
+  EXPECT_TRUE(run.lost);
   EXPECT_EQ(run.result.stop_reason, "interrupted");
   EXPECT_LT(run.result.sim_time_s, 0.05);
-  upload_all(f.manager, lease->lease_id, run.record);
-  EXPECT_EQ(f.manager.complete(completion(*lease, run)).state(), JobState::CANCELLED);
-  EXPECT_EQ(answered.get_future().get().state(), JobState::CANCELLED);
+  EXPECT_EQ(refusal([&] { f.manager.upload(lease->lease_id, 0, run.record); }), ErrorKind::kFailedPrecondition);
+  EXPECT_EQ(refusal([&] { f.manager.complete(completion(*lease, run)); }), ErrorKind::kFailedPrecondition);
+  EXPECT_FALSE(f.manager.lease("next").has_value());
 }
 
 TEST(WorkerLease, AStoppedWorkersJobGoesBackToTheQueueForTheNext) {
@@ -191,12 +205,10 @@ TEST(WorkerLease, AStoppedWorkersJobGoesBackToTheQueueForTheNext) {
   EXPECT_EQ(second->job.job_id(), submitted.job_id());
   EXPECT_EQ(second->job.attempts(), 2);
   EXPECT_EQ(second->job.worker(), "staying");
-  // The next worker is stopped too (by a cancel this time): the job ends there.
-  EXPECT_FALSE(f.manager.cancel(submitted.job_id(), [](const Job&) {}).has_value());
-  const WorkerRun cancelled = run_leased(f.manager, *second, f.dir);
-  EXPECT_TRUE(cancelled.told_to_stop);
-  upload_all(f.manager, second->lease_id, cancelled.record);
-  EXPECT_EQ(f.manager.complete(completion(*second, cancelled)).state(), JobState::CANCELLED);
+  // Its record, with the checkpoint the stopped run wrote, is kept for the job's next run.
+  EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(f.dir) / "data" / "runs" /
+                                      record_file_name(submitted.job_id(), 1)));
+  EXPECT_EQ(f.manager.cancel(submitted.job_id()).state(), JobState::CANCELLED);
   EXPECT_FALSE(f.manager.lease("third").has_value());
 }
 
@@ -216,14 +228,6 @@ TEST(WorkerLease, ALostWorkersLeaseExpiresAndItsJobIsLeasedAgain) {
     EXPECT_FALSE(f.manager.report(again->lease_id, nullptr, nullptr));
   }
   EXPECT_EQ(f.manager.get(submitted.job_id()).state(), JobState::RUNNING);
-}
-
-TEST(WorkerLease, ACancelOfALostWorkersJobEndsItWhenTheLeaseExpires) {
-  Fixture f("expired-cancel", /*lease_timeout_s=*/0.2);
-  const Job submitted = f.manager.submit(fluid_job(3e-6));
-  ASSERT_TRUE(f.manager.lease("lost").has_value());
-  EXPECT_EQ(f.manager.cancel(submitted.job_id()).state(), JobState::CANCELLED);  // waits for the expiry
-  EXPECT_FALSE(f.manager.lease("next").has_value());
 }
 
 TEST(WorkerLease, AnIncompleteRecordOrAFailedRunFailsTheJobAndSaysWhy) {
