@@ -255,8 +255,7 @@ std::optional<Job> JobManager::cancel(const std::string& job_id, CancelAnswer an
       return active->job;
     }
   }
-  std::error_code ignored;
-  std::filesystem::remove(active->upload_path, ignored);
+  active->discard_upload();
   Outcome stopped;
   stopped.result.set_stop_reason("interrupted");
   finish_job(active, stopped);  // CANCELLED, and the answers given

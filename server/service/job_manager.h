@@ -112,9 +112,12 @@ class JobManager {
     // Leased to a remote worker (empty: run here, or not running).
     std::string lease_id;
     std::chrono::steady_clock::time_point heard;  // the lease's last call
+    std::mutex upload_mutex;                      // one piece at a time; guards the three below
+    std::string upload_lease;                     // the lease whose record is arriving
     std::string upload_path;                      // the record as it arrives
     std::int64_t uploaded = 0;
-    std::mutex upload_mutex;                      // one piece at a time
+    // Ends the upload of a lease that ends without its record (a cancel, an expiry).
+    void discard_upload();
   };
   struct QueueEntry {
     int priority;

@@ -16,6 +16,13 @@ using kerf::v1::Job;
 using kerf::v1::JobState;
 using Clock = std::chrono::steady_clock;
 
+void JobManager::Active::discard_upload() {
+  std::lock_guard upload(upload_mutex);
+  upload_lease.clear();
+  std::error_code ignored;
+  std::filesystem::remove(upload_path, ignored);
+}
+
 std::optional<JobManager::WorkerLease> JobManager::lease(const std::string& worker) {
   std::lock_guard lock(mutex_);
   if (stopping_ || !started_) return std::nullopt;
@@ -23,10 +30,16 @@ std::optional<JobManager::WorkerLease> JobManager::lease(const std::string& work
   if (!active) return std::nullopt;
   active->lease_id = random_id("lease-", 16);
   active->heard = Clock::now();
-  active->upload_path = record_path(active->job, active->job.attempts()) + ".part";
-  active->uploaded = 0;
-  std::error_code ignored;  // a piece of an earlier upload of this attempt's name
-  std::filesystem::remove(active->upload_path, ignored);
+  {
+    // A piece of an earlier lease's upload that passed its check before that lease ended
+    // waits for this, and then finds the upload is not its own.
+    std::lock_guard upload(active->upload_mutex);
+    active->upload_lease = active->lease_id;
+    active->upload_path = record_path(active->job, active->job.attempts()) + ".part";
+    active->uploaded = 0;
+    std::error_code ignored;  // a piece of an earlier upload of this attempt's name
+    std::filesystem::remove(active->upload_path, ignored);
+  }
   leases_[active->lease_id] = active->job.job_id();
   std::fprintf(stderr, "kerf-server: %s: attempt %d leased to worker %s\n", active->job.job_id().c_str(),
                active->job.attempts(), worker.c_str());
@@ -68,6 +81,9 @@ std::int64_t JobManager::upload(const std::string& lease_id, std::int64_t offset
   }
   // The file is written outside the manager's lock: one lease's pieces wait for each other only.
   std::lock_guard upload(active->upload_mutex);
+  if (active->upload_lease != lease_id) {
+    throw ServiceError(ErrorKind::kFailedPrecondition, "lease '" + lease_id + "' ended while its piece was on its way");
+  }
   if (offset != active->uploaded) {
     throw ServiceError(ErrorKind::kInvalidArgument, "offset = " + std::to_string(offset) +
                                                         " is not where the record stands: " +
@@ -98,6 +114,7 @@ Job JobManager::complete(const kerf::v1::CompleteRequest& request) {
   }
   {
     std::lock_guard upload(active->upload_mutex);
+    active->upload_lease.clear();  // no piece of this lease is written after this
     if (!request.failure().empty() || !request.has_result()) {
       outcome.failure = request.failure().empty() ? "the worker completed the run without a result" : request.failure();
     } else if (request.record_bytes() != active->uploaded) {
@@ -141,8 +158,7 @@ void JobManager::lease_watch_loop() {
     }
     lock.unlock();
     for (const std::shared_ptr<Active>& active : expired) {
-      std::error_code ignored;
-      std::filesystem::remove(active->upload_path, ignored);
+      active->discard_upload();
       // As a run stopped midway: CANCELLED if a cancel waits for it, otherwise queued again.
       Outcome outcome;
       outcome.result.set_stop_reason("interrupted");
