@@ -98,6 +98,7 @@ void JobManager::shutdown() {
   }
   work_ready_.notify_all();
   stopping_now_.notify_all();
+  serve_lease_waiters();  // a stopping server answers every long poll with nothing
   for (std::thread& t : threads_) t.join();
   threads_.clear();
   std::lock_guard lock(mutex_);
@@ -191,6 +192,7 @@ Job JobManager::submit(const kerf::v1::SubmitRequest& request) {
     throw ServiceError(ErrorKind::kInternal, e.what());
   }
   work_ready_.notify_one();
+  serve_lease_waiters();
   return job;
 }
 
@@ -530,6 +532,7 @@ void JobManager::finish_job(const std::shared_ptr<Active>& active, const Outcome
   if (requeued) {
     active->feed->publish_state(final_job);
     work_ready_.notify_one();
+    serve_lease_waiters();
   } else {
     active->feed->finish(final_job, std::move(message));
   }

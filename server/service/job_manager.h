@@ -11,6 +11,7 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <deque>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -87,6 +88,12 @@ class JobManager {
     kerf::v1::Job job;
   };
   std::optional<WorkerLease> lease(const std::string& worker);  // none: no work now, or stopping
+  // A long poll: the next queued job now, or the first queued within `wait_s`, given to
+  // `answer`; nothing at the deadline, when the server stops, or once `gone` says the caller
+  // left (its job then goes to the next waiting worker). `answer` is called exactly once,
+  // never under the manager's lock, perhaps before this returns.
+  using LeaseAnswer = std::function<void(std::optional<WorkerLease>)>;
+  void lease_when_ready(const std::string& worker, double wait_s, std::function<bool()> gone, LeaseAnswer answer);
   // Publishes the progress and snapshot (either may be null); true: stop the run.
   bool report(const std::string& lease_id, const kerf::v1::Progress* progress, const kerf::v1::Snapshot* snapshot);
   // Appends a piece of the record at `offset`, which must be the bytes received so far
@@ -147,6 +154,19 @@ class JobManager {
   void enqueue_locked(std::shared_ptr<Active> active);
   std::size_t queued_locked() const;
   void save(const kerf::v1::Job& job);
+  struct LeaseWaiter {
+    std::string worker;
+    std::chrono::steady_clock::time_point deadline;
+    std::function<bool()> gone;
+    LeaseAnswer answer;
+  };
+  using Answers = std::vector<std::function<void()>>;  // to be called once the lock is let go
+  std::optional<WorkerLease> lease_locked(const std::string& worker);
+  // Pairs waiting workers with queued jobs, and answers the waiters that left or waited long
+  // enough (all of them when the server stops).
+  Answers serve_lease_waiters_locked();
+  // serve_lease_waiters_locked, then its answers: after anything that queues a job.
+  void serve_lease_waiters();
   // The leased job of `lease_id`, or kFailedPrecondition.
   std::shared_ptr<Active> leased_locked(const std::string& lease_id);
   // Expires the leases not heard from for lease_timeout_s, until the server stops.
@@ -170,6 +190,7 @@ class JobManager {
   std::map<std::string, std::string> in_flight_;           // hash -> job id
   std::vector<QueueEntry> queue_;                          // a heap
   std::map<std::string, std::string> leases_;              // lease id -> job id
+  std::deque<LeaseWaiter> lease_waiters_;                  // long polls waiting for work, oldest first
   std::condition_variable stopping_now_;                   // wakes lease_watch_loop
   long long next_seq_ = 0;
   bool stopping_ = false;

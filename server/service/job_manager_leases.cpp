@@ -25,6 +25,54 @@ void JobManager::Active::discard_upload() {
 
 std::optional<JobManager::WorkerLease> JobManager::lease(const std::string& worker) {
   std::lock_guard lock(mutex_);
+  return lease_locked(worker);
+}
+
+void JobManager::lease_when_ready(const std::string& worker, double wait_s, std::function<bool()> gone,
+                                  LeaseAnswer answer) {
+  std::unique_lock lock(mutex_);
+  std::optional<WorkerLease> now = lease_locked(worker);
+  if (now || stopping_ || !(wait_s > 0.0)) {
+    lock.unlock();
+    answer(std::move(now));
+    return;
+  }
+  const auto wait = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(std::min(wait_s, 60.0)));
+  lease_waiters_.push_back({worker, Clock::now() + wait, std::move(gone), std::move(answer)});
+  stopping_now_.notify_all();  // the watch loop takes the new deadline into account
+}
+
+JobManager::Answers JobManager::serve_lease_waiters_locked() {
+  Answers answers;
+  const auto now = Clock::now();
+  for (auto it = lease_waiters_.begin(); it != lease_waiters_.end();) {
+    if (stopping_ || it->deadline <= now || (it->gone && it->gone())) {
+      answers.push_back([answer = std::move(it->answer)] { answer(std::nullopt); });
+      it = lease_waiters_.erase(it);
+      continue;
+    }
+    std::optional<WorkerLease> lease = lease_locked(it->worker);
+    if (!lease) {
+      ++it;  // no work for this one; the others are still checked for their deadlines
+      continue;
+    }
+    answers.push_back([answer = std::move(it->answer), lease = std::move(*lease)]() mutable { answer(std::move(lease)); });
+    it = lease_waiters_.erase(it);
+  }
+  return answers;
+}
+
+void JobManager::serve_lease_waiters() {
+  Answers answers;
+  {
+    std::lock_guard lock(mutex_);
+    if (lease_waiters_.empty()) return;
+    answers = serve_lease_waiters_locked();
+  }
+  for (const auto& answer : answers) answer();
+}
+
+std::optional<JobManager::WorkerLease> JobManager::lease_locked(const std::string& worker) {
   if (stopping_ || !started_) return std::nullopt;
   const std::shared_ptr<Active> active = take_next_locked(worker);
   if (!active) return std::nullopt;
@@ -137,11 +185,18 @@ Job JobManager::complete(const kerf::v1::CompleteRequest& request) {
 
 void JobManager::lease_watch_loop() {
   const auto timeout = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config_.lease_timeout_s));
-  const auto tick = std::max<Clock::duration>(timeout / 4, std::chrono::milliseconds(20));
+  // Often enough for the long polls' deadlines and for a worker that left while it waited.
+  const auto tick = std::clamp<Clock::duration>(timeout / 4, std::chrono::milliseconds(20), std::chrono::milliseconds(250));
   std::unique_lock lock(mutex_);
   while (!stopping_) {
     stopping_now_.wait_for(lock, tick, [&] { return stopping_; });
     if (stopping_) break;
+    Answers answers = serve_lease_waiters_locked();
+    if (!answers.empty()) {
+      lock.unlock();
+      for (const auto& answer : answers) answer();
+      lock.lock();
+    }
     std::vector<std::shared_ptr<Active>> expired;
     for (auto it = leases_.begin(); it != leases_.end();) {
       const std::shared_ptr<Active>& active = active_.at(it->second);

@@ -1,6 +1,7 @@
 #include "service/worker_service.h"
 
 #include "service/status.h"
+#include "util/format.h"
 
 namespace kerf::server {
 
@@ -12,21 +13,40 @@ void require_lease_id(const std::string& lease_id) {
 
 }  // namespace
 
+// A long poll: the reactor is finished by whoever gives the answer (this thread, a submit's,
+// or the manager's watch loop), so that no gRPC thread waits for work.
 grpc::ServerUnaryReactor* WorkerService::Lease(grpc::CallbackServerContext* context,
                                                const kerf::v1::LeaseRequest* request,
                                                kerf::v1::LeaseResponse* response) {
-  return answer(context, [&] {
+  grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
+  const grpc::Status refused = guarded([&] {
     if (request->worker().empty()) {
       throw ServiceError(ErrorKind::kInvalidArgument, "worker is empty: a worker names itself (host/pid)");
     }
-    if (std::optional<JobManager::WorkerLease> lease = manager_.lease(request->worker())) {
-      response->set_lease_id(lease->lease_id);
-      *response->mutable_job() = std::move(lease->job);
-    } else {
-      response->set_retry_after_s(kIdleRetryS);
+    if (!(request->wait_s() >= 0.0 && request->wait_s() <= kMostWaitS)) {
+      throw ServiceError(ErrorKind::kInvalidArgument, "wait_s = " + format_number(request->wait_s()) +
+                                                          " is out of range: 0 to 60 s");
     }
-    response->set_lease_timeout_s(manager_.lease_timeout_s());
   });
+  if (!refused.ok()) {
+    reactor->Finish(refused);
+    return reactor;
+  }
+  const double timeout_s = manager_.lease_timeout_s();
+  const bool waits = request->wait_s() > 0.0;
+  manager_.lease_when_ready(
+      request->worker(), request->wait_s(), [context] { return context->IsCancelled(); },
+      [reactor, response, timeout_s, waits](std::optional<JobManager::WorkerLease> lease) {
+        if (lease) {
+          response->set_lease_id(lease->lease_id);
+          *response->mutable_job() = std::move(lease->job);
+        } else if (!waits) {
+          response->set_retry_after_s(kIdleRetryS);
+        }
+        response->set_lease_timeout_s(timeout_s);
+        reactor->Finish(grpc::Status::OK);
+      });
+  return reactor;
 }
 
 grpc::ServerUnaryReactor* WorkerService::Report(grpc::CallbackServerContext* context,

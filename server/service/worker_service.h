@@ -1,5 +1,6 @@
 // kerf.v1.WorkerService (worker.proto) on gRPC's callback API, over a JobManager's leases:
-// what a kerf-worker calls. Handlers only translate, as JobService's do; none waits.
+// what a kerf-worker calls. Handlers only translate, as JobService's do; none waits (a Lease
+// that waits for work is answered later, from another thread).
 #pragma once
 
 #include "kerf/v1/worker.grpc.pb.h"
@@ -11,8 +12,10 @@ class WorkerService final : public kerf::v1::WorkerService::CallbackService {
  public:
   explicit WorkerService(JobManager& manager) : manager_(manager) {}
 
-  // How long an idle worker waits before it asks again.
+  // How long an idle worker that asked not to wait should wait before it asks again, and the
+  // longest a Lease may wait for work.
   static constexpr double kIdleRetryS = 0.5;
+  static constexpr double kMostWaitS = 60.0;
 
   grpc::ServerUnaryReactor* Lease(grpc::CallbackServerContext* context, const kerf::v1::LeaseRequest* request,
                                   kerf::v1::LeaseResponse* response) override;

@@ -1,7 +1,8 @@
 // kerf-worker --server HOST:PORT [--name NAME] [--scratch DIR] [--slots N] [--max-jobs N]: runs
 // a kerf-server's queued jobs on this machine. Each slot leases the next job, runs it with the
 // engine's run loop (the bits of a run on the server itself), reports its progress, uploads
-// its record and completes it, then asks again; an idle slot asks every half second. SIGTERM
+// its record and completes it, then asks again; an idle slot's request waits on the server
+// (a long poll), so that a job starts the moment it is submitted. SIGTERM
 // or SIGINT stop it: a running job stops, its record (with a checkpoint) goes to the server,
 // and the server queues it again.
 #include <grpcpp/grpcpp.h>
@@ -24,6 +25,8 @@ namespace {
 
 using kerf::worker::WorkerOptions;
 
+constexpr double kLeaseWaitS = 20.0;  // how long one Lease may wait for work on the server
+
 std::string default_name() {
   char host[256] = {};
   if (gethostname(host, sizeof host - 1) != 0) std::snprintf(host, sizeof host, "unknown");
@@ -36,6 +39,7 @@ struct Shared {
   std::mutex mutex;
   std::condition_variable woken;
   std::atomic<int> taken{0};
+  std::vector<grpc::ClientContext*> waiting;  // the slots' long polls, cancelled by the stop
 
   // Sleeps for `seconds` or until the worker stops.
   void pause(double seconds) {
@@ -51,10 +55,26 @@ void slot_loop(const WorkerOptions& options, const std::string& name, const std:
     if (options.max_jobs > 0 && shared.taken.fetch_add(1) >= options.max_jobs) return;
     kerf::v1::LeaseRequest request;
     request.set_worker(name);
+    request.set_wait_s(kLeaseWaitS);  // a long poll: a job submitted meanwhile starts at once
     kerf::v1::LeaseResponse lease;
     grpc::ClientContext context;
-    context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(10));
-    const grpc::Status status = stub.Lease(&context, request, &lease);
+    context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(static_cast<int>(kLeaseWaitS) + 10));
+    // This worker's stop cancels the wait.
+    const grpc::Status status = [&] {
+      std::unique_lock lock(shared.mutex);
+      shared.waiting.push_back(&context);
+      lock.unlock();
+      const grpc::Status s = shared.stopping ? grpc::Status::CANCELLED : stub.Lease(&context, request, &lease);
+      lock.lock();
+      std::erase(shared.waiting, &context);
+      return s;
+    }();
+    if (shared.stopping) {
+      if (options.max_jobs > 0) shared.taken.fetch_sub(1);
+      // A lease given just as the stop came: hand it back at once (Complete as interrupted).
+      if (status.ok() && !lease.lease_id().empty()) kerf::worker::run_lease(stub, lease, scratch, shared.stopping);
+      return;
+    }
     if (!status.ok() || lease.lease_id().empty()) {
       if (options.max_jobs > 0) shared.taken.fetch_sub(1);
       if (!status.ok()) {
@@ -67,7 +87,7 @@ void slot_loop(const WorkerOptions& options, const std::string& name, const std:
       } else {
         if (unreachable) std::fprintf(stderr, "kerf-worker: %s answers again\n", options.server.c_str());
         unreachable = false;
-        shared.pause(lease.retry_after_s() > 0.0 ? lease.retry_after_s() : 0.5);
+        if (lease.retry_after_s() > 0.0) shared.pause(lease.retry_after_s());  // a server that did not wait
       }
       continue;
     }
@@ -120,7 +140,11 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "kerf-worker: %s: stopping; running jobs go back to the server's queue\n",
                    signal_number == SIGTERM ? "SIGTERM" : "SIGINT");
     }
-    shared.stopping = true;
+    {
+      std::lock_guard lock(shared.mutex);
+      shared.stopping = true;
+      for (grpc::ClientContext* context : shared.waiting) context->TryCancel();
+    }
     shared.woken.notify_all();
   });
   std::vector<std::thread> slots;

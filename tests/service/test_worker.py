@@ -89,7 +89,7 @@ def test_a_remote_worker_gives_kerf_sims_bits_and_the_server_keeps_its_record(re
                                                                                kerf_sim, tmp_path):
     import h5py
 
-    workers("lab-pc-1", "--slots", "2")
+    worker = workers("lab-pc-1", "--slots", "2")
     sets = ["--set", "run.sim_time_s=1e-5", "--set", "seed=51"]
     outcome = submit(kerf, remote_server, FRACTURE, *sets, "--snapshots", "2e-6", "--watch")
     assert outcome["state"] == "SUCCEEDED"
@@ -113,6 +113,9 @@ def test_a_remote_worker_gives_kerf_sims_bits_and_the_server_keeps_its_record(re
         assert done["state"] == "SUCCEEDED", done
         assert done["result"]["state_digest"] == digest_of(kerf_sim, FLUID, "--set", "run.sim_time_s=2e-5",
                                                            "--set", f"seed={seed}")
+    # Idle, both slots wait in a long poll (20 s each) on the server; a stop cancels them, so
+    # the worker is gone well before a poll would have ended.
+    assert worker.stop(timeout=10) == 0
 
 
 def test_a_killed_workers_job_is_finished_by_another(remote_server, workers, kerf, kerf_sim):

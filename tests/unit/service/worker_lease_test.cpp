@@ -254,6 +254,72 @@ TEST(WorkerLease, AnIncompleteRecordOrAFailedRunFailsTheJobAndSaysWhy) {
   EXPECT_NE(broken.job_id(), short_of_bytes.job_id());
 }
 
+// A long poll's answer, as the gRPC handler gets it (from whichever thread gives it).
+struct Waiting {
+  std::promise<std::optional<JobManager::WorkerLease>> promise;
+  std::future<std::optional<JobManager::WorkerLease>> future = promise.get_future();
+  JobManager::LeaseAnswer answer() {
+    return [this](std::optional<JobManager::WorkerLease> lease) { promise.set_value(std::move(lease)); };
+  }
+  bool answered() { return future.wait_for(std::chrono::seconds(0)) == std::future_status::ready; }
+};
+
+TEST(WorkerLease, ALongPollIsAnsweredByTheFirstJobQueuedOrEmptyAtItsDeadline) {
+  Fixture f("long-poll");
+  // Nothing queued: the poll waits, and the submit that queues a job answers it.
+  Waiting first;
+  f.manager.lease_when_ready("w1", 30.0, {}, first.answer());
+  EXPECT_FALSE(first.answered());
+  const Job submitted = f.manager.submit(fluid_job(3e-6));
+  ASSERT_TRUE(first.answered());  // before submit returned, not at the deadline
+  const auto lease = first.future.get();
+  ASSERT_TRUE(lease.has_value());
+  EXPECT_EQ(lease->job.job_id(), submitted.job_id());
+  EXPECT_EQ(f.manager.get(submitted.job_id()).worker(), "w1");
+
+  // Work already queued: answered at once, in the call.
+  f.manager.submit(fluid_job(3e-6, 2));
+  Waiting second;
+  f.manager.lease_when_ready("w2", 30.0, {}, second.answer());
+  ASSERT_TRUE(second.answered());
+  EXPECT_TRUE(second.future.get().has_value());
+
+  // None within the wait: an empty answer at the deadline (the watch loop's tick after it).
+  Waiting third;
+  const auto asked = std::chrono::steady_clock::now();
+  f.manager.lease_when_ready("w3", 0.3, {}, third.answer());
+  ASSERT_EQ(third.future.wait_for(std::chrono::seconds(30)), std::future_status::ready);
+  EXPECT_GE(std::chrono::steady_clock::now() - asked, std::chrono::milliseconds(300));
+  EXPECT_FALSE(third.future.get().has_value());
+
+  // A poll of no wait is answered at once, empty.
+  Waiting fourth;
+  f.manager.lease_when_ready("w4", 0.0, {}, fourth.answer());
+  ASSERT_TRUE(fourth.answered());
+  EXPECT_FALSE(fourth.future.get().has_value());
+}
+
+TEST(WorkerLease, AWorkerThatLeftWhileWaitingIsPassedOverAndAStopAnswersEveryPoll) {
+  Fixture f("long-poll-gone");
+  Waiting left, staying, last;
+  std::atomic<bool> gone{false};
+  f.manager.lease_when_ready("left", 30.0, [&] { return gone.load(); }, left.answer());
+  f.manager.lease_when_ready("staying", 30.0, {}, staying.answer());
+  f.manager.lease_when_ready("last", 30.0, {}, last.answer());
+  gone = true;  // its call was cancelled: the job must not go to it
+  const Job submitted = f.manager.submit(fluid_job(3e-6));
+  ASSERT_TRUE(left.answered());
+  EXPECT_FALSE(left.future.get().has_value());
+  ASSERT_TRUE(staying.answered());
+  const auto lease = staying.future.get();
+  ASSERT_TRUE(lease.has_value());
+  EXPECT_EQ(lease->job.job_id(), submitted.job_id());
+  EXPECT_FALSE(last.answered());  // one job, one worker
+  f.manager.shutdown();
+  ASSERT_TRUE(last.answered());
+  EXPECT_FALSE(last.future.get().has_value());
+}
+
 TEST(WorkerLease, AServerStoppedWithALeaseQueuesItsJobForTheNextServer) {
   const std::string dir = fresh_dir("restart");
   std::string id;
