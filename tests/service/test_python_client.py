@@ -376,6 +376,9 @@ def test_python_m_kerf_speaks_like_the_cpp_cli(server, request, tmp_path):
     theirs = cpp(server, "result", outcome["job_id"], "--json")
     assert ours.returncode == theirs.returncode == 0
     assert json.loads(ours.stdout) == json.loads(theirs.stdout)
+    listed = json.loads(py("list", "--json").stdout)
+    assert listed == json.loads(cpp(server, "list", "--json").stdout)
+    assert [j["worker"] != "" for j in listed if j["job_id"] == outcome["job_id"]] == [True]  # the server ran it
 
     rows = json.loads(py("query", "--range", "seed=67:67", "--json").stdout)
     assert len(rows) == 1 and rows[0]["job_id"] == outcome["job_id"] and rows[0]["scene"]["seed"] == "67"

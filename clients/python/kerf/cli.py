@@ -166,7 +166,7 @@ def job_json(job):
             "cached": job.cached, "priority": m.priority, "labels": dict(sorted(job.labels.items())),
             "snapshot_interval_s": m.snapshot_interval_s, "submitted_unix_s": m.submitted_unix_s,
             "started_unix_s": m.started_unix_s, "finished_unix_s": m.finished_unix_s, "error": job.error or None,
-            "attempts": m.attempts, "progress": dataclasses.asdict(progress_event(m.progress))}
+            "attempts": m.attempts, "worker": m.worker, "progress": dataclasses.asdict(progress_event(m.progress))}
 
 
 class ProgressLine:
