@@ -399,19 +399,11 @@ void JobManager::run_job(const std::shared_ptr<Active>& active) {
     active->feed->publish_snapshot(std::make_shared<const kerf::v1::Snapshot>(to_message(s)));
   };
   // A job run before (the server stopped or died) goes on from the latest readable checkpoint.
-  const std::string scene_text = canonical_json(job.scene());
   double resumed_at = 0.0;
-  for (int attempt = job.attempts() - 1; attempt >= 1 && control.resume_from.empty(); --attempt) {
-    try {
-      RecordedCheckpoint checkpoint = read_latest_checkpoint(record_path(job, attempt));
-      if (checkpoint.scene == scene_text) {
-        control.resume_from = std::move(checkpoint.bytes);
-        control.resume_record = record_path(job, attempt);
-        resumed_at = checkpoint.t;
-      }
-    } catch (const std::exception&) {
-      // No checkpoint there (the run died before its first one): try an older attempt.
-    }
+  if (std::optional<ResumePoint> resume = resume_point(job)) {
+    control.resume_from = std::move(resume->checkpoint.bytes);
+    control.resume_record = resume->record_path;
+    resumed_at = resume->checkpoint.t;
   }
   if (!control.resume_from.empty()) {
     std::fprintf(stderr, "kerf-server: %s: attempt %d resumes from its checkpoint at t = %s s\n",
@@ -537,6 +529,19 @@ void JobManager::finish_job(const std::shared_ptr<Active>& active, const Outcome
     active->feed->finish(final_job, std::move(message));
   }
   for (const CancelAnswer& answer : cancel_answers) answer(final_job);
+}
+
+std::optional<JobManager::ResumePoint> JobManager::resume_point(const Job& job) const {
+  const std::string scene_text = canonical_json(job.scene());
+  for (int attempt = job.attempts() - 1; attempt >= 1; --attempt) {
+    try {
+      RecordedCheckpoint checkpoint = read_latest_checkpoint(record_path(job, attempt));
+      if (checkpoint.scene == scene_text) return ResumePoint{record_path(job, attempt), std::move(checkpoint)};
+    } catch (const std::exception&) {
+      // No checkpoint there (the run died before its first one): try an older attempt.
+    }
+  }
+  return std::nullopt;
 }
 
 void JobManager::remove_earlier_attempts(const Job& job) {

@@ -23,6 +23,7 @@
 #include <thread>
 #include <vector>
 
+#include "io/run_record.h"
 #include "kerf/v1/worker.pb.h"
 #include "service/job_feed.h"
 #include "service/limits.h"
@@ -103,6 +104,16 @@ class JobManager {
   // stopped without a cancel).
   kerf::v1::Job complete(const kerf::v1::CompleteRequest& request);
   double lease_timeout_s() const { return config_.lease_timeout_s; }
+
+  // The latest checkpoint of a job's earlier attempts that is of this scene and readable, with
+  // the record it is in: where a new attempt goes on from (none: it starts over).
+  struct ResumePoint {
+    std::string record_path;
+    RecordedCheckpoint checkpoint;
+  };
+  std::optional<ResumePoint> resume_point(const kerf::v1::Job& job) const;
+  // The record a leased job's worker goes on from (resume_point's); kNotFound when none.
+  std::string resume_record(const std::string& lease_id);
 
   int workers() const { return config_.workers; }
   std::size_t queued() const;

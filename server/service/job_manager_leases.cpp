@@ -183,6 +183,20 @@ Job JobManager::complete(const kerf::v1::CompleteRequest& request) {
   return get(job_id);
 }
 
+std::string JobManager::resume_record(const std::string& lease_id) {
+  Job job;
+  {
+    std::lock_guard lock(mutex_);
+    job = leased_locked(lease_id)->job;
+  }
+  // Read outside the lock: the earlier attempts' records of a leased job change under no one.
+  const std::optional<ResumePoint> resume = resume_point(job);
+  if (!resume) {
+    throw ServiceError(ErrorKind::kNotFound, "job '" + job.job_id() + "' has no checkpoint of an earlier attempt");
+  }
+  return resume->record_path;
+}
+
 void JobManager::lease_watch_loop() {
   const auto timeout = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config_.lease_timeout_s));
   // Often enough for the long polls' deadlines and for a worker that left while it waited.

@@ -1,6 +1,8 @@
 #include "service/worker_service.h"
 
+#include "service/download_reactor.h"
 #include "service/status.h"
+#include "service/watch_reactor.h"
 #include "util/format.h"
 
 namespace kerf::server {
@@ -36,8 +38,10 @@ grpc::ServerUnaryReactor* WorkerService::Lease(grpc::CallbackServerContext* cont
   const bool waits = request->wait_s() > 0.0;
   manager_.lease_when_ready(
       request->worker(), request->wait_s(), [context] { return context->IsCancelled(); },
-      [reactor, response, timeout_s, waits](std::optional<JobManager::WorkerLease> lease) {
+      [this, reactor, response, timeout_s, waits](std::optional<JobManager::WorkerLease> lease) {
         if (lease) {
+          // An earlier attempt's checkpoint, if one can be read, for the worker to go on from.
+          if (const auto resume = manager_.resume_point(lease->job)) response->set_resume_from_s(resume->checkpoint.t);
           response->set_lease_id(lease->lease_id);
           *response->mutable_job() = std::move(lease->job);
         } else if (!waits) {
@@ -75,6 +79,21 @@ grpc::ServerUnaryReactor* WorkerService::Complete(grpc::CallbackServerContext* c
     require_lease_id(request->lease_id());
     *response->mutable_job() = manager_.complete(*request);
   });
+}
+
+}  // namespace kerf::server
+
+namespace kerf::server {
+
+grpc::ServerWriteReactor<kerf::v1::ArtifactChunk>* WorkerService::DownloadResumeRecord(
+    grpc::CallbackServerContext*, const kerf::v1::ResumeRecordRequest* request) {
+  std::string path;
+  const grpc::Status status = guarded([&] {
+    require_lease_id(request->lease_id());
+    path = manager_.resume_record(request->lease_id());
+  });
+  if (!status.ok()) return new RefusedStream<kerf::v1::ArtifactChunk>(status);
+  return new DownloadReactor(path);
 }
 
 }  // namespace kerf::server

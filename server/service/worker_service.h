@@ -25,6 +25,8 @@ class WorkerService final : public kerf::v1::WorkerService::CallbackService {
                                          kerf::v1::UploadResponse* response) override;
   grpc::ServerUnaryReactor* Complete(grpc::CallbackServerContext* context, const kerf::v1::CompleteRequest* request,
                                      kerf::v1::CompleteResponse* response) override;
+  grpc::ServerWriteReactor<kerf::v1::ArtifactChunk>* DownloadResumeRecord(
+      grpc::CallbackServerContext* context, const kerf::v1::ResumeRecordRequest* request) override;
 
  private:
   JobManager& manager_;

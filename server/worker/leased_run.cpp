@@ -11,8 +11,12 @@
 #include <optional>
 #include <thread>
 
+#include "io/run_record.h"
+#include "run/checkpoint_file.h"
 #include "run/scene_run.h"
+#include "scene_spec/canonical_json.h"
 #include "service/conversions.h"
+#include "util/format.h"
 
 namespace kerf::worker {
 
@@ -152,6 +156,46 @@ grpc::Status upload(kerf::v1::WorkerService::Stub& stub, const std::string& leas
   return grpc::Status::OK;
 }
 
+// The record of the job's earlier attempt, from the server into `path`; false if it did not all come.
+bool download_resume_record(kerf::v1::WorkerService::Stub& stub, const std::string& lease_id, const std::string& path) {
+  grpc::ClientContext context;
+  kerf::v1::ResumeRecordRequest request;
+  request.set_lease_id(lease_id);
+  auto reader = stub.DownloadResumeRecord(&context, request);
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  kerf::v1::ArtifactChunk chunk;
+  std::int64_t received = 0, total = -1;
+  while (reader->Read(&chunk)) {
+    if (chunk.offset() != received) return false;
+    out.write(chunk.data().data(), static_cast<std::streamsize>(chunk.data().size()));
+    received += static_cast<std::int64_t>(chunk.data().size());
+    total = chunk.total_bytes();
+  }
+  out.close();
+  return reader->Finish().ok() && out && received == total;
+}
+
+// Where a leased job goes on from: the latest checkpoint of an earlier attempt, fetched from the
+// server with its record (so that the new record carries the whole run). Nothing, and the run
+// starts over, when there is none or it cannot be read.
+void prepare_resume(kerf::v1::WorkerService::Stub& stub, const kerf::v1::LeaseResponse& lease,
+                    const std::string& resume_path, RunControl& control) {
+  if (!(lease.resume_from_s() > 0.0)) return;
+  const kerf::v1::Job& job = lease.job();
+  try {
+    if (!download_resume_record(stub, lease.lease_id(), resume_path)) throw std::runtime_error("it did not all arrive");
+    RecordedCheckpoint checkpoint = read_latest_checkpoint(resume_path);
+    if (checkpoint.scene != canonical_json(job.scene())) throw std::runtime_error("its checkpoint is of another scene");
+    control.resume_from = std::move(checkpoint.bytes);
+    control.resume_record = resume_path;
+    std::fprintf(stderr, "kerf-worker: %s: attempt %d goes on from the checkpoint at t = %s s\n", job.job_id().c_str(),
+                 job.attempts(), format_number(checkpoint.t).c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "kerf-worker: %s: attempt %d starts over (the earlier attempt's record: %s)\n",
+                 job.job_id().c_str(), job.attempts(), e.what());
+  }
+}
+
 }  // namespace
 
 LeaseEnd run_lease(kerf::v1::WorkerService::Stub& stub, const kerf::v1::LeaseResponse& lease,
@@ -163,6 +207,8 @@ LeaseEnd run_lease(kerf::v1::WorkerService::Stub& stub, const kerf::v1::LeaseRes
   control.record_path = (std::filesystem::path(scratch) /
                          (job.job_id() + "-" + std::to_string(job.attempts()) + ".h5")).string();
   control.snapshot_interval_s = job.snapshot_interval_s();
+  const std::string resume_path = control.record_path + ".resume";
+  prepare_resume(stub, lease, resume_path, control);
   kerf::v1::CompleteRequest completion;
   completion.set_lease_id(lease.lease_id());
   {
@@ -170,13 +216,22 @@ LeaseEnd run_lease(kerf::v1::WorkerService::Stub& stub, const kerf::v1::LeaseRes
     control.on_progress = [&](const RunProgress& p) { reporter.progress(p); };
     if (control.snapshot_interval_s > 0.0) control.on_snapshot = [&](const RunSnapshot& s) { reporter.snapshot(s); };
     try {
-      const RunResult result = run_scene(job.scene(), control);
+      RunResult result;
+      try {
+        result = run_scene(job.scene(), control);
+      } catch (const std::invalid_argument&) {
+        if (control.resume_from.empty()) throw;
+        control.resume_from.clear();  // a checkpoint of another build: start over, as the server does
+        result = run_scene(job.scene(), control);
+      }
       *completion.mutable_result() = server::to_message(result);
       completion.set_unstable_error(result.error);
     } catch (const std::exception& e) {
       completion.set_failure(e.what());
     }
     reporter.finish();
+    std::error_code ignored;
+    std::filesystem::remove(resume_path, ignored);
     if (reporter.lost()) {
       std::filesystem::remove(control.record_path);
       return {false, "", "the lease is no longer held: the job was cancelled, or given to another worker"};

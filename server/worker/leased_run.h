@@ -1,7 +1,9 @@
 // One leased job, run on this machine: the scene through the same run loop as the server's own
 // workers (engine/run), its progress and latest snapshot reported while it runs (each report
 // keeps the lease and may say stop), its run record uploaded, the lease completed with the
-// result. A lease the server no longer holds (it expired) ends the run and is dropped.
+// result. A job an earlier attempt stopped midway goes on from that attempt's checkpoint (its
+// record fetched from the server), to the bits of an uninterrupted run. A lease the server no
+// longer holds (cancelled, or expired) ends the run, and the run is dropped.
 #pragma once
 
 #include <atomic>

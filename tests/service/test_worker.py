@@ -1,7 +1,8 @@
 """Remote workers (kerf-worker) against a real kerf-server that runs nothing itself
 (--workers 0): a job run by a worker gives kerf-sim's bits and a record the server serves; a
 worker killed outright loses its lease and another finishes the job; a cancel ends a remote job
-at once and the worker drops it; a stopped worker hands its job back; and bad options, or no server, are clear."""
+at once and the worker drops it; a stopped worker hands its job back, and the next goes on from
+its checkpoint to the same bits; and bad options, or no server, are clear."""
 import json
 import os
 import signal
@@ -134,7 +135,7 @@ def test_a_killed_workers_job_is_finished_by_another(remote_server, workers, ker
     assert "the lease of worker doomed expired" in (remote_server.work / "server.log").read_text()
 
 
-def test_a_cancel_reaches_the_worker_and_a_stopped_worker_hands_its_job_back(remote_server, workers, kerf):
+def test_a_cancel_ends_a_remote_job_at_once_and_the_worker_drops_it(remote_server, workers, kerf):
     worker = workers("steady")
     long = ["--set", "run.sim_time_s=0.05", "--set", "output.progress_interval_s=0.1",
             "--set", "output.snapshot_interval_s=1e-4"]
@@ -146,17 +147,36 @@ def test_a_cancel_reaches_the_worker_and_a_stopped_worker_hands_its_job_back(rem
     # The worker's next report is refused: it drops the run and takes the next job.
     wait_for(lambda: f"{first}: dropped (the lease is no longer held" in worker.log.read_text(),
              timeout_s=30, what="the worker to drop the cancelled run")
+    second = submit(kerf, remote_server, FLUID, "--set", "run.sim_time_s=2e-6", "--set", "seed=58", "--watch")
+    assert second["state"] == "SUCCEEDED" and job(kerf, remote_server, second["job_id"])["worker"] == "steady"
 
-    second = submit(kerf, remote_server, FLUID, *long, "--set", "seed=56")["job_id"]
-    wait_for(lambda: job(kerf, remote_server, second)["progress"]["steps"] > 0, what="the second job to run")
-    assert worker.stop() == 0  # SIGTERM: the run stops and its record goes back with it
-    back = job(kerf, remote_server, second)
+
+def test_a_stopped_workers_job_goes_on_from_its_checkpoint_on_the_next(remote_server, workers, kerf, kerf_sim,
+                                                                        tmp_path):
+    import h5py
+    import numpy as np
+
+    worker = workers("leaving")
+    sets = ["--set", "run.sim_time_s=2e-4", "--set", "seed=56", "--set", "output.progress_interval_s=0.1"]
+    job_id = submit(kerf, remote_server, FLUID, *sets)["job_id"]
+    wait_for(lambda: job(kerf, remote_server, job_id)["progress"]["steps"] > 0, what="the job to run")
+    assert worker.stop() == 0  # SIGTERM: the run stops, and its record, with a checkpoint, goes back
+    back = job(kerf, remote_server, job_id)
     assert back["state"] == "QUEUED" and back["attempts"] == 1, back
     assert "stopping; running jobs go back" in worker.log.read_text()
-    # The next worker takes it up again.
-    workers("next")
-    wait_for(lambda: job(kerf, remote_server, second)["attempts"] == 2, what="the job to be leased again")
-    assert kerf(remote_server, "cancel", second).returncode == 0
+
+    successor = workers("arriving")
+    done = json.loads(kerf(remote_server, "watch", job_id, "--json").stdout)
+    assert done["state"] == "SUCCEEDED", done
+    assert job(kerf, remote_server, job_id)["attempts"] == 2
+    assert "goes on from the checkpoint at t = " in successor.log.read_text()
+    # Resumed, to the bits of the run never stopped; its record holds the whole run from t = 0.
+    assert done["result"]["state_digest"] == digest_of(kerf_sim, FLUID, *sets)
+    record = tmp_path / "resumed.h5"
+    assert kerf(remote_server, "download", job_id, "--out", str(record)).returncode == 0
+    with h5py.File(record, "r") as f:
+        t = np.asarray(f["time_series/t"][()])
+    assert t[0] < 1e-6 and np.all(np.diff(t) > 0) and t[-1] == pytest.approx(2e-4, rel=1e-3)
 
 
 def test_a_worker_with_max_jobs_exits_after_them(remote_server, workers, kerf):

@@ -205,11 +205,23 @@ TEST(WorkerLease, AStoppedWorkersJobGoesBackToTheQueueForTheNext) {
   EXPECT_EQ(second->job.job_id(), submitted.job_id());
   EXPECT_EQ(second->job.attempts(), 2);
   EXPECT_EQ(second->job.worker(), "staying");
-  // Its record, with the checkpoint the stopped run wrote, is kept for the job's next run.
-  EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(f.dir) / "data" / "runs" /
-                                      record_file_name(submitted.job_id(), 1)));
+  // Its record, with the checkpoint the stopped run wrote, is where the next attempt goes on from.
+  const std::string first_record =
+      (std::filesystem::path(f.dir) / "data" / "runs" / record_file_name(submitted.job_id(), 1)).string();
+  EXPECT_EQ(f.manager.resume_record(second->lease_id), first_record);
+  const auto resume = f.manager.resume_point(second->job);
+  ASSERT_TRUE(resume.has_value());
+  EXPECT_EQ(resume->checkpoint.t, stopped.result.sim_time_s);
   EXPECT_EQ(f.manager.cancel(submitted.job_id()).state(), JobState::CANCELLED);
   EXPECT_FALSE(f.manager.lease("third").has_value());
+  EXPECT_EQ(refusal([&] { f.manager.resume_record(second->lease_id); }), ErrorKind::kFailedPrecondition);
+
+  // A job never run before has nothing to go on from.
+  f.manager.submit(fluid_job(3e-6, 9));
+  const auto fresh = f.manager.lease("fresh");
+  ASSERT_TRUE(fresh.has_value());
+  EXPECT_FALSE(f.manager.resume_point(fresh->job).has_value());
+  EXPECT_EQ(refusal([&] { f.manager.resume_record(fresh->lease_id); }), ErrorKind::kNotFound);
 }
 
 TEST(WorkerLease, ALostWorkersLeaseExpiresAndItsJobIsLeasedAgain) {
