@@ -99,6 +99,11 @@ void JobManager::shutdown() {
   work_ready_.notify_all();
   stopping_now_.notify_all();
   serve_lease_waiters();  // a stopping server answers every long poll with nothing
+  {
+    // Each remote worker hears "stop" in its next report and completes with its checkpoint.
+    std::unique_lock lock(mutex_);
+    lease_ended_.wait_for(lock, std::chrono::duration<double>(config_.stop_grace_s), [&] { return leases_.empty(); });
+  }
   for (std::thread& t : threads_) t.join();
   threads_.clear();
   std::lock_guard lock(mutex_);
@@ -245,6 +250,7 @@ std::optional<Job> JobManager::cancel(const std::string& job_id, CancelAnswer an
       // sends: the lease ends now, and the worker's next call is refused (it drops the run).
       leases_.erase(active->lease_id);
       active->lease_id.clear();
+      lease_ended_.notify_all();
     } else {
       active->job.set_state(JobState::CANCELLED);
       active->job.set_finished_unix_s(unix_now_s());

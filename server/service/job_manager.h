@@ -41,6 +41,9 @@ struct JobManagerConfig {
   std::uintmax_t max_record_bytes = 0;
   // A remote worker's lease not reported on for this long expires (its job is queued again).
   double lease_timeout_s = 30.0;
+  // How long a stopping server waits for its remote workers to hand their runs back (each is
+  // told to stop in its next report, and sends its record with a checkpoint).
+  double stop_grace_s = 10.0;
 };
 
 class JobManager {
@@ -53,7 +56,8 @@ class JobManager {
   // Takes up the jobs a previous server left queued or running, then starts the workers.
   void start();
   // Stops taking work, interrupts running jobs (each writes a checkpoint and goes back to the
-  // queue in the store), closes the live feeds, joins the workers. Idempotent.
+  // queue in the store; remote workers are given stop_grace_s to send theirs back), closes the
+  // live feeds, joins the workers. Idempotent.
   void shutdown();
 
   kerf::v1::Job submit(const kerf::v1::SubmitRequest& request);
@@ -203,6 +207,7 @@ class JobManager {
   std::map<std::string, std::string> leases_;              // lease id -> job id
   std::deque<LeaseWaiter> lease_waiters_;                  // long polls waiting for work, oldest first
   std::condition_variable stopping_now_;                   // wakes lease_watch_loop
+  std::condition_variable lease_ended_;                    // a stopping server waits on it
   long long next_seq_ = 0;
   bool stopping_ = false;
   bool started_ = false;

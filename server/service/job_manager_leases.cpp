@@ -156,6 +156,7 @@ Job JobManager::complete(const kerf::v1::CompleteRequest& request) {
     active = leased_locked(request.lease_id());
     leases_.erase(active->lease_id);
     active->lease_id.clear();
+    lease_ended_.notify_all();
     outcome.host = active->job.worker();
     outcome.record_path = record_path(active->job, active->job.attempts());
     job_id = active->job.job_id();

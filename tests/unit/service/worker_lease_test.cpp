@@ -48,6 +48,7 @@ JobManagerConfig remote_only(const std::string& dir, double lease_timeout_s = 30
   c.host = "server";
   c.checkpoint_interval_wall_s = 0.0;
   c.lease_timeout_s = lease_timeout_s;
+  c.stop_grace_s = 0.2;  // a test's lost worker would hold a stopping server for the default's 10 s
   return c;
 }
 
@@ -352,6 +353,46 @@ TEST(WorkerLease, AServerStoppedWithALeaseQueuesItsJobForTheNextServer) {
   ASSERT_TRUE(lease.has_value());
   EXPECT_EQ(lease->job.job_id(), id);
   EXPECT_EQ(lease->job.attempts(), 2);
+}
+
+TEST(WorkerLease, AStoppingServerTakesItsWorkersCheckpointsAndTheNextServerGoesOnFromThem) {
+  const std::string dir = fresh_dir("stop-grace");
+  std::string id;
+  double stopped_at = 0.0;
+  {
+    store::Store store(dir + "/kerf.db");
+    JobManagerConfig config = remote_only(dir);
+    config.stop_grace_s = 30.0;  // the worker below needs a report and an upload, well inside it
+    JobManager manager(store, config);
+    manager.start();
+    id = manager.submit(fluid_job(0.05)).job_id();
+    const auto lease = manager.lease("w");
+    ASSERT_TRUE(lease.has_value());
+    std::promise<Job> completed;
+    std::thread worker([&] {
+      const WorkerRun run = run_leased(manager, *lease, dir);  // told to stop by the stopping server
+      EXPECT_TRUE(run.told_to_stop);
+      stopped_at = run.result.sim_time_s;
+      upload_all(manager, lease->lease_id, run.record);
+      completed.set_value(manager.complete(completion(*lease, run)));
+    });
+    wait_for_state(manager, id, JobState::RUNNING);
+    while (manager.get(id).progress().steps() == 0) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    manager.shutdown();  // waits for the worker's Complete
+    worker.join();
+    EXPECT_EQ(completed.get_future().get().state(), JobState::QUEUED);
+    EXPECT_EQ(store.job(id)->state(), JobState::QUEUED);
+  }
+  store::Store store(dir + "/kerf.db");
+  JobManager next(store, remote_only(dir));
+  next.start();
+  const auto lease = next.lease("w");
+  ASSERT_TRUE(lease.has_value());
+  EXPECT_EQ(lease->job.attempts(), 2);
+  const auto resume = next.resume_point(lease->job);
+  ASSERT_TRUE(resume.has_value());
+  EXPECT_GT(stopped_at, 0.0);
+  EXPECT_EQ(resume->checkpoint.t, stopped_at);
 }
 
 }  // namespace
