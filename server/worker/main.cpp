@@ -1,10 +1,10 @@
 // kerf-worker --server HOST:PORT [--name NAME] [--scratch DIR] [--slots N] [--max-jobs N]: runs
 // a kerf-server's queued jobs on this machine. Each slot leases the next job, runs it with the
 // engine's run loop (the bits of a run on the server itself), reports its progress, uploads
-// its record and completes it, then asks again; an idle slot's request waits on the server
-// (a long poll), so that a job starts the moment it is submitted. SIGTERM
-// or SIGINT stop it: a running job stops, its record (with a checkpoint) goes to the server,
-// and the server queues it again.
+// its record and completes it, then asks again; an idle slot's request waits on the server (a
+// long poll), so that a job starts the moment it is submitted. SIGTERM or SIGINT stop it: a
+// running job stops, its record (with a checkpoint) goes to the server, and the server queues
+// it again, to go on from the checkpoint.
 #include <grpcpp/grpcpp.h>
 #include <unistd.h>
 
