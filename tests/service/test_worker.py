@@ -41,7 +41,9 @@ class Worker:
 
 @pytest.fixture
 def remote_server(make_server):
-    return make_server(workers=0, extra=["--worker-timeout", "1"]).start()
+    # A short timeout, so that a killed worker is noticed soon; not so short that a busy machine
+    # (the sanitizer build) delays a report past it.
+    return make_server(workers=0, extra=["--worker-timeout", "3"]).start()
 
 
 @pytest.fixture
@@ -124,7 +126,7 @@ def test_a_killed_workers_job_is_finished_by_another(remote_server, workers, ker
     sets = ["--set", "run.sim_time_s=2e-4", "--set", "seed=54", "--set", "output.progress_interval_s=0.1"]
     job_id = submit(kerf, remote_server, FLUID, *sets)["job_id"]
     wait_for(lambda: job(kerf, remote_server, job_id)["progress"]["steps"] > 0, what="the first worker's progress")
-    lost.kill()  # no goodbye: only the lease timeout (1 s) tells the server
+    lost.kill()  # no goodbye: only the lease timeout (3 s) tells the server
     wait_for(lambda: job(kerf, remote_server, job_id)["state"] == "QUEUED", what="the lease to expire")
     workers("rescuer")
     done = json.loads(kerf(remote_server, "watch", job_id, "--json").stdout)
