@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 
 #include "io/run_record.h"
 #include "measure/removal_rate.h"
@@ -191,6 +192,17 @@ void fill_result(RunResult& out, SceneRunState& run, const RemovalRateEstimator&
 }
 
 }  // namespace
+
+RunResult run_scene_or_start_over(const kerf::v1::Scene& resolved, RunControl& control) {
+  try {
+    return run_scene(resolved, control);
+  } catch (const std::invalid_argument&) {
+    if (control.resume_from.empty()) throw;
+    control.resume_from.clear();
+    control.resume_record.clear();
+    return run_scene(resolved, control);
+  }
+}
 
 RunResult run_scene(const kerf::v1::Scene& scene, const RunControl& control) {
   SceneRunState run(scene);

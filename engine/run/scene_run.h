@@ -93,6 +93,12 @@ struct RunResult {
 // build; a numerical failure is not thrown but reported in the result.
 RunResult run_scene(const kerf::v1::Scene& resolved, const RunControl& control);
 
+// run_scene, except that a checkpoint of another build (resume_from refused with
+// std::invalid_argument) is dropped, from `control` too, and the run starts over: what the
+// server and its remote workers do with a job's earlier attempt. Anything else is thrown as
+// run_scene throws it.
+RunResult run_scene_or_start_over(const kerf::v1::Scene& resolved, RunControl& control);
+
 // The result as the JSON object of `kerf-sim run --json` (architecture.md's contract).
 std::string result_json(const RunResult& result);
 

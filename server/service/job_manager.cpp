@@ -423,14 +423,7 @@ void JobManager::run_job(const std::shared_ptr<Active>& active) {
   outcome.record_path = control.record_path;
   outcome.host = config_.host;
   try {
-    RunResult result;
-    try {
-      result = run_scene(job.scene(), control);
-    } catch (const std::invalid_argument&) {
-      if (control.resume_from.empty()) throw;
-      control.resume_from.clear();  // a checkpoint of another build: start over
-      result = run_scene(job.scene(), control);
-    }
+    const RunResult result = run_scene_or_start_over(job.scene(), control);
     outcome.result = to_message(result);
     outcome.unstable_error = result.error;
   } catch (const std::exception& e) {

@@ -216,14 +216,7 @@ LeaseEnd run_lease(kerf::v1::WorkerService::Stub& stub, const kerf::v1::LeaseRes
     control.on_progress = [&](const RunProgress& p) { reporter.progress(p); };
     if (control.snapshot_interval_s > 0.0) control.on_snapshot = [&](const RunSnapshot& s) { reporter.snapshot(s); };
     try {
-      RunResult result;
-      try {
-        result = run_scene(job.scene(), control);
-      } catch (const std::invalid_argument&) {
-        if (control.resume_from.empty()) throw;
-        control.resume_from.clear();  // a checkpoint of another build: start over, as the server does
-        result = run_scene(job.scene(), control);
-      }
+      const RunResult result = run_scene_or_start_over(job.scene(), control);
       *completion.mutable_result() = server::to_message(result);
       completion.set_unstable_error(result.error);
     } catch (const std::exception& e) {

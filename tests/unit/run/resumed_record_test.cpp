@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 #include "fresh_record_path.h"
@@ -128,6 +129,25 @@ TEST(ResumedRecord, AnUnreadableEarlierRecordIsAWarningAndTheRecordStartsAtTheCh
   }
   const std::size_t after = static_cast<std::size_t>(std::floor((kSimTime - resumed_at) / kSampleInterval));
   EXPECT_LE(got.samples.size(), after + 3);
+}
+
+TEST(ResumedRecord, ACheckpointOfAnotherBuildIsDroppedAndTheRunStartsOver) {
+  RunControl plain;
+  const RunResult fresh = run_scene(scene(), plain);
+  RunControl control;
+  control.resume_from = {0x6b, 0x65, 0x72, 0x66, 0x00, 0x01};  // not a checkpoint this build reads
+  control.resume_record = fresh_path("elsewhere");
+  EXPECT_THROW(run_scene(scene(), control), std::invalid_argument);
+  const RunResult started_over = run_scene_or_start_over(scene(), control);
+  EXPECT_EQ(started_over.state_digest, fresh.state_digest);
+  EXPECT_EQ(started_over.sim_time_s, fresh.sim_time_s);
+  EXPECT_TRUE(control.resume_from.empty());
+  EXPECT_TRUE(control.resume_record.empty());
+  // With nothing to resume, the error is the run's own, as run_scene's.
+  kerf::v1::Scene broken = scene();
+  RunControl unwritable;
+  unwritable.record_path = "/nonexistent-dir/kerf/run.h5";
+  EXPECT_THROW(run_scene_or_start_over(broken, unwritable), std::runtime_error);
 }
 
 }  // namespace
