@@ -208,11 +208,14 @@ LeaseEnd run_lease(kerf::v1::WorkerService::Stub& stub, const kerf::v1::LeaseRes
                          (job.job_id() + "-" + std::to_string(job.attempts()) + ".h5")).string();
   control.snapshot_interval_s = job.snapshot_interval_s();
   const std::string resume_path = control.record_path + ".resume";
-  prepare_resume(stub, lease, resume_path, control);
   kerf::v1::CompleteRequest completion;
   completion.set_lease_id(lease.lease_id());
+  std::error_code ignored;
   {
+    // Reporting from the start: its heartbeats keep the lease while a large earlier record
+    // downloads, which reports nothing itself.
     Reporter reporter(stub, lease.lease_id(), lease.lease_timeout_s(), stopping, stop_run);
+    prepare_resume(stub, lease, resume_path, control);
     control.on_progress = [&](const RunProgress& p) { reporter.progress(p); };
     if (control.snapshot_interval_s > 0.0) control.on_snapshot = [&](const RunSnapshot& s) { reporter.snapshot(s); };
     try {
@@ -223,10 +226,9 @@ LeaseEnd run_lease(kerf::v1::WorkerService::Stub& stub, const kerf::v1::LeaseRes
       completion.set_failure(e.what());
     }
     reporter.finish();
-    std::error_code ignored;
     std::filesystem::remove(resume_path, ignored);
     if (reporter.lost()) {
-      std::filesystem::remove(control.record_path);
+      std::filesystem::remove(control.record_path, ignored);
       return {false, "", "the lease is no longer held: the job was cancelled, or given to another worker"};
     }
   }
@@ -235,7 +237,7 @@ LeaseEnd run_lease(kerf::v1::WorkerService::Stub& stub, const kerf::v1::LeaseRes
   if (completion.failure().empty() && std::filesystem::exists(control.record_path)) {
     const grpc::Status status = upload(stub, lease.lease_id(), control.record_path, sent);
     if (!status.ok()) {
-      std::filesystem::remove(control.record_path);
+      std::filesystem::remove(control.record_path, ignored);
       return {false, "", "the run record could not be uploaded: " + status.error_message()};
     }
   }
@@ -243,7 +245,6 @@ LeaseEnd run_lease(kerf::v1::WorkerService::Stub& stub, const kerf::v1::LeaseRes
   kerf::v1::CompleteResponse response;
   const grpc::Status status =
       with_retries([&](grpc::ClientContext& c) { return stub.Complete(&c, completion, &response); });
-  std::error_code ignored;
   std::filesystem::remove(control.record_path, ignored);
   if (!status.ok()) return {false, "", "the server did not take the result: " + status.error_message()};
   return {true, kerf::v1::JobState::Value_Name(response.job().state()),
