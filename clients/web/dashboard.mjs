@@ -141,6 +141,16 @@ export function niceTicks(lo, hi, count = 5) {
   return ticks;
 }
 
+// The plot area of a width x height chart inside `margin`, and the maps of data x and y (the
+// box) to it, y up.
+function plotMapping(box, width, height, margin) {
+  const plot = {left: margin.left, top: margin.top, width: width - margin.left - margin.right,
+    height: height - margin.top - margin.bottom};
+  const px = (x) => plot.left + ((x - box.x0) / (box.x1 - box.x0)) * plot.width;
+  const py = (y) => plot.top + ((box.y1 - y) / (box.y1 - box.y0)) * plot.height;
+  return {plot, px, py};
+}
+
 // The removal rate of the time-series JSON (/api/jobs/ID/time_series) as [{t, rate, stderr}]
 // (s, m/s); a rate not yet defined (null) is NaN.
 export function samplesFromTimeSeries(series) {
@@ -180,10 +190,7 @@ export function rateChart(samples, width, height, margin = {left: 80, right: 30,
   // A run that has removed nothing is drawn on a 1 nm/s axis (a rate's scale), not on 1 m/s.
   const yTicks = niceTicks(rateLow, rateHigh > rateLow ? rateHigh : rateLow + 1e-9, 4);
   const box = {x0: 0, x1: tEnd > 0 ? tEnd : xTicks.at(-1), y0: yTicks[0], y1: yTicks.at(-1)};
-  const plot = {left: margin.left, top: margin.top, width: width - margin.left - margin.right,
-    height: height - margin.top - margin.bottom};
-  const px = (t) => plot.left + ((t - box.x0) / (box.x1 - box.x0)) * plot.width;
-  const py = (v) => plot.top + ((box.y1 - v) / (box.y1 - box.y0)) * plot.height;
+  const {plot, px, py} = plotMapping(box, width, height, margin);
   const path = (pairs) => pairs.map(([x, y], k) => `${k ? "L" : "M"}${x.toFixed(2)} ${y.toFixed(2)}`).join(" ");
   const banded = points.filter((s) => errorOf(s) > 0);
   const band = banded.length < 2 ? "" : path([...banded.map((s) => [px(s.t), py(s.rate + s.stderr)]),
@@ -255,10 +262,7 @@ export function scatterChart(points, width, height, slope = null, margin = {left
   const yLow = Math.min(0, ...points.map((p) => p.y - p.err)), yHigh = Math.max(0, ...points.map((p) => p.y + p.err));
   const yTicks = niceTicks(yLow, yHigh, 4);
   const box = {x0: xTicks[0], x1: xTicks.at(-1), y0: yTicks[0], y1: yTicks.at(-1)};
-  const plot = {left: margin.left, top: margin.top, width: width - margin.left - margin.right,
-    height: height - margin.top - margin.bottom};
-  const px = (x) => plot.left + ((x - box.x0) / (box.x1 - box.x0)) * plot.width;
-  const py = (y) => plot.top + ((box.y1 - y) / (box.y1 - box.y0)) * plot.height;
+  const {plot, px, py} = plotMapping(box, width, height, margin);
   let line = "";
   if (slope !== null && Number.isFinite(slope)) {
     // From the origin to where y = k x leaves the box (at its right edge or its top).
@@ -305,6 +309,20 @@ function drawKerf(snapshot) {
   document.getElementById("snapshot-note").hidden = true;
 }
 
+// A chart's grid and tick labels: ticks are {at, label}, `at` in the picture's units.
+function axes(plot, xTicks, yTicks) {
+  const group = element("g", {class: "axes"});
+  for (const tick of xTicks) {
+    group.append(element("line", {class: "grid", x1: tick.at, x2: tick.at, y1: plot.top, y2: plot.top + plot.height}),
+      element("text", {x: tick.at, y: plot.top + plot.height + 20, "text-anchor": "middle"}, tick.label));
+  }
+  for (const tick of yTicks) {
+    group.append(element("line", {class: "grid", x1: plot.left, x2: plot.left + plot.width, y1: tick.at, y2: tick.at}),
+      element("text", {x: plot.left - 8, y: tick.at + 4, "text-anchor": "end"}, tick.label));
+  }
+  return group;
+}
+
 const CHART_HEIGHT = 260;
 
 // Draws the removal-rate curve; `source` says where it came from ("live": the progress
@@ -315,16 +333,7 @@ function drawRate(samples, source) {
   document.getElementById("rate-figure").hidden = !chart;
   if (!chart) return;
   const {plot, box} = chart;
-  const axes = element("g", {class: "axes"});
-  for (const tick of chart.xTicks) {
-    axes.append(element("line", {class: "grid", x1: tick.at, x2: tick.at, y1: plot.top, y2: plot.top + plot.height}),
-      element("text", {x: tick.at, y: plot.top + plot.height + 20, "text-anchor": "middle"}, tick.label));
-  }
-  for (const tick of chart.yTicks) {
-    axes.append(element("line", {class: "grid", x1: plot.left, x2: plot.left + plot.width, y1: tick.at, y2: tick.at}),
-      element("text", {x: plot.left - 8, y: tick.at + 4, "text-anchor": "end"}, tick.label));
-  }
-  view.replaceChildren(axes, element("path", {class: "band", d: chart.band}), element("path", {class: "rate", d: chart.line}));
+  view.replaceChildren(axes(plot, chart.xTicks, chart.yTicks), element("path", {class: "band", d: chart.band}), element("path", {class: "rate", d: chart.line}));
   Object.assign(view.dataset, {source, points: chart.points, rateLow: box.y0, rateHigh: box.y1,
     plotTop: plot.top, plotHeight: plot.height});
   document.getElementById("rate-caption").textContent = "removal rate so far against simulated time, " +
@@ -484,16 +493,8 @@ function drawResults() {
     return;
   }
   const {plot} = chart;
-  const axes = element("g", {class: "axes"});
-  for (const tick of chart.xTicks) {
-    axes.append(element("line", {class: "grid", x1: tick.at, x2: tick.at, y1: plot.top, y2: plot.top + plot.height}),
-      element("text", {x: tick.at, y: plot.top + plot.height + 20, "text-anchor": "middle"}, si(tick.value, xUnit).trim()));
-  }
-  for (const tick of chart.yTicks) {
-    axes.append(element("line", {class: "grid", x1: plot.left, x2: plot.left + plot.width, y1: tick.at, y2: tick.at}),
-      element("text", {x: plot.left - 8, y: tick.at + 4, "text-anchor": "end"}, si(tick.value, yUnit).trim()));
-  }
-  view.append(axes);
+  const labelled = (ticks, unit) => ticks.map((tick) => ({at: tick.at, label: si(tick.value, unit).trim()}));
+  view.append(axes(plot, labelled(chart.xTicks, xUnit), labelled(chart.yTicks, yUnit)));
   if (chart.line) view.append(element("path", {class: "fit", d: chart.line}));
   const grits = [...new Set(chart.dots.map((d) => d.grit))].sort();
   const colour = (g, part = 0) => GRIT_COLOURS[grits.indexOf(g) % GRIT_COLOURS.length][part];
