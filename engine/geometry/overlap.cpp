@@ -5,6 +5,7 @@
 #include "geometry/convex_clip.h"
 #include "geometry/separating_axis.h"
 #include "geometry/sutherland_hodgman.h"
+#include "geometry/wide_face_test.h"
 
 namespace kerf {
 
@@ -60,16 +61,10 @@ int widest_separating_face(std::span<const Vec2> a, std::span<const Vec2> b) {
   return least.depth < 0.0 ? least.face : -1;
 }
 
-// The whole cold path, inlined into both entry points (a call layer more cost the remembering
-// one 1 ns an overlapping pair).
-[[gnu::always_inline]] inline Overlap cold_overlap(const PlacedPolygon& a, const PlacedPolygon& b) {
+// From the clip on: a call of its own, so that the rejects before it run in a small function
+// (this one's stack frame and saved registers cost a rejected pair 1 ns).
+[[gnu::noinline]] Overlap clipped_overlap(const PlacedPolygon& a, const PlacedPolygon& b) {
   Overlap out;
-  if (!overlaps(a.box, b.box)) return out;
-  const auto va = a.polygon.vertices();
-  const auto vb = b.polygon.vertices();
-  out.stage = OverlapStage::kSeparatingAxis;
-  if (separated_along_centre_line(va, a.center, vb, b.center)) return out;
-
   const double extent = pair_extent(a.box, b.box);
   out.stage = OverlapStage::kClip;
   // Clip the smaller polygon by the larger: new vertices are interpolated along the clipped
@@ -99,30 +94,73 @@ int widest_separating_face(std::span<const Vec2> a, std::span<const Vec2> b) {
   return out;
 }
 
+// A pair found apart before the clip.
+Overlap apart_by(OverlapStage stage) {
+  Overlap out;
+  out.stage = stage;
+  return out;
+}
+
+// The scalar path: the centre line, then the clip. A call of its own too, so that the function
+// that calls the wide test keeps only the pair and the result across that call.
+[[gnu::noinline]] Overlap centre_line_then_clip(const PlacedPolygon& a, const PlacedPolygon& b) {
+  if (separated_along_centre_line(a.polygon.vertices(), a.center, b.polygon.vertices(), b.center)) {
+    return apart_by(OverlapStage::kSeparatingAxis);
+  }
+  return clipped_overlap(a, b);
+}
+
+// The whole cold path, inlined into both entry points. Each way out returns a prvalue, so that
+// the Overlap is built in the caller's slot.
+[[gnu::always_inline]] inline Overlap cold_overlap(const PlacedPolygon& a, const PlacedPolygon& b) {
+  if (!overlaps(a.box, b.box)) return apart_by(OverlapStage::kBoundingBox);
+  const auto va = a.polygon.vertices();
+  const auto vb = b.polygon.vertices();
+  const WideFaceTest face_test = wide_face_test(static_cast<int>(va.size()), static_cast<int>(vb.size()));
+  const FaceTestVerdict verdict =
+      face_test != nullptr ? face_test(va.data(), vb.data(), wide_face_margin(a.box, b.box)) : FaceTestVerdict::kUnsure;
+  if (verdict == FaceTestVerdict::kApart) return apart_by(OverlapStage::kSeparatingAxis);
+  // A pair that crosses every face cannot be apart along the centre line either (see
+  // wide_face_test.h): straight to the clip.
+  if (verdict == FaceTestVerdict::kCrossing) return clipped_overlap(a, b);
+  return centre_line_then_clip(a, b);
+}
+
 }  // namespace
 
 Overlap compute_overlap(const PlacedPolygon& a, const PlacedPolygon& b) { return cold_overlap(a, b); }
 
 namespace {
 
-// The two ways the remembering call ends, each returned whole (a prvalue, or one named result),
+// The ways the remembering call ends, each returned whole (a prvalue, or one named result),
 // so that the Overlap, which carries its polygon, is built in the caller's slot and never
 // copied: a copy costs more than the remembered face's test. The cold one is a call of its own,
 // so that the remembered path stays a small function.
-Overlap apart_along_a_face() {
-  Overlap out;
-  out.stage = OverlapStage::kSeparatingAxis;
-  return out;
-}
 
 [[gnu::noinline]] Overlap compute_and_remember(const PlacedPolygon& a, const PlacedPolygon& b,
                                                SeparationMemory& memory) {
   Overlap out = cold_overlap(a, b);
-  if (out.stage == OverlapStage::kBoundingBox) return out;
-  memory.face = out.kind == OverlapKind::kSeparate
-                    ? widest_separating_face(a.polygon.vertices(), b.polygon.vertices())
-                    : -1;
+  if (out.stage == OverlapStage::kBoundingBox) {
+    memory.forget_contact();  // a face may separate them again when the boxes next meet
+    return out;
+  }
+  memory.face = out.kind == OverlapKind::kSeparate ? widest_separating_face(a.polygon.vertices(), b.polygon.vertices())
+                : out.overlapping()                ? SeparationMemory::kInContact
+                                                   : -1;
   return out;
+}
+
+// A pair in contact at the last call, clipped straight away: what the cold path gives, as long
+// as the overlap is deeper than rounding. Every test before the clip in the cold path is then
+// sure to pass it on: an overlap of area A is at least A / (3R) deep along any direction (R
+// bounds every coordinate), far more than the centre line's rounding of ~4 eps R when A is
+// above 1024 eps R^2 (four times the wide test's band). A shallower one, or none, takes the
+// cold path, which answers for it.
+[[gnu::noinline]] Overlap clip_again(const PlacedPolygon& a, const PlacedPolygon& b, SeparationMemory& memory) {
+  Overlap out = clipped_overlap(a, b);
+  if (out.overlapping() && out.area > 4.0 * wide_face_margin(a.box, b.box)) return out;
+  memory.forget();
+  return compute_and_remember(a, b, memory);
 }
 
 }  // namespace
@@ -130,8 +168,9 @@ Overlap apart_along_a_face() {
 Overlap compute_overlap(const PlacedPolygon& a, const PlacedPolygon& b, SeparationMemory& memory) {
   if (memory.face >= 0 && overlaps(a.box, b.box) &&
       remembered_face_holds<false>(a.polygon.vertices(), {}, b.polygon.vertices(), {}, memory.face)) {
-    return apart_along_a_face();
+    return apart_by(OverlapStage::kSeparatingAxis);
   }
+  if (memory.face == SeparationMemory::kInContact && overlaps(a.box, b.box)) return clip_again(a, b, memory);
   return compute_and_remember(a, b, memory);
 }
 

@@ -59,7 +59,7 @@ void World::compute_contact_forces() {
       if (p.active) end_contact(p);
       continue;
     }
-    p.separation.forget();
+    p.separation.forget_face();
     const PlacedPolygon a{i_smaller ? rotated_shape_[i] : rotated_shape_[i].translated(ci), ci, box_i};
     const PlacedPolygon b{i_smaller ? rotated_shape_[j].translated(cj) : rotated_shape_[j], cj, box_j};
     const Overlap o = compute_overlap(a, b, p.separation);

@@ -27,14 +27,20 @@ void expect_same(const Overlap& with, const Overlap& without) {
   EXPECT_EQ(with.area, without.area);  // to the bit
   EXPECT_EQ(with.centroid, without.centroid);
   EXPECT_EQ(with.normal, without.normal);
+  EXPECT_EQ(with.tangent, without.tangent);
   EXPECT_EQ(with.normal_source, without.normal_source);
   EXPECT_EQ(with.crossing_count, without.crossing_count);
+  EXPECT_EQ(with.p1, without.p1);
+  EXPECT_EQ(with.p2, without.p2);
+  ASSERT_EQ(with.polygon.size(), without.polygon.size());
+  for (int k = 0; k < with.polygon.size(); ++k) EXPECT_EQ(with.polygon[k], without.polygon[k]);
 }
 
 TEST(SeparationMemory, SameAnswerWithFreshWarmOrStaleMemory) {
   std::mt19937_64 rng(21);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::uniform_int_distribution<int> any_face(-1, 40);  // includes faces no polygon has
+  // Includes faces no polygon has, and a contact that is not one.
+  std::uniform_int_distribution<int> any_face(SeparationMemory::kInContact, 40);
   int apart_with_boxes = 0, remembered_hits = 0;
   for (int trial = 0; trial < 4000; ++trial) {
     const ConvexPolygon a = testing::random_convex_polygon(rng, {0, 0}, 1.0);
@@ -61,7 +67,9 @@ TEST(SeparationMemory, SameAnswerWithFreshWarmOrStaleMemory) {
       }
       remembered_hits += again.stage == OverlapStage::kSeparatingAxis;
     } else if (plain.stage != OverlapStage::kBoundingBox) {
-      EXPECT_EQ(fresh.face, -1);  // touching or overlapping: nothing to remember
+      // Overlapping: a contact, which the next call clips straight away; touching: nothing.
+      EXPECT_EQ(fresh.face, plain.overlapping() ? SeparationMemory::kInContact : -1);
+      EXPECT_EQ(warm.face, fresh.face);
     }
     if (HasFailure()) FAIL() << "trial " << trial;
   }
@@ -83,7 +91,42 @@ TEST(SeparationMemory, AFaceThatNoLongerSeparatesIsForgotten) {
               0.7 * std::sqrt(3.0) / 2 + 0.35 - std::sqrt(3.0) / 2, 1e-12);
   const Overlap pressed = compute_overlap(PlacedPolygon::from(square), PlacedPolygon::from(regular_polygon(6, 1.0, {1.4, 1.4})), memory);
   EXPECT_TRUE(pressed.overlapping());
-  EXPECT_EQ(memory.face, -1);
+  EXPECT_EQ(memory.face, SeparationMemory::kInContact);
+  // Let go again: the remembered contact is clipped, found to be none, and the cold path gives
+  // the answer, with the face to remember.
+  const Overlap released = compute_overlap(PlacedPolygon::from(square), PlacedPolygon::from(regular_polygon(6, 1.0, {1.7, 1.7})), memory);
+  EXPECT_EQ(released.kind, OverlapKind::kSeparate);
+  EXPECT_EQ(released.stage, OverlapStage::kSeparatingAxis);
+  EXPECT_EQ(memory.face, 4 + 3);
+}
+
+// A remembered contact goes straight to the clip only when the overlap it finds is deeper than
+// rounding could hide from the tests before the clip; a shallower one, down to an overlap of a
+// few ulps, takes the cold path, so that the answer is the cold one in both.
+TEST(SeparationMemory, ARememberedContactAgreesWithTheColdPathDownToAnUlpDeep) {
+  const ConvexPolygon square = testing::square({0, 0}, 2);  // edges at +-1
+  int shallow = 0;
+  for (const double depth : {1e-1, 1e-6, 1e-12, 1e-14, 1e-15, 4e-16, 2e-16, 0.0, -2e-16, -1e-12}) {
+    // A triangle pressing its apex into the square's right edge by `depth`.
+    const ConvexPolygon apex = ConvexPolygon::trusted(std::vector<Vec2>{{1.0 - depth, 0.0}, {2.0, -0.5}, {2.0, 0.5}});
+    const PlacedPolygon pa = PlacedPolygon::from(square), pb = PlacedPolygon::from(apex);
+    const Overlap plain = compute_overlap(pa, pb);
+    SeparationMemory contact{SeparationMemory::kInContact};
+    const Overlap remembered = compute_overlap(pa, pb, contact);
+    expect_same(remembered, plain);
+    if (plain.overlapping()) {
+      EXPECT_EQ(contact.face, SeparationMemory::kInContact);
+    } else if (plain.stage == OverlapStage::kBoundingBox) {
+      EXPECT_EQ(contact.face, -1);  // let go so far that the boxes are apart: no contact, no face
+    } else if (plain.kind == OverlapKind::kSeparate) {
+      EXPECT_GE(contact.face, 0);  // the face that keeps them apart
+    } else {
+      EXPECT_EQ(contact.face, -1);  // a touch
+    }
+    shallow += plain.overlapping() && plain.area < 1e-20;
+    if (HasFailure()) FAIL() << "depth " << depth;
+  }
+  EXPECT_GE(shallow, 2);  // the cases below the band were reached
 }
 
 // The world holds each shape in its own frame and asks remembered_face_separates with the offsets

@@ -1,0 +1,61 @@
+// The separating-axis test over every face of both polygons at once, in AVX-512 lanes: the cold
+// reject of a pair whose boxes overlap (BM_RejectPair), where the centre line alone settles
+// only 72 % of the pairs and the clip's side table the rest at several times the cost.
+//
+// A face of one polygon separates the pair if every vertex of the other lies strictly outside
+// its line. The lanes hold one polygon's faces (up to 8; a smaller polygon repeats its first
+// ones), and each vertex of the other is tested against all of them in two fused
+// multiply-adds. Fused operations round differently from the rest of the kernel, so the test
+// decides only outside a band of rounding around zero and leaves the pairs in it to the
+// scalar path (centre line, then clip), which then answers as it always has. Whichever path a
+// pair takes, compute_overlap's answer is the same to the bit: on a machine without AVX-512,
+// or for a polygon of more than 8 vertices, there is simply no wide test.
+#pragma once
+
+#include <algorithm>
+#include <limits>
+
+#include "geometry/aabb.h"
+#include "geometry/vec2.h"
+
+namespace kerf {
+
+enum class FaceTestVerdict {
+  kApart,     // a face separates them, by more than rounding could move
+  kCrossing,  // no face does: every face has a vertex of the other inside it by more than rounding
+  kUnsure,    // within rounding of one of the two: the scalar path decides
+};
+
+// a and b: the vertices of two convex counter-clockwise polygons; margin from wide_face_margin.
+using WideFaceTest = FaceTestVerdict (*)(const Vec2* a, const Vec2* b, double margin);
+
+namespace detail {
+inline constexpr int kWideMinVertices = 3, kWideMaxVertices = 8;
+inline constexpr int kWideCounts = kWideMaxVertices - kWideMinVertices + 1;
+// One test per pair of vertex counts; all null until start-up has found AVX-512 on this CPU
+// (a call before that finds null and takes the scalar path, which is as right).
+extern WideFaceTest wide_face_tests[kWideCounts][kWideCounts];
+}  // namespace detail
+
+// The test for polygons of n and m vertices, or null: no AVX-512 here, or a count above 8.
+inline WideFaceTest wide_face_test(int n, int m) {
+  const unsigned i = static_cast<unsigned>(n - detail::kWideMinVertices);
+  const unsigned j = static_cast<unsigned>(m - detail::kWideMinVertices);
+  return i < detail::kWideCounts && j < detail::kWideCounts ? detail::wide_face_tests[i][j] : nullptr;
+}
+
+// The band of rounding for polygons inside these boxes: 256 eps R^2, R the largest coordinate
+// magnitude of either box. A side value (the cross product of an edge, at most 4R long in
+// |x|+|y|, with a vertex offset) is off by at most ~5 eps R |edge| in the fused form and ~3 eps
+// R |edge| in the kernel's; and a pair the centre line separates within its rounding has a
+// face along which it overlaps by at most ~16 eps R^2 (the least overlap of two convex
+// polygons is along a face normal). So a verdict outside the band is the scalar path's too.
+inline double wide_face_margin(const Aabb& a, const Aabb& b) {
+  // max(|lo|, |hi|) is max(-lo, hi), as lo <= hi; a tree of maxima, as this is on every cold pair's path.
+  const double ra = std::max(std::max(-a.lo.x, a.hi.x), std::max(-a.lo.y, a.hi.y));
+  const double rb = std::max(std::max(-b.lo.x, b.hi.x), std::max(-b.lo.y, b.hi.y));
+  const double r = std::max(ra, rb);
+  return 256.0 * std::numeric_limits<double>::epsilon() * r * r;
+}
+
+}  // namespace kerf

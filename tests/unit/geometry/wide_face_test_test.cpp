@@ -1,0 +1,175 @@
+// The wide face test: its verdicts, against the scalar separating-axis tests, and compute_overlap
+// with it against compute_overlap without it, to the bit.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "geometry/separating_axis.h"
+#include "geometry/wide_face_test.h"
+#include "polygon_fixtures.h"
+
+namespace kerf {
+namespace {
+
+constexpr int kMaxWide = detail::kWideMaxVertices;
+
+bool this_cpu_has_the_wide_test() {
+#if defined(__x86_64__)
+  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("fma");
+#else
+  return false;
+#endif
+}
+
+// The scalar path, for as long as it lives: the tests' table taken away, as on a CPU without AVX-512.
+class WithoutWideTest {
+ public:
+  WithoutWideTest() {
+    std::memcpy(saved_, detail::wide_face_tests, sizeof saved_);
+    std::memset(detail::wide_face_tests, 0, sizeof saved_);
+  }
+  ~WithoutWideTest() { std::memcpy(detail::wide_face_tests, saved_, sizeof saved_); }
+  WithoutWideTest(const WithoutWideTest&) = delete;
+  WithoutWideTest& operator=(const WithoutWideTest&) = delete;
+
+ private:
+  WideFaceTest saved_[detail::kWideCounts][detail::kWideCounts];
+};
+
+FaceTestVerdict verdict(const ConvexPolygon& a, const ConvexPolygon& b) {
+  const WideFaceTest test = wide_face_test(a.size(), b.size());
+  const PlacedPolygon pa = PlacedPolygon::from(a), pb = PlacedPolygon::from(b);
+  return test(a.vertices().data(), b.vertices().data(), wide_face_margin(pa.box, pb.box));
+}
+
+void expect_same_overlap(const Overlap& with, const Overlap& without) {
+  EXPECT_EQ(with.kind, without.kind);
+  EXPECT_EQ(with.area, without.area);
+  EXPECT_EQ(with.centroid, without.centroid);
+  EXPECT_EQ(with.normal, without.normal);
+  EXPECT_EQ(with.tangent, without.tangent);
+  EXPECT_EQ(with.normal_source, without.normal_source);
+  EXPECT_EQ(with.crossing_count, without.crossing_count);
+  EXPECT_EQ(with.p1, without.p1);
+  EXPECT_EQ(with.p2, without.p2);
+  ASSERT_EQ(with.polygon.size(), without.polygon.size());
+  for (int k = 0; k < with.polygon.size(); ++k) EXPECT_EQ(with.polygon[k], without.polygon[k]);
+  // A pair the wide test settles skips the clip that the scalar path may have needed; nothing else moves.
+  if (with.stage != without.stage) {
+    EXPECT_EQ(with.stage, OverlapStage::kSeparatingAxis);
+    EXPECT_EQ(without.stage, OverlapStage::kClip);
+  }
+}
+
+TEST(WideFaceTest, IsThereForThreeToEightVerticesOnACpuWithAvx512) {
+  if (!this_cpu_has_the_wide_test()) GTEST_SKIP() << "no AVX-512 here: the scalar path runs alone";
+  for (int n = 3; n <= kMaxWide; ++n) {
+    for (int m = 3; m <= kMaxWide; ++m) EXPECT_NE(wide_face_test(n, m), nullptr) << n << " " << m;
+  }
+  for (const int other : {0, 2, kMaxWide + 1, kMaxPolygonVertices}) {
+    EXPECT_EQ(wide_face_test(other, 4), nullptr) << other;
+    EXPECT_EQ(wide_face_test(4, other), nullptr) << other;
+  }
+}
+
+// Random pairs of 3- to 8-gons, near each other or pressed together: each verdict is the scalar
+// test's, and kUnsure comes only from pairs within rounding of touching.
+TEST(WideFaceTest, VerdictsAreTheScalarTestsAndUnsureOnlyWithinRounding) {
+  if (!this_cpu_has_the_wide_test()) GTEST_SKIP() << "no AVX-512 here";
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int apart = 0, crossing = 0, unsure = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const ConvexPolygon a = testing::random_convex_polygon(rng, {0, 0}, 1.0, kMaxWide);
+    const ConvexPolygon b = testing::random_convex_polygon(rng, {2.0 * u(rng), 2.0 * u(rng)}, 1.0, kMaxWide);
+    const bool scalar_apart = separated_on_any_face_axis(a.vertices(), b.vertices());
+    switch (verdict(a, b)) {
+      case FaceTestVerdict::kApart:
+        ++apart;
+        EXPECT_TRUE(scalar_apart) << "trial " << trial;
+        break;
+      case FaceTestVerdict::kCrossing:
+        ++crossing;
+        EXPECT_FALSE(scalar_apart) << "trial " << trial;
+        EXPECT_FALSE(separated_along_centre_line(a.vertices(), centroid(a.vertices()), b.vertices(),
+                                                 centroid(b.vertices())))
+            << "trial " << trial;
+        break;
+      case FaceTestVerdict::kUnsure: {
+        ++unsure;
+        const double depth = least_overlap_face(a.vertices(), b.vertices()).depth;
+        EXPECT_LT(std::abs(depth), 1e-12) << "trial " << trial;
+        break;
+      }
+    }
+    if (HasFailure()) FAIL() << "trial " << trial;
+  }
+  EXPECT_GT(apart, 3000);
+  EXPECT_GT(crossing, 3000);
+  EXPECT_LE(unsure, 2);  // random pairs are almost never within rounding of touching
+}
+
+// Along a face, from a gap to an overlap, through every ulp near contact: the verdict never
+// contradicts the geometry, and is sure again a little way off.
+TEST(WideFaceTest, NearContactIsLeftToTheScalarPath) {
+  if (!this_cpu_has_the_wide_test()) GTEST_SKIP() << "no AVX-512 here";
+  const ConvexPolygon square = testing::square({0, 0}, 2);
+  const ConvexPolygon hexagon = regular_polygon(6, 1.0, {0, 0});  // a vertex at (1, 0)
+  for (const double gap : {1e-6, 1e-12}) {
+    EXPECT_EQ(verdict(square, hexagon.translated({2.0 + gap, 0.3})), FaceTestVerdict::kApart) << gap;
+    EXPECT_EQ(verdict(square, hexagon.translated({2.0 - gap, 0.3})), FaceTestVerdict::kCrossing) << gap;
+  }
+  for (int ulps = -8; ulps <= 8; ++ulps) {
+    const double x = 2.0 + ulps * 4.440892098500626e-16;  // ulp of 2
+    EXPECT_EQ(verdict(square, hexagon.translated({x, 0.3})), FaceTestVerdict::kUnsure) << ulps;
+  }
+  // The same at the scale of a grain, 10 um, far from the frame's origin (1 mm).
+  const double s = 1e-5;
+  const ConvexPolygon small_square = testing::square({1e-3, 0}, 2 * s);
+  const ConvexPolygon small_hexagon = regular_polygon(6, s, {1e-3 + 2 * s, 0.3 * s});
+  EXPECT_EQ(verdict(small_square, small_hexagon), FaceTestVerdict::kUnsure);
+  EXPECT_EQ(verdict(small_square, small_hexagon.translated({1e-9 * s, 0})), FaceTestVerdict::kApart);
+  EXPECT_EQ(verdict(small_square, small_hexagon.translated({-1e-9 * s, 0})), FaceTestVerdict::kCrossing);
+}
+
+// compute_overlap gives the same, to the bit, with the wide test and without it: on random
+// pairs of every size, pairs of very different size, corners pressed to an ulp, the degenerate
+// cases, and polygons past eight vertices (which only the scalar path takes).
+TEST(WideFaceTest, ComputeOverlapIsTheSameWithAndWithoutIt) {
+  std::mt19937_64 rng(32);
+  std::vector<testing::PolygonPair> pairs;
+  for (int k = 0; k < 3000; ++k) pairs.push_back(testing::random_nearby_pair(rng));
+  for (int k = 0; k < 500; ++k) pairs.push_back(testing::small_grain_at_large_edge(rng));
+  for (const double depth : {1e-3, 1e-9, 1e-15, 0.0, -1e-15, -1e-9}) {
+    for (int k = 0; k < 100; ++k) pairs.push_back(testing::corners_pressed(rng, depth));
+  }
+  const ConvexPolygon square = testing::square({0, 0}, 2);
+  pairs.push_back({square, testing::square({2, 0}, 2)});          // a shared edge
+  pairs.push_back({square, testing::square({2, 0.5}, 2)});        // part of one
+  pairs.push_back({square, square});                              // identical
+  pairs.push_back({square, regular_polygon(6, 1.0, {2, 0})});     // a vertex on an edge
+  pairs.push_back({square, regular_polygon(5, 0.1, {0.2, 0})});   // one inside the other
+  pairs.push_back({square, regular_polygon(16, 0.5, {1.2, 0})});  // sixteen vertices
+  int settled_wide = 0;
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    const PlacedPolygon a = PlacedPolygon::from(pairs[k].a), b = PlacedPolygon::from(pairs[k].b);
+    const Overlap with = compute_overlap(a, b);
+    Overlap without;
+    {
+      const WithoutWideTest scalar;
+      without = compute_overlap(a, b);
+    }
+    expect_same_overlap(with, without);
+    settled_wide += with.stage != without.stage;
+    if (HasFailure()) FAIL() << "pair " << k;
+  }
+  if (this_cpu_has_the_wide_test()) {
+    EXPECT_GT(settled_wide, 100);  // the clip skipped, for pairs the centre line misses
+  }
+}
+
+}  // namespace
+}  // namespace kerf
