@@ -1,15 +1,18 @@
 // ns per call of the overlap kernel: an overlapping pair, a pair whose boxes overlap but
 // whose polygons do not, and a pair rejected by its boxes alone; the first two cold (no
-// memory of the pair) and as the engine calls them (with the pair's SeparationMemory). Inputs are drawn once
+// memory of the pair), as the engine calls them (with the pair's SeparationMemory), and by the
+// scalar path alone (no wide face test, as on a CPU without AVX-512). Inputs are drawn once
 // (fixed seed) and cycled, so the branch predictor sees a realistic mix.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <random>
 #include <vector>
 
 #include "geometry/overlap.h"
+#include "geometry/wide_face_test.h"
 
 namespace kerf {
 namespace {
@@ -81,17 +84,31 @@ void run_remembered(benchmark::State& state, PairKind kind) {
   }
 }
 
+// The scalar path alone, as on a CPU without AVX-512: the wide face test's table emptied for the
+// benchmark's length.
+void run_scalar(benchmark::State& state, PairKind kind) {
+  WideFaceTest saved[detail::kWideCounts][detail::kWideCounts];
+  std::memcpy(saved, detail::wide_face_tests, sizeof saved);
+  std::memset(detail::wide_face_tests, 0, sizeof saved);
+  run(state, kind);
+  std::memcpy(detail::wide_face_tests, saved, sizeof saved);
+}
+
 void BM_OverlapPair(benchmark::State& state) { run(state, PairKind::kOverlapping); }
 void BM_RejectPair(benchmark::State& state) { run(state, PairKind::kBoxesOnly); }
 void BM_RejectBox(benchmark::State& state) { run(state, PairKind::kBoxRejected); }
 void BM_OverlapPairRemembered(benchmark::State& state) { run_remembered(state, PairKind::kOverlapping); }
 void BM_RejectPairRemembered(benchmark::State& state) { run_remembered(state, PairKind::kBoxesOnly); }
+void BM_OverlapPairScalar(benchmark::State& state) { run_scalar(state, PairKind::kOverlapping); }
+void BM_RejectPairScalar(benchmark::State& state) { run_scalar(state, PairKind::kBoxesOnly); }
 
 BENCHMARK(BM_OverlapPair);
 BENCHMARK(BM_RejectPair);
 BENCHMARK(BM_RejectBox);
 BENCHMARK(BM_OverlapPairRemembered);
 BENCHMARK(BM_RejectPairRemembered);
+BENCHMARK(BM_OverlapPairScalar);
+BENCHMARK(BM_RejectPairScalar);
 
 }  // namespace
 }  // namespace kerf
