@@ -1,9 +1,6 @@
 #include "geometry/wide_face_test.h"
 
-#include <algorithm>
 #include <array>
-#include <cmath>
-#include <limits>
 #include <utility>
 
 #if defined(__x86_64__)
@@ -98,7 +95,7 @@ void fill(std::integer_sequence<int, I...>) {
   ((detail::wide_face_tests[I / k][I % k] = &face_test<lo + I / k, lo + I % k>), ...);
 }
 
-// At start-up, on a CPU that has them.
+// Fills the table at start-up, on a CPU that has AVX-512F and FMA (every one with AVX-512 has).
 const bool wide_face_tests_ready = [] {
   if (!__builtin_cpu_supports("avx512f") || !__builtin_cpu_supports("fma")) return false;
   fill(std::make_integer_sequence<int, detail::kWideCounts * detail::kWideCounts>{});
@@ -107,6 +104,7 @@ const bool wide_face_tests_ready = [] {
 
 }  // namespace
 
+#undef KERF_AVX512
 #endif  // KERF_WIDE_FACE_TEST
 
 }  // namespace kerf

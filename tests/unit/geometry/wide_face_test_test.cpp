@@ -18,7 +18,7 @@ constexpr int kMaxWide = detail::kWideMaxVertices;
 
 bool this_cpu_has_the_wide_test() {
 #if defined(__x86_64__)
-  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("fma");
+  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("fma");  // what start-up asks
 #else
   return false;
 #endif
