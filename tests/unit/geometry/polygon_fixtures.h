@@ -1,6 +1,8 @@
 // Polygons the geometry tests build, and an independent slow overlap reference.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -23,6 +25,22 @@ inline ConvexPolygon square(Vec2 center, double side) {
 
 inline Overlap overlap_of(const ConvexPolygon& a, const ConvexPolygon& b) {
   return compute_overlap(PlacedPolygon::from(a), PlacedPolygon::from(b));
+}
+
+// Two answers of compute_overlap equal to the bit: everything the caller reads (the stage only
+// says which test settled the pair, and a faster path may settle it sooner).
+inline void expect_same_answer(const Overlap& one, const Overlap& other) {
+  EXPECT_EQ(one.kind, other.kind);
+  EXPECT_EQ(one.area, other.area);
+  EXPECT_EQ(one.centroid, other.centroid);
+  EXPECT_EQ(one.normal, other.normal);
+  EXPECT_EQ(one.tangent, other.tangent);
+  EXPECT_EQ(one.normal_source, other.normal_source);
+  EXPECT_EQ(one.crossing_count, other.crossing_count);
+  EXPECT_EQ(one.p1, other.p1);
+  EXPECT_EQ(one.p2, other.p2);
+  ASSERT_EQ(one.polygon.size(), other.polygon.size());
+  for (int k = 0; k < one.polygon.size(); ++k) EXPECT_EQ(one.polygon[k], other.polygon[k]);
 }
 
 // Convex hull (Andrew's monotone chain), counter-clockwise, strictly convex.

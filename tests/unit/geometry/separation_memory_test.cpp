@@ -22,19 +22,7 @@ double remembered_margin(const ConvexPolygon& a, const ConvexPolygon& b, int fac
   return face < a.size() ? face_margin(a, face, b) : face_margin(b, face - a.size(), a);
 }
 
-void expect_same(const Overlap& with, const Overlap& without) {
-  EXPECT_EQ(with.kind, without.kind);
-  EXPECT_EQ(with.area, without.area);  // to the bit
-  EXPECT_EQ(with.centroid, without.centroid);
-  EXPECT_EQ(with.normal, without.normal);
-  EXPECT_EQ(with.tangent, without.tangent);
-  EXPECT_EQ(with.normal_source, without.normal_source);
-  EXPECT_EQ(with.crossing_count, without.crossing_count);
-  EXPECT_EQ(with.p1, without.p1);
-  EXPECT_EQ(with.p2, without.p2);
-  ASSERT_EQ(with.polygon.size(), without.polygon.size());
-  for (int k = 0; k < with.polygon.size(); ++k) EXPECT_EQ(with.polygon[k], without.polygon[k]);
-}
+void expect_same(const Overlap& with, const Overlap& without) { testing::expect_same_answer(with, without); }
 
 TEST(SeparationMemory, SameAnswerWithFreshWarmOrStaleMemory) {
   std::mt19937_64 rng(21);

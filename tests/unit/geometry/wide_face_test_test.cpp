@@ -46,17 +46,7 @@ FaceTestVerdict verdict(const ConvexPolygon& a, const ConvexPolygon& b) {
 }
 
 void expect_same_overlap(const Overlap& with, const Overlap& without) {
-  EXPECT_EQ(with.kind, without.kind);
-  EXPECT_EQ(with.area, without.area);
-  EXPECT_EQ(with.centroid, without.centroid);
-  EXPECT_EQ(with.normal, without.normal);
-  EXPECT_EQ(with.tangent, without.tangent);
-  EXPECT_EQ(with.normal_source, without.normal_source);
-  EXPECT_EQ(with.crossing_count, without.crossing_count);
-  EXPECT_EQ(with.p1, without.p1);
-  EXPECT_EQ(with.p2, without.p2);
-  ASSERT_EQ(with.polygon.size(), without.polygon.size());
-  for (int k = 0; k < with.polygon.size(); ++k) EXPECT_EQ(with.polygon[k], without.polygon[k]);
+  testing::expect_same_answer(with, without);
   // A pair the wide test settles skips the clip that the scalar path may have needed; nothing else moves.
   if (with.stage != without.stage) {
     EXPECT_EQ(with.stage, OverlapStage::kSeparatingAxis);
