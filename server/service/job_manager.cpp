@@ -83,6 +83,7 @@ void JobManager::start() {
       admit_locked(job);
     }
   }
+  remove_partial_uploads();
   prune_records();  // a restart with a smaller budget; the jobs to resume are active, so kept
   std::lock_guard lock(mutex_);
   for (int w = 0; w < config_.workers; ++w) threads_.emplace_back([this] { worker_loop(); });
@@ -548,6 +549,20 @@ void JobManager::remove_earlier_attempts(const Job& job) {
     std::error_code ignored;  // none there (a run that died before writing): nothing to do
     std::filesystem::remove(record_path(job, attempt), ignored);
   }
+}
+
+void JobManager::remove_partial_uploads() {
+  // No lease outlives its server, so every upload still in pieces at start-up is one that an
+  // earlier server, stopped or killed in mid-upload, will never finish: its worker sends the
+  // whole record again to whichever server leases it the job next.
+  std::error_code error;
+  int removed = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(runs_dir(), error)) {
+    if (entry.path().extension() != ".part") continue;
+    std::error_code ignored;
+    removed += std::filesystem::remove(entry.path(), ignored) ? 1 : 0;
+  }
+  if (removed > 0) std::fprintf(stderr, "kerf-server: removed %d unfinished record upload(s) of an earlier server\n", removed);
 }
 
 void JobManager::prune_records() {

@@ -194,6 +194,7 @@ class JobManager {
   void remove_earlier_attempts(const kerf::v1::Job& job);
   // Deletes the oldest records of finished work while <data-dir>/runs is over its budget.
   void prune_records();
+  void remove_partial_uploads();  // at start-up: what an earlier server left in mid-upload
   kerf::v1::Job finished_job(const std::string& job_id);  // from the store; kNotFound
   std::optional<store::ResultRecord> stored_result(const kerf::v1::Job& job);  // a succeeded one
 

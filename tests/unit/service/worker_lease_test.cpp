@@ -4,12 +4,14 @@
 // broken uploads and a server restart leave every job accounted for.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <future>
 #include <iterator>
 #include <thread>
+#include <vector>
 
 #include "run/scene_run.h"
 #include "scene_spec/scene_file.h"
@@ -333,6 +335,7 @@ TEST(WorkerLease, AWorkerThatLeftWhileWaitingIsPassedOverAndAStopAnswersEveryPol
   EXPECT_FALSE(last.future.get().has_value());
 }
 
+// ... and the next server removes the upload the first left in pieces, and nothing else.
 TEST(WorkerLease, AServerStoppedWithALeaseQueuesItsJobForTheNextServer) {
   const std::string dir = fresh_dir("restart");
   std::string id;
@@ -341,14 +344,29 @@ TEST(WorkerLease, AServerStoppedWithALeaseQueuesItsJobForTheNextServer) {
     JobManager manager(store, remote_only(dir));
     manager.start();
     id = manager.submit(fluid_job(3e-6)).job_id();
-    ASSERT_TRUE(manager.lease("w").has_value());
+    const auto lease = manager.lease("w");
+    ASSERT_TRUE(lease.has_value());
+    EXPECT_EQ(manager.upload(lease->lease_id, 0, "the first piece of a record"), 27);  // and no more
     manager.shutdown();
     EXPECT_FALSE(manager.lease("w").has_value());  // a stopping server leases nothing
     EXPECT_EQ(store.job(id)->state(), JobState::QUEUED);
   }
+  const auto files_in_runs = [&] {
+    std::vector<std::string> names;
+    for (const auto& entry : std::filesystem::directory_iterator(dir + "/data/runs")) {
+      names.push_back(entry.path().filename().string());
+    }
+    std::sort(names.begin(), names.end());
+    return names;
+  };
+  const std::vector<std::string> before = files_in_runs();
+  ASSERT_EQ(before.size(), 1u);
+  EXPECT_EQ(std::filesystem::path(before[0]).extension(), ".part");  // the upload it never finished
+  std::ofstream(dir + "/data/runs/" + record_file_name("job-other", 1)) << "a record";  // kept
   store::Store store(dir + "/kerf.db");
   JobManager next(store, remote_only(dir));
   next.start();
+  EXPECT_EQ(files_in_runs(), std::vector<std::string>{record_file_name("job-other", 1)});
   const auto lease = next.lease("w");
   ASSERT_TRUE(lease.has_value());
   EXPECT_EQ(lease->job.job_id(), id);
