@@ -72,9 +72,17 @@ TEST(WideFaceTest, VerdictsAreTheScalarTestsAndUnsureOnlyWithinRounding) {
   std::mt19937_64 rng(31);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   int apart = 0, crossing = 0, unsure = 0;
-  for (int trial = 0; trial < 20000; ++trial) {
-    const ConvexPolygon a = testing::random_convex_polygon(rng, {0, 0}, 1.0, kMaxWide);
-    const ConvexPolygon b = testing::random_convex_polygon(rng, {2.0 * u(rng), 2.0 * u(rng)}, 1.0, kMaxWide);
+  int near_contact = 0;
+  for (int trial = 0; trial < 24000; ++trial) {
+    // The last 4000: two corners pressed together or held apart by about an ulp.
+    ConvexPolygon a = testing::random_convex_polygon(rng, {0, 0}, 1.0, kMaxWide);
+    ConvexPolygon b = testing::random_convex_polygon(rng, {2.0 * u(rng), 2.0 * u(rng)}, 1.0, kMaxWide);
+    if (trial >= 20000) {
+      const testing::PolygonPair pressed = testing::corners_pressed(rng, 2e-16 * u(rng));
+      if (pressed.a.size() > kMaxWide || pressed.b.size() > kMaxWide) continue;
+      a = pressed.a, b = pressed.b;
+      ++near_contact;
+    }
     const bool scalar_apart = separated_on_any_face_axis(a.vertices(), b.vertices());
     switch (verdict(a, b)) {
       case FaceTestVerdict::kApart:
@@ -89,9 +97,17 @@ TEST(WideFaceTest, VerdictsAreTheScalarTestsAndUnsureOnlyWithinRounding) {
             << "trial " << trial;
         break;
       case FaceTestVerdict::kUnsure: {
+        // Some face's side values came within the band (margin, in units of edge length times
+        // distance) of zero: the pair is apart or overlapping by at most the band over the
+        // shortest edge, plus rounding.
         ++unsure;
         const double depth = least_overlap_face(a.vertices(), b.vertices()).depth;
-        EXPECT_LT(std::abs(depth), 1e-12) << "trial " << trial;
+        double shortest = INFINITY;
+        for (const ConvexPolygon* p : {&a, &b}) {
+          for (int i = 0; i < p->size(); ++i) shortest = std::min(shortest, norm((*p)[(i + 1) % p->size()] - (*p)[i]));
+        }
+        const double margin = wide_face_margin(PlacedPolygon::from(a).box, PlacedPolygon::from(b).box);
+        EXPECT_LE(std::abs(depth), 2 * margin / shortest) << "trial " << trial;
         break;
       }
     }
@@ -99,7 +115,10 @@ TEST(WideFaceTest, VerdictsAreTheScalarTestsAndUnsureOnlyWithinRounding) {
   }
   EXPECT_GT(apart, 3000);
   EXPECT_GT(crossing, 3000);
-  EXPECT_LE(unsure, 2);  // random pairs are almost never within rounding of touching
+  // Random pairs are almost never within rounding of touching; the pressed corners nearly all are.
+  EXPECT_GT(near_contact, 500);
+  EXPECT_GE(unsure, near_contact * 9 / 10);
+  EXPECT_LE(unsure, near_contact + 2);
 }
 
 // Along a face, from a gap to an overlap, through every ulp near contact: the verdict never
