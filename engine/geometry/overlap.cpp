@@ -151,19 +151,21 @@ namespace {
 }
 
 // A pair in contact at the last call, clipped straight away: what the cold path gives, as long
-// as the overlap is deeper than rounding. Every test before the clip in the cold path is then
-// sure to pass it on: an overlap of area A is at least A / (3R) deep along any direction (R
-// bounds every coordinate), far more than the centre line's rounding of ~4 eps R when A is
-// above 1024 eps R^2 (four times the wide test's band). A shallower one, or none, takes the
-// cold path, which answers for it.
+// as the overlap is deeper than rounding. A shallower one, or none, takes the cold path, which
+// answers for it.
 [[gnu::noinline]] Overlap clip_again(const PlacedPolygon& a, const PlacedPolygon& b, SeparationMemory& memory) {
   Overlap out = clipped_overlap(a, b);
-  if (out.overlapping() && out.area > 4.0 * wide_face_margin(a.box, b.box)) return out;
+  if (out.overlapping() && out.area > contact_area_beyond_rounding(a.box, b.box)) return out;
   memory.forget();
   return compute_and_remember(a, b, memory);
 }
 
 }  // namespace
+
+// Every test before the clip in the cold path passes on an overlap of area A: it is at least
+// A / (3R) deep along any direction (R bounds every coordinate), far more than the centre
+// line's rounding of ~4 eps R when A is above 1024 eps R^2, four times the wide test's band.
+double contact_area_beyond_rounding(const Aabb& a, const Aabb& b) { return 4.0 * wide_face_margin(a, b); }
 
 Overlap compute_overlap(const PlacedPolygon& a, const PlacedPolygon& b, SeparationMemory& memory) {
   if (memory.face >= 0 && overlaps(a.box, b.box) &&

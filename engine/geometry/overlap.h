@@ -110,6 +110,11 @@ struct SeparationMemory {
   }
 };
 
+// The smallest overlap area a remembered contact's clip may return by itself (1024 eps R^2, R
+// the largest coordinate of either box): deeper, every reject before the clip in the cold path
+// would pass the pair on too (overlap.cpp). A shallower one takes the cold path.
+double contact_area_beyond_rounding(const Aabb& a, const Aabb& b);
+
 // compute_overlap, trying what is remembered first. A pair found apart (its boxes overlapping)
 // remembers the face that separates it by the widest margin, a pair that overlaps that it is in
 // contact; a touch forgets, and a box reject forgets a contact but keeps a face.

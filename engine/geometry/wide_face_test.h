@@ -16,6 +16,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cstring>
 #include <limits>
 
 #include "geometry/aabb.h"
@@ -39,6 +40,22 @@ inline constexpr int kWideCounts = kWideMaxVertices - kWideMinVertices + 1;
 // (a call before that finds null and takes the scalar path, which is as right).
 extern WideFaceTest wide_face_tests[kWideCounts][kWideCounts];
 }  // namespace detail
+
+// For tests and benchmarks: while one lives, no wide test is found, as on a CPU without AVX-512,
+// and compute_overlap takes the scalar path alone.
+class ScalarPathOnly {
+ public:
+  ScalarPathOnly() {
+    std::memcpy(saved_, detail::wide_face_tests, sizeof saved_);
+    std::memset(detail::wide_face_tests, 0, sizeof saved_);
+  }
+  ~ScalarPathOnly() { std::memcpy(detail::wide_face_tests, saved_, sizeof saved_); }
+  ScalarPathOnly(const ScalarPathOnly&) = delete;
+  ScalarPathOnly& operator=(const ScalarPathOnly&) = delete;
+
+ private:
+  WideFaceTest saved_[detail::kWideCounts][detail::kWideCounts];
+};
 
 // The test for polygons of n and m vertices, or null: no AVX-512 here, or a count above 8.
 inline WideFaceTest wide_face_test(int n, int m) {

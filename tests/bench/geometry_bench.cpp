@@ -6,7 +6,6 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
-#include <cstring>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -87,11 +86,8 @@ void run_remembered(benchmark::State& state, PairKind kind) {
 // The scalar path alone, as on a CPU without AVX-512: the wide face test's table emptied for the
 // benchmark's length.
 void run_scalar(benchmark::State& state, PairKind kind) {
-  WideFaceTest saved[detail::kWideCounts][detail::kWideCounts];
-  std::memcpy(saved, detail::wide_face_tests, sizeof saved);
-  std::memset(detail::wide_face_tests, 0, sizeof saved);
+  const ScalarPathOnly scalar;
   run(state, kind);
-  std::memcpy(detail::wide_face_tests, saved, sizeof saved);
 }
 
 void BM_OverlapPair(benchmark::State& state) { run(state, PairKind::kOverlapping); }

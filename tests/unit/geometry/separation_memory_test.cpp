@@ -22,8 +22,6 @@ double remembered_margin(const ConvexPolygon& a, const ConvexPolygon& b, int fac
   return face < a.size() ? face_margin(a, face, b) : face_margin(b, face - a.size(), a);
 }
 
-void expect_same(const Overlap& with, const Overlap& without) { testing::expect_same_answer(with, without); }
-
 TEST(SeparationMemory, SameAnswerWithFreshWarmOrStaleMemory) {
   std::mt19937_64 rng(21);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -37,12 +35,12 @@ TEST(SeparationMemory, SameAnswerWithFreshWarmOrStaleMemory) {
     const Overlap plain = compute_overlap(pa, pb);
 
     SeparationMemory fresh;
-    expect_same(compute_overlap(pa, pb, fresh), plain);
+    testing::expect_same_answer(compute_overlap(pa, pb, fresh), plain);
     SeparationMemory warm = fresh;  // what the first call left
     const Overlap again = compute_overlap(pa, pb, warm);
-    expect_same(again, plain);
+    testing::expect_same_answer(again, plain);
     SeparationMemory stale{any_face(rng)};
-    expect_same(compute_overlap(pa, pb, stale), plain);
+    testing::expect_same_answer(compute_overlap(pa, pb, stale), plain);
 
     if (plain.stage != OverlapStage::kBoundingBox && plain.kind == OverlapKind::kSeparate) {
       ++apart_with_boxes;
@@ -93,7 +91,7 @@ TEST(SeparationMemory, AFaceThatNoLongerSeparatesIsForgotten) {
 // few ulps, takes the cold path, so that the answer is the cold one in both.
 TEST(SeparationMemory, ARememberedContactAgreesWithTheColdPathDownToAnUlpDeep) {
   const ConvexPolygon square = testing::square({0, 0}, 2);  // edges at +-1
-  int shallow = 0;
+  int shallow = 0, deep = 0;  // overlaps below and above the band the remembered clip trusts
   for (const double depth : {1e-1, 1e-6, 1e-12, 1e-14, 1e-15, 4e-16, 2e-16, 0.0, -2e-16, -1e-12}) {
     // A triangle pressing its apex into the square's right edge by `depth`.
     const ConvexPolygon apex = ConvexPolygon::trusted(std::vector<Vec2>{{1.0 - depth, 0.0}, {2.0, -0.5}, {2.0, 0.5}});
@@ -101,7 +99,7 @@ TEST(SeparationMemory, ARememberedContactAgreesWithTheColdPathDownToAnUlpDeep) {
     const Overlap plain = compute_overlap(pa, pb);
     SeparationMemory contact{SeparationMemory::kInContact};
     const Overlap remembered = compute_overlap(pa, pb, contact);
-    expect_same(remembered, plain);
+    testing::expect_same_answer(remembered, plain);
     if (plain.overlapping()) {
       EXPECT_EQ(contact.face, SeparationMemory::kInContact);
     } else if (plain.stage == OverlapStage::kBoundingBox) {
@@ -111,10 +109,13 @@ TEST(SeparationMemory, ARememberedContactAgreesWithTheColdPathDownToAnUlpDeep) {
     } else {
       EXPECT_EQ(contact.face, -1);  // a touch
     }
-    shallow += plain.overlapping() && plain.area < 1e-20;
+    const double band = contact_area_beyond_rounding(pa.box, pb.box);
+    shallow += plain.overlapping() && plain.area <= band;
+    deep += plain.overlapping() && plain.area > band;
     if (HasFailure()) FAIL() << "depth " << depth;
   }
-  EXPECT_GE(shallow, 2);  // the cases below the band were reached
+  EXPECT_GE(shallow, 2);  // both ways of the remembered contact were taken
+  EXPECT_GE(deep, 1);
 }
 
 // The world holds each shape in its own frame and asks remembered_face_separates with the offsets

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstring>
 #include <random>
 #include <vector>
 
@@ -23,21 +22,6 @@ bool this_cpu_has_the_wide_test() {
   return false;
 #endif
 }
-
-// The scalar path, for as long as it lives: the tests' table taken away, as on a CPU without AVX-512.
-class WithoutWideTest {
- public:
-  WithoutWideTest() {
-    std::memcpy(saved_, detail::wide_face_tests, sizeof saved_);
-    std::memset(detail::wide_face_tests, 0, sizeof saved_);
-  }
-  ~WithoutWideTest() { std::memcpy(detail::wide_face_tests, saved_, sizeof saved_); }
-  WithoutWideTest(const WithoutWideTest&) = delete;
-  WithoutWideTest& operator=(const WithoutWideTest&) = delete;
-
- private:
-  WideFaceTest saved_[detail::kWideCounts][detail::kWideCounts];
-};
 
 FaceTestVerdict verdict(const ConvexPolygon& a, const ConvexPolygon& b) {
   const WideFaceTest test = wide_face_test(a.size(), b.size());
@@ -168,7 +152,7 @@ TEST(WideFaceTest, ComputeOverlapIsTheSameWithAndWithoutIt) {
     const Overlap with = compute_overlap(a, b);
     Overlap without;
     {
-      const WithoutWideTest scalar;
+      const ScalarPathOnly scalar;
       without = compute_overlap(a, b);
     }
     expect_same_overlap(with, without);
