@@ -9,6 +9,7 @@ add_library(kerf_engine STATIC
   contact/material.cpp
   contact/pair_parameters.cpp
   contact/contact_law.cpp
+  contact/restitution.cpp
   integrate/integrator.cpp
   integrate/gear5.cpp
   integrate/velocity_verlet.cpp
@@ -24,6 +25,7 @@ add_library(kerf_engine STATIC
   world/world_pairs.cpp
   physics/fracture/indentation.cpp
   physics/fracture/event_rule.cpp
+  physics/fracture/grain_event_rule.cpp
   physics/fracture/fragment.cpp
   physics/fracture/surface_cut.cpp
   physics/fracture/fracture_module.cpp

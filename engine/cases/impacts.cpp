@@ -51,7 +51,10 @@ LinearContact flat_impact_closed_form(const ImpactSpec& spec) {
   LinearContact l;
   const double k_eff = p.normal_stiffness * spec.size / p.contact_length_sum;  // A0 = d * delta
   l.omega = std::sqrt(k_eff / w.mass(0));
-  l.damping_ratio = p.normal_damping / (2.0 * std::sqrt(w.mass(0) * k_eff));
+  // A dashpot sized on the contact's stiffness has the flat face's ratio on k_eff itself.
+  l.damping_ratio = p.damping_sizing == DampingSizing::kContactStiffness
+                        ? p.damping_ratio
+                        : p.normal_damping / (2.0 * std::sqrt(w.mass(0) * k_eff));
   const double root = std::sqrt(1.0 - l.damping_ratio * l.damping_ratio);
   l.contact_time = std::numbers::pi / (l.omega * root);
   l.restitution = std::exp(-std::numbers::pi * l.damping_ratio / root);

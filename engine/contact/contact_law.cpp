@@ -1,12 +1,102 @@
 #include "contact/contact_law.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace kerf {
 
+namespace {
+
+double extent_along(const OverlapPolygon& polygon, Vec2 direction) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (Vec2 p : polygon) {
+    const double s = dot(p, direction);
+    lo = std::min(lo, s);
+    hi = std::max(hi, s);
+  }
+  return hi > lo ? hi - lo : 0.0;
+}
+
+struct NormalPart {
+  double elastic = 0.0;
+  double damping_coefficient = 0.0;  // b, N s/m
+  double plastic_work = 0.0;
+  bool yielding = false;
+};
+
+NormalPart area_law(const Overlap& o, const PairParameters& pair) {
+  NormalPart n;
+  n.elastic = pair.normal_stiffness * o.area / pair.contact_length_sum;
+  if (pair.damping_sizing == DampingSizing::kNormalStiffness) {
+    n.damping_coefficient = pair.normal_damping;
+    return n;
+  }
+  // The shape of the overlap sets the force's exponent in the depth: chord x depth / area is 1
+  // for a strip (flat face) and 2 for a triangle (corner), and the damping ratio that gives
+  // the nominal restitution runs between the two.
+  const double chord = contact_chord(o);
+  const double depth = contact_depth(o);
+  const double exponent = o.area > 0.0 ? std::clamp(chord * depth / o.area, 1.0, 2.0) : 1.0;
+  const double zeta = pair.damping_ratio + (exponent - 1.0) * (pair.damping_ratio_corner - pair.damping_ratio);
+  n.damping_coefficient = zeta * pair.damping_scale * std::sqrt(chord);
+  return n;
+}
+
+NormalPart plastic_law(const Overlap& o, const PairParameters& pair, ContactHistory& history, double share) {
+  NormalPart n;
+  const double stiffness = share * pair.elastic_stiffness;
+  const double depth = contact_depth(o);
+  const double trial = stiffness * (depth - history.plastic_depth);
+  const double yield = pair.yield_force_per_chord * contact_chord(o);
+  if (trial > yield) {
+    // Beyond the yield force the indentation deepens plastically: the elastic spring keeps
+    // the yield force, and the rest of the depth is permanent.
+    const double plastic_depth = depth - yield / stiffness;
+    n.plastic_work = yield * (plastic_depth - history.plastic_depth);
+    history.plastic_depth = plastic_depth;
+    n.elastic = yield;
+    n.yielding = true;
+    return n;
+  }
+  if (trial > 0.0) {
+    n.elastic = trial;
+    n.damping_coefficient = std::sqrt(share) * pair.elastic_damping;
+  }
+  return n;
+}
+
+}  // namespace
+
+double contact_chord(const Overlap& o) {
+  if (o.normal_source == NormalSource::kCrossingChord) return norm(o.p2 - o.p1);
+  return extent_along(o.polygon, o.tangent);
+}
+
+double contact_depth(const Overlap& o) {
+  // The thickest line across the overlap along the normal: at a vertex, to the opposite side
+  // at the same position along the tangent. Not the extent along the normal: a strip whose
+  // chord runs corner to corner (a face hanging over a piece's edge) has its normal tilted by
+  // depth / chord, and its extent would count the strip's length times that tilt, twice its
+  // thickness.
+  const OverlapPolygon& p = o.polygon;
+  const int n = static_cast<int>(p.size());
+  double thickest = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const double s = dot(p[k], o.tangent), u = dot(p[k], o.normal);
+    for (int e = 0; e < n; ++e) {
+      const Vec2 a = p[e], b = p[(e + 1) % n];
+      const double sa = dot(a, o.tangent), sb = dot(b, o.tangent);
+      if (!((sa <= s && s <= sb) || (sb <= s && s <= sa)) || sa == sb) continue;
+      const double ua = dot(a, o.normal), ub = dot(b, o.normal);
+      thickest = std::max(thickest, std::abs(ua + (ub - ua) * (s - sa) / (sb - sa) - u));
+    }
+  }
+  return thickest;
+}
+
 ContactForce evaluate_contact(const Overlap& overlap, const PairParameters& pair,
                               const BodyMotion& a, const BodyMotion& b, double dt,
-                              ContactHistory& history) {
+                              ContactHistory& history, double stiffness_share) {
   ContactForce f;
   const Vec2 c = overlap.centroid;
   const Vec2 n = overlap.normal;
@@ -15,8 +105,12 @@ ContactForce evaluate_contact(const Overlap& overlap, const PairParameters& pair
   f.approach_speed = -dot(relative, n);
   f.sliding_velocity = dot(relative, t);
 
-  f.normal_elastic = pair.normal_stiffness * overlap.area / pair.contact_length_sum;
-  f.normal_damping = pair.normal_damping * f.approach_speed;
+  const NormalPart normal =
+      pair.law == NormalLaw::kPlastic ? plastic_law(overlap, pair, history, stiffness_share) : area_law(overlap, pair);
+  f.normal_elastic = normal.elastic;
+  f.normal_damping = normal.damping_coefficient * f.approach_speed;
+  f.plastic_work = normal.plastic_work;
+  f.yielding = normal.yielding;
   f.normal_force = f.normal_elastic + f.normal_damping;
   if (pair.clamp_tensile_normal_force && f.normal_force < 0.0) f.normal_force = 0.0;
 

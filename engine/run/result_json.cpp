@@ -63,6 +63,9 @@ std::string result_json(const RunResult& r) {
   w.number("median_crack_depth_mean_m", r.median_crack_depth_mean_m);
   w.number("median_crack_depth_max_m", r.median_crack_depth_max_m);
   w.number("peak_surface_force_n", r.peak_surface_force_n);
+  w.number("warmup_s", r.warmup_s);
+  w.number("removed_depth_m", r.removed_depth_m);
+  w.raw("rz_stationary", r.rz_stationary ? "true" : "false");
   w.number("integrator_max_position_correction", r.integrator_max_position_correction);
   w.number("integrator_max_velocity_correction", r.integrator_max_velocity_correction);
   w.string("model_version", kModelVersion);

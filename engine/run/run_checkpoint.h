@@ -1,5 +1,6 @@
-// What a run record keeps to resume a run: the world's checkpoint and the removal-rate
-// estimator, so that the resumed run's rate equals the uninterrupted run's.
+// What a run record keeps to resume a run: the world's checkpoint and the run's measures (the
+// removal-rate estimator and the warm-up detector), so that the resumed run's rate equals the
+// uninterrupted run's.
 #pragma once
 
 #include <cstdint>
@@ -7,12 +8,19 @@
 #include <vector>
 
 #include "measure/removal_rate.h"
+#include "measure/warmup.h"
 #include "world/world.h"
 
 namespace kerf {
 
-std::vector<std::uint8_t> encode_run_checkpoint(const World& world, const RemovalRateEstimator& rate);
+// What a run measures as it goes, beside the world (plain values: checkpointed as bytes).
+struct RunMeasures {
+  RemovalRateEstimator rate;  // fed from the end of the warm-up on
+  WarmupDetector warmup;
+};
+
+std::vector<std::uint8_t> encode_run_checkpoint(const World& world, const RunMeasures& measures);
 // Throws std::invalid_argument when the bytes were not written by this build.
-void restore_run_checkpoint(std::span<const std::uint8_t> bytes, World& world, RemovalRateEstimator& rate);
+void restore_run_checkpoint(std::span<const std::uint8_t> bytes, World& world, RunMeasures& measures);
 
 }  // namespace kerf

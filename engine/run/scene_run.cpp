@@ -96,7 +96,7 @@ class RecordWriter {
     advance_schedule_past(last_sample_);
   }
 
-  void write(SceneRunState& run, const RemovalRateEstimator& rate, bool force) {
+  void write(SceneRunState& run, const RunMeasures& measures, bool force) {
     World& world = run.world();
     if (const FractureModule* fracture = run.fracture()) {
       for (; recorded_events_ < fracture->events().size(); ++recorded_events_) {
@@ -109,7 +109,7 @@ class RecordWriter {
     if (world.time() <= last_sample_) return;
     last_sample_ = world.time();
     advance_schedule_past(last_sample_);
-    const RemovalRateEstimate r = rate.batch_means();
+    const RemovalRateEstimate r = measures.rate.batch_means();
     const EnergyLedger e = world.energy();
     record_.add_sample({world.time(), world.steps(), run.surface_position(), r.rate_m_per_s,
                         r.has_error() ? r.standard_error_m_per_s : 0.0, e.kinetic, e.relative_residual(),
@@ -121,9 +121,9 @@ class RecordWriter {
 
   // A checkpoint while running goes to the side file (run/checkpoint_file.h); the record is
   // flushed, so that what it has so far is on disk too.
-  void checkpoint(SceneRunState& run, const RemovalRateEstimator& rate) {
-    write(run, rate, false);
-    write_checkpoint_file(record_.path(), scene_json_, encode_run_checkpoint(run.world(), rate), run.world().time());
+  void checkpoint(SceneRunState& run, const RunMeasures& measures) {
+    write(run, measures, false);
+    write_checkpoint_file(record_.path(), scene_json_, encode_run_checkpoint(run.world(), measures), run.world().time());
     wrote_side_file_ = true;
     record_.flush();
   }
@@ -155,12 +155,17 @@ class RecordWriter {
   size_t recorded_events_ = 0;
 };
 
-void fill_result(RunResult& out, SceneRunState& run, const RemovalRateEstimator& rate_estimator,
+// Rz counts craters, not a stationary roughness, until the removed depth is this many times
+// the mean crater depth hc (docs/model.md section 6.3).
+constexpr double kStationaryRoughnessCraterDepths = 3.0;
+
+void fill_result(RunResult& out, SceneRunState& run, const RunMeasures& measures, double warmup_s,
                  const kerf::v1::Scene& scene) {
   World& world = run.world();
   const WireSawScene& built = run.built();
   const EnergyLedger e = world.energy();
-  const RemovalRateEstimate estimate = rate_estimator.batch_means();
+  const RemovalRateEstimate estimate = measures.rate.batch_means();
+  out.warmup_s = warmup_s;
   out.removal_rate_m_per_s = estimate.rate_m_per_s;
   out.removal_rate_stderr_m_per_s = estimate.has_error() ? estimate.standard_error_m_per_s : 0.0;
   out.removal_rate_relative_error =
@@ -178,11 +183,16 @@ void fill_result(RunResult& out, SceneRunState& run, const RemovalRateEstimator&
   out.energy_relative_residual = e.relative_residual();
   out.max_overlap_fraction = world.max_overlap_fraction();
   if (const FractureModule* fracture = run.fracture()) {
+    double crater_depth_mean = 0.0;
     for (const RemovalEvent& ev : fracture->events()) {
       out.median_crack_depth_max_m = std::max(out.median_crack_depth_max_m, ev.median_depth);
       out.median_crack_depth_mean_m += ev.median_depth / static_cast<double>(out.removal_events);
+      crater_depth_mean += ev.lateral_depth / static_cast<double>(out.removal_events);
     }
     out.peak_surface_force_n = fracture->peak_normal_force();
+    out.removed_depth_m = fracture->removed_area() / (scene.window().length_um() * 1e-6);
+    out.rz_stationary = out.removal_events > 0 &&
+                        out.removed_depth_m >= kStationaryRoughnessCraterDepths * crater_depth_mean;
   }
   out.integrator_max_position_correction = world.max_step_error().max_position_correction;
   out.integrator_max_velocity_correction = world.max_step_error().max_velocity_correction;
@@ -207,9 +217,21 @@ RunResult run_scene_or_start_over(const kerf::v1::Scene& resolved, RunControl& c
 RunResult run_scene(const kerf::v1::Scene& scene, const RunControl& control) {
   SceneRunState run(scene);
   World& world = run.world();
-  RemovalRateEstimator rate_estimator;
+  RunMeasures measures;
   const long long sample_every = 16;  // steps between samples of the surface position
-  if (!control.resume_from.empty()) restore_run_checkpoint(control.resume_from, world, rate_estimator);
+  if (!control.resume_from.empty()) restore_run_checkpoint(control.resume_from, world, measures);
+  // The rates are measured from the end of the warm-up on (measure/warmup.h).
+  const bool warmup_fixed = scene.run().warmup() == "fixed";
+  const double warmup_fixed_s = scene.run().warmup_s();
+  const int wire = run.built().wire;
+  auto warmed_up = [&] { return warmup_fixed ? world.time() >= warmup_fixed_s : measures.warmup.done(); };
+  auto follow_warmup = [&] {
+    bool touches = false;
+    if (measures.warmup.phase() == WarmupDetector::Phase::kPlaced) {
+      world.for_each_contact([&](int i, int j, double, double, Vec2, Vec2) { touches = touches || i == wire || j == wire; });
+    }
+    measures.warmup.update(world.time(), touches, world.velocity(wire).y);
+  };
 
   std::vector<std::string> warnings;
   // Read before the new record is created: it may be the same file.
@@ -226,7 +248,7 @@ RunResult run_scene(const kerf::v1::Scene& scene, const RunControl& control) {
   if (!control.record_path.empty()) {
     record = std::make_unique<RecordWriter>(control.record_path, scene);
     if (carried) record->carry(*carried);
-    record->write(run, rate_estimator, false);
+    record->write(run, measures, false);
   }
 
   const double t_end = scene.run().sim_time_s();
@@ -240,7 +262,7 @@ RunResult run_scene(const kerf::v1::Scene& scene, const RunControl& control) {
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   auto progress = [&] {
     const EnergyLedger e = world.energy();
-    const RemovalRateEstimate r = rate_estimator.batch_means();
+    const RemovalRateEstimate r = measures.rate.batch_means();
     return RunProgress{world.time(),     t_end,          world.steps(),
                        run.events(),     r.rate_m_per_s, r.has_error() ? r.standard_error_m_per_s : 0.0,
                        e.relative_residual(), world.max_step_error().max_position_correction, wall()};
@@ -256,8 +278,9 @@ RunResult run_scene(const kerf::v1::Scene& scene, const RunControl& control) {
   try {
     while (world.time() < t_end) {
       world.step();
-      if (world.steps() % sample_every == 0) rate_estimator.add(world.time(), run.surface_position());
-      if (record && record->due(world.time())) record->write(run, rate_estimator, false);
+      if (!warmup_fixed && !measures.warmup.done()) follow_warmup();
+      if (world.steps() % sample_every == 0 && warmed_up()) measures.rate.add(world.time(), run.surface_position());
+      if (record && record->due(world.time())) record->write(run, measures, false);
       if (live_snapshots && world.time() >= next_live_snapshot) {
         control.on_snapshot(run.snapshot());
         next_live_snapshot += control.snapshot_interval_s;
@@ -275,7 +298,7 @@ RunResult run_scene(const kerf::v1::Scene& scene, const RunControl& control) {
       if (record && control.checkpoint_interval_wall_s > 0.0 &&
           std::chrono::duration<double>(now - last_checkpoint).count() >= control.checkpoint_interval_wall_s) {
         last_checkpoint = now;
-        record->checkpoint(run, rate_estimator);
+        record->checkpoint(run, measures);
       }
       if (std::chrono::duration<double>(now - last_progress).count() >= progress_every) {
         last_progress = now;
@@ -295,10 +318,20 @@ RunResult run_scene(const kerf::v1::Scene& scene, const RunControl& control) {
   if (control.on_progress) control.on_progress(progress());
 
   result.wall_s = wall();
-  fill_result(result, run, rate_estimator, scene);
+  const double warmup_s = warmup_fixed ? warmup_fixed_s : measures.warmup.done() ? measures.warmup.end_s() : world.time();
+  fill_result(result, run, measures, warmup_s, scene);
+  if (!warmed_up()) {
+    warnings.push_back("the run ended within its warm-up (t = " + format_number(world.time()) +
+                       " s): the wire had not landed and settled, so no removal rate was measured");
+  }
+  if (run.fracture() && !result.rz_stationary) {
+    warnings.push_back("Rz is not stationary yet: the removed depth " + format_number(result.removed_depth_m) +
+                       " m is below " + format_number(kStationaryRoughnessCraterDepths) +
+                       " crater depths hc, so Rz still counts single craters");
+  }
   result.warnings.insert(result.warnings.end(), warnings.begin(), warnings.end());
   if (record) {
-    record->write(run, rate_estimator, true);  // a last sample and snapshot of the final state
+    record->write(run, measures, true);  // a last sample and snapshot of the final state
     RunRecorder& r = record->recorder();
     r.set_result("removal_rate_m_per_s", result.removal_rate_m_per_s);
     r.set_result("removal_rate_stderr_m_per_s", result.removal_rate_stderr_m_per_s);
@@ -311,8 +344,10 @@ RunResult run_scene(const kerf::v1::Scene& scene, const RunControl& control) {
     r.set_result("state_digest", result.state_digest);
     r.set_result("stop_reason", result.stop_reason);
     r.set_result("energy_relative_residual", result.energy_relative_residual);
+    r.set_result("warmup_s", result.warmup_s);
+    r.set_result("rz_stationary", static_cast<std::int64_t>(result.rz_stationary ? 1 : 0));
     if (result.stop_reason != "unstable") {
-      r.set_checkpoint(encode_run_checkpoint(world, rate_estimator), world.time());
+      r.set_checkpoint(encode_run_checkpoint(world, measures), world.time());
     }
     r.close();
     record->remove_side_file();

@@ -86,6 +86,9 @@ struct RunResult {
   std::string scene_json;  // the resolved scene, canonical
   int grain_count = 0;
   int surface_blocks = 0;
+  double warmup_s = 0.0;        // the start-up left out of the rates (measure/warmup.h)
+  double removed_depth_m = 0.0;  // removed area / L
+  bool rz_stationary = false;    // the removed depth is a few crater depths: Rz is the surface's
 };
 
 // Runs `resolved` (defaults filled in, validated). Throws std::runtime_error when the record

@@ -77,10 +77,11 @@ std::vector<ConvexPolygon> grain_shapes(std::span<const double> sizes_m, std::ui
   return shapes;
 }
 
-Grains grain_shapes(int count, const LognormalSize& sizes, std::uint64_t seed, int lloyd_iterations) {
+Grains grain_shapes(int count, const LognormalSize& sizes, std::uint64_t seed, int lloyd_iterations,
+                    const SizeRange& range) {
   std::mt19937_64 size_rng(derived_seed(seed, kSizeStream));
   Grains grains;
-  grains.sizes_m = draw_sizes_m(sizes, count, size_rng);
+  grains.sizes_m = draw_sizes_m(sizes, count, size_rng, range);
   grains.shapes = grain_shapes(grains.sizes_m, derived_seed(seed, kShapeStream), lloyd_iterations);
   return grains;
 }

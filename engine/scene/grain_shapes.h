@@ -18,6 +18,7 @@
 
 #include "geometry/polygon.h"
 #include "scene/grit.h"
+#include "scene/size_sampler.h"
 #include "scene/voronoi.h"
 
 namespace kerf {
@@ -39,9 +40,9 @@ struct Grains {
   std::vector<ConvexPolygon> shapes;    // shapes[i] has size sizes_m[i], centroid at the origin
 };
 
-// `count` sizes drawn from `sizes` (size_sampler.h) and their shapes, all from one seed (sizes
-// and shapes read independent streams derived from it).
+// `count` sizes drawn from `sizes` within `range` (size_sampler.h) and their shapes, all from
+// one seed (sizes and shapes read independent streams derived from it).
 Grains grain_shapes(int count, const LognormalSize& sizes, std::uint64_t seed,
-                    int lloyd_iterations = kDefaultLloydIterations);
+                    int lloyd_iterations = kDefaultLloydIterations, const SizeRange& range = {});
 
 }  // namespace kerf

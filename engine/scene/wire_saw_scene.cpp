@@ -61,7 +61,8 @@ WireSawScene build_wire_saw_scene(const WireSawSpec& spec) {
 
   // Grains: shapes of the drawn sizes, turned at random, placed above the surface so that their
   // circumcircles do not overlap (periodic in x), in a band sized for a loose packing.
-  const Grains grains = grain_shapes(spec.grain_count, spec.grain_sizes, spec.seed, spec.lloyd_iterations);
+  const Grains grains =
+      grain_shapes(spec.grain_count, spec.grain_sizes, spec.seed, spec.lloyd_iterations, spec.grain_size_range);
   std::mt19937_64 rng(spec.seed ^ 0x9e3779b97f4a7c15ull);
   auto uniform = [&rng] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
   std::vector<double> radii;

@@ -12,6 +12,7 @@
 #include "physics/fluid/fluid_forces.h"
 #include "physics/fracture/fracture_module.h"
 #include "scene/grit.h"
+#include "scene/size_sampler.h"
 #include "world/world.h"
 
 namespace kerf {
@@ -21,6 +22,7 @@ struct WireSawSpec {
   double window_length = 500e-6;  // L, m
   int grain_count = 40;
   LognormalSize grain_sizes;      // ln(d / 1 um) ~ N(mu, sigma^2)
+  SizeRange grain_size_range;     // drawn within it (default: the whole distribution)
   int lloyd_iterations = 2;
   const Material* grain_material = nullptr;
   double wire_speed = 10.0;       // m/s

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <initializer_list>
+#include <optional>
 #include <string>
 
+#include "contact/pair_parameters.h"
 #include "scene/grit.h"
 #include "scene_spec/scene_error.h"
 #include "util/format.h"
@@ -23,6 +25,19 @@ v1::Scene resolve_defaults(v1::Scene s) {
   if (!g->has_grit() && !g->has_lognormal_mu()) g->set_grit("F500");
   if (!g->has_material()) g->set_material("SiC");
   if (!g->has_lloyd_iterations()) g->set_lloyd_iterations(2);
+  // The truncation: the grit's physical range (docs/model.md section 5). A user's
+  // distribution is truncated only where it says so.
+  if (!g->has_lognormal_mu()) {
+    if (const std::optional<Grit> grit = find_grit(g->grit())) {
+      if (!g->has_min_size_um()) g->set_min_size_um(0.5 * grit->sizes.ds94_um);
+      if (!g->has_max_size_um()) g->set_max_size_um(1.3 * grit->sizes.ds3_um);
+    }
+  }
+  if (!g->has_size_distribution()) {
+    g->set_size_distribution(g->has_lognormal_mu() && !(g->has_min_size_um() && g->has_max_size_um())
+                                 ? "lognormal"
+                                 : "truncated_lognormal");
+  }
 
   v1::Wire* wire = s.mutable_wire();
   if (!wire->has_speed_m_per_s()) wire->set_speed_m_per_s(10.0);
@@ -46,6 +61,7 @@ v1::Scene resolve_defaults(v1::Scene s) {
   if (!slurry->has_density_kg_per_m3()) slurry->set_density_kg_per_m3(1120.0);
   if (!slurry->has_drag_coefficient()) slurry->set_drag_coefficient(1.1);
   if (!slurry->has_slip_includes_rotation()) slurry->set_slip_includes_rotation(true);
+  if (!slurry->has_drag_law()) slurry->set_drag_law("flat_plate");
 
   v1::Fracture* f = s.mutable_fracture();
   if (!f->has_enabled()) f->set_enabled(true);
@@ -58,8 +74,8 @@ v1::Scene resolve_defaults(v1::Scene s) {
   if (!f->has_median_crack_factor()) f->set_median_crack_factor(1.0 / 7.0);
   if (!f->has_lateral_length_meaning()) f->set_lateral_length_meaning("half_length");
   if (!f->has_event_hysteresis()) f->set_event_hysteresis(0.01);
-  if (!f->has_event_rule()) f->set_event_rule("rising_peaks");
-  if (!f->has_event_force()) f->set_event_force("total");
+  if (!f->has_event_rule()) f->set_event_rule("grain");
+  if (!f->has_event_force()) f->set_event_force("elastic");
 
   v1::Contact* c = s.mutable_contact();
   if (!c->has_normal_restitution()) c->set_normal_restitution(0.5);
@@ -67,6 +83,8 @@ v1::Scene resolve_defaults(v1::Scene s) {
   if (!c->has_stiffness_rule()) c->set_stiffness_rule("series");
   if (!c->has_friction_rule()) c->set_friction_rule("minimum");
   if (!c->has_clamp_tensile_normal_force()) c->set_clamp_tensile_normal_force(true);
+  if (!c->has_damping_sizing()) c->set_damping_sizing("contact_stiffness");
+  if (!c->has_surface_law()) c->set_surface_law("plastic");
 
   v1::Numerics* n = s.mutable_numerics();
   if (!n->has_integrator()) n->set_integrator("velocity_verlet");
@@ -77,6 +95,8 @@ v1::Scene resolve_defaults(v1::Scene s) {
   if (!r->has_sim_time_s()) r->set_sim_time_s(1e-4);
   if (!r->has_wall_time_limit_s()) r->set_wall_time_limit_s(0.0);
   if (!r->has_target_rel_error()) r->set_target_rel_error(0.0);
+  if (!r->has_warmup()) r->set_warmup("wire_settled");
+  if (!r->has_warmup_s()) r->set_warmup_s(0.0);
 
   v1::Output* o = s.mutable_output();
   if (!o->has_snapshot_interval_s()) o->set_snapshot_interval_s(1e-7);
@@ -146,6 +166,16 @@ void validate_scene(const v1::Scene& s) {
   }
   check_material("grains.material", g.material());
   check("grains.lloyd_iterations", g.lloyd_iterations(), {0.0, 50.0, false, false, ""});
+  check_name("grains.size_distribution", g.size_distribution(), {"truncated_lognormal", "lognormal"});
+  if (g.size_distribution() == "truncated_lognormal") {
+    if (!g.has_min_size_um() || !g.has_max_size_um()) {
+      throw SceneError(g.has_min_size_um() ? "grains.max_size_um" : "grains.min_size_um",
+                       "grains.size_distribution = 'truncated_lognormal' with a user's lognormal needs "
+                       "grains.min_size_um and grains.max_size_um");
+    }
+    check("grains.min_size_um", g.min_size_um(), {0.0, median_um, false, true, "um (below the median)"});
+    check("grains.max_size_um", g.max_size_um(), {median_um, 1e4, true, false, "um (above the median)"});
+  }
   // The window must hold the grains: ten median grains per ten of their sizes of window,
   // and no grain may reach across half the window (the periodic minimum image).
   const double needed_um = g.count() * median_um / 10.0;
@@ -174,6 +204,7 @@ void validate_scene(const v1::Scene& s) {
   check("slurry.viscosity_pa_s", slurry.viscosity_pa_s(), {0.0, 10.0, true, false, "Pa s"});
   check("slurry.density_kg_per_m3", slurry.density_kg_per_m3(), {0.0, 2e4, true, false, "kg/m^3"});
   check("slurry.drag_coefficient", slurry.drag_coefficient(), {0.0, 10.0, true, false, ""});
+  check_name("slurry.drag_law", slurry.drag_law(), {"flat_plate", "schiller_naumann"});
 
   const v1::Fracture& f = s.fracture();
   check("fracture.critical_force_n", f.critical_force_n(), {0.0, 10.0, true, false, "N"});
@@ -185,14 +216,21 @@ void validate_scene(const v1::Scene& s) {
   check("fracture.median_crack_factor", f.median_crack_factor(), {0.0, 10.0, true, false, ""});
   check_name("fracture.lateral_length_meaning", f.lateral_length_meaning(), {"half_length", "full_length"});
   check("fracture.event_hysteresis", f.event_hysteresis(), {0.0, 1.0, false, true, ""});
-  check_name("fracture.event_rule", f.event_rule(), {"rising_peaks", "first_peak"});
-  check_name("fracture.event_force", f.event_force(), {"total", "elastic"});
+  check_name("fracture.event_rule", f.event_rule(), {"grain", "rising_peaks", "first_peak"});
+  check_name("fracture.event_force", f.event_force(), {"elastic", "total"});
 
   const v1::Contact& c = s.contact();
   check("contact.normal_restitution", c.normal_restitution(), {0.0, 1.0, true, false, "(0 would be over-damped)"});
   check("contact.stiffness_size_fraction", c.stiffness_size_fraction(), {0.0, 10.0, true, false, ""});
   check_name("contact.stiffness_rule", c.stiffness_rule(), {"series", "arithmetic_mean"});
   check_name("contact.friction_rule", c.friction_rule(), {"minimum", "arithmetic_mean"});
+  check_name("contact.damping_sizing", c.damping_sizing(), {"contact_stiffness", "normal_stiffness"});
+  check_name("contact.surface_law", c.surface_law(), {"plastic", "area"});
+  if (c.damping_sizing() == "contact_stiffness" && c.clamp_tensile_normal_force()) {
+    check("contact.normal_restitution", c.normal_restitution(),
+          {minimum_clamped_restitution(), 1.0, false, false,
+           "(with contact_stiffness damping and the clamp, no flat face rebounds slower)"});
+  }
 
   const v1::Numerics& n = s.numerics();
   check_name("numerics.integrator", n.integrator(), {"velocity_verlet", "gear5"});
@@ -203,6 +241,8 @@ void validate_scene(const v1::Scene& s) {
   check("run.sim_time_s", r.sim_time_s(), {0.0, 1.0, true, false, "s"});
   check("run.wall_time_limit_s", r.wall_time_limit_s(), {0.0, 1e7, false, false, "s (0: none)"});
   check("run.target_rel_error", r.target_rel_error(), {0.0, 1.0, false, true, "(0: none)"});
+  check_name("run.warmup", r.warmup(), {"wire_settled", "fixed"});
+  check("run.warmup_s", r.warmup_s(), {0.0, r.sim_time_s(), false, true, "s (below run.sim_time_s)"});
 
   const v1::Output& o = s.output();
   check("output.snapshot_interval_s", o.snapshot_interval_s(), {0.0, 1.0, false, false, "s (0: none)"});

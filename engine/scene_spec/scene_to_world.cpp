@@ -25,6 +25,9 @@ WireSawSpec wire_saw_spec(const kerf::v1::Scene& s) {
   w.grain_sizes = s.grains().has_lognormal_mu()
                       ? lognormal_size(s.grains().lognormal_mu(), s.grains().lognormal_sigma())
                       : fit_lognormal(require_grit(s.grains().grit()).sizes);
+  if (s.grains().size_distribution() == "truncated_lognormal") {
+    w.grain_size_range = {s.grains().min_size_um(), s.grains().max_size_um()};
+  }
   w.lloyd_iterations = static_cast<int>(s.grains().lloyd_iterations());
   w.grain_material = builtin(s.grains().material(), "grains.material");
   w.wire_speed = s.wire().speed_m_per_s();
@@ -42,6 +45,7 @@ WireSawSpec wire_saw_spec(const kerf::v1::Scene& s) {
   w.slurry_properties.drag_coefficient = s.slurry().drag_coefficient();
   w.fluid_model.slip_rotation =
       s.slurry().slip_includes_rotation() ? SlipRotation::kRigidBody : SlipRotation::kIgnored;
+  w.fluid_model.drag_law = s.slurry().drag_law() == "schiller_naumann" ? DragLaw::kSchillerNaumann : DragLaw::kFlatPlate;
 
   w.fracture = s.fracture().enabled();
   IndentationParameters& ind = w.fracture_settings.indentation;
@@ -55,10 +59,11 @@ WireSawSpec wire_saw_spec(const kerf::v1::Scene& s) {
   ind.eps = s.fracture().median_crack_factor();
   ind.lc_meaning = s.fracture().lateral_length_meaning() == "full_length" ? LateralLengthMeaning::kFullLength
                                                                           : LateralLengthMeaning::kHalfLength;
+  const std::string& rule = s.fracture().event_rule();
   w.fracture_settings.events = event_rule_parameters_for(
-      ind, s.fracture().event_hysteresis(),
-      s.fracture().event_rule() == "first_peak" ? EpisodeRefire::kNever : EpisodeRefire::kHigherPeaks);
-  w.fracture_settings.event_force = s.fracture().event_force() == "elastic" ? EventForce::kElastic : EventForce::kTotal;
+      ind, s.fracture().event_hysteresis(), rule == "first_peak" ? EpisodeRefire::kNever : EpisodeRefire::kHigherPeaks);
+  w.fracture_settings.scope = rule == "grain" ? EventScope::kGrain : EventScope::kContact;
+  w.fracture_settings.event_force = s.fracture().event_force() == "total" ? EventForce::kTotal : EventForce::kElastic;
 
   ContactRules& c = w.world.contact;
   c.normal_restitution = s.contact().normal_restitution();
@@ -68,6 +73,9 @@ WireSawSpec wire_saw_spec(const kerf::v1::Scene& s) {
   c.friction_rule = s.contact().friction_rule() == "arithmetic_mean" ? PairFrictionRule::kArithmeticMean
                                                                      : PairFrictionRule::kMinimum;
   c.clamp_tensile_normal_force = s.contact().clamp_tensile_normal_force();
+  c.damping_sizing = s.contact().damping_sizing() == "normal_stiffness" ? DampingSizing::kNormalStiffness
+                                                                        : DampingSizing::kContactStiffness;
+  c.surface_law = s.contact().surface_law() == "area" ? SurfaceLaw::kArea : SurfaceLaw::kPlastic;
   w.world.integrator = s.numerics().integrator() == "gear5" ? IntegratorKind::kGear5 : IntegratorKind::kVelocityVerlet;
   w.world.time_step = s.numerics().time_step_s();
   w.world.steps_per_collision = static_cast<int>(s.numerics().steps_per_collision());

@@ -9,7 +9,7 @@ namespace kerf {
 namespace {
 
 constexpr uint64_t kMagic = 0x6b6572662d636b70ull;  // "kerf-ckp"
-constexpr uint32_t kVersion = 1;
+constexpr uint32_t kVersion = 2;  // 2: plastic contact history, plastic energy (kerf-model-3)
 
 class Writer {
  public:

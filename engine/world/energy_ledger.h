@@ -1,6 +1,7 @@
 // Where the energy of a run went, after LAMMPS' polygon pair style: energy in (initial,
 // prescribed motion, loads, fluid) = energy now (kinetic, stored in contacts) + energy lost
-// (normal damping, tangential dashpot, friction, springs released when contacts end).
+// (normal damping, tangential dashpot, friction, plastic indentation, springs released when
+// contacts end).
 // The balance residual, relative to the energy that passed through, measures the
 // integration error: it is a first-class output of every run.
 #pragma once
@@ -18,6 +19,7 @@ struct EnergyLedger {
   double damping_normal = 0.0;    // dissipated by the normal dashpot
   double damping_tangential = 0.0;  // dissipated by the tangential dashpot while sticking
   double friction = 0.0;          // dissipated by Coulomb sliding
+  double plastic = 0.0;           // dissipated by plastic indentation (the surface law)
   double released_at_contact_end = 0.0;  // spring energy left in contacts that ended
   double throughput = 0.0;        // sum of |work in| and losses: the scale of the residual
   double work_in_magnitude = 0.0; // sum of |work in| alone: what the stability guard allows
@@ -31,7 +33,7 @@ struct EnergyLedger {
   double energy_in() const { return initial + work_prescribed + work_loads + work_fluid; }
   double energy_out() const {
     return kinetic + stored_normal + stored_tangential + damping_normal + damping_tangential +
-           friction + released_at_contact_end;
+           friction + plastic + released_at_contact_end;
   }
   double residual() const { return energy_out() - energy_in(); }
   double relative_residual() const {

@@ -10,7 +10,9 @@ namespace kerf {
 PairTiming pair_timing(const World& world, int i, int j) {
   const PairParameters p = world.pair_parameters(i, j);
   const double chord = 2.0 * std::min(world.circumradius(i), world.circumradius(j));
-  const double k_eff = p.normal_stiffness * chord / p.contact_length_sum;
+  // The plastic law's stiffest branch is its elastic one, k_e, whatever the chord.
+  const double k_eff = p.law == NormalLaw::kPlastic ? p.elastic_stiffness
+                                                    : p.normal_stiffness * chord / p.contact_length_sum;
   PairTiming t;
   double omega2 = std::isfinite(p.effective_mass) ? k_eff / p.effective_mass : 0.0;
   for (int b : {i, j}) {
@@ -20,10 +22,15 @@ PairTiming pair_timing(const World& world, int i, int j) {
   }
   t.omega = std::sqrt(omega2);
   if (!(t.omega > 0.0)) return t;
-  // The dashpot was sized for k_n; on the effective spring its ratio is b / (2 sqrt(m k_eff)).
-  t.damping_ratio = std::isfinite(p.effective_mass)
-                        ? p.normal_damping / (2.0 * std::sqrt(p.effective_mass * k_eff))
-                        : 0.0;
+  // A dashpot sized on the contact's stiffness has the flat face's ratio on the effective
+  // spring; one sized on k_n (model 2) has b / (2 sqrt(m k_eff)) there.
+  if (!std::isfinite(p.effective_mass)) {
+    t.damping_ratio = 0.0;
+  } else if (p.damping_sizing == DampingSizing::kContactStiffness || p.law == NormalLaw::kPlastic) {
+    t.damping_ratio = p.damping_ratio;
+  } else {
+    t.damping_ratio = p.normal_damping / (2.0 * std::sqrt(p.effective_mass * k_eff));
+  }
   const double zeta = std::min(t.damping_ratio, 0.99);
   t.contact_time = std::numbers::pi / (t.omega * std::sqrt(1.0 - zeta * zeta));
   return t;

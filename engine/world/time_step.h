@@ -1,8 +1,8 @@
 // The time step: from the stiffest pair the scene can produce, or as the user gives it.
 //
-// For a pair, the contact law behaves like a spring k_eff = k_n * chord / (a_i + a_j) on the
+// For a pair, the area law behaves like a spring k_eff = k_n * chord / (a_i + a_j) on the
 // penetration (exactly so for a flat face); the chord is at most the smaller body's diameter,
-// which bounds k_eff. With the reduced mass m_eff, omega_0 = sqrt(k_eff / m_eff); a contact
+// which bounds k_eff. The plastic law's stiffest branch is its elastic one, k_eff = E* D. With the reduced mass m_eff, omega_0 = sqrt(k_eff / m_eff); a contact
 // at the rim of a body also turns it, at sqrt(k_eff r^2 / I). The larger of these sets the
 // contact time t_c = pi / (omega_0 sqrt(1 - zeta^2)), and dt = t_c / N (N = 50 by default).
 #pragma once

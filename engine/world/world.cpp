@@ -58,8 +58,10 @@ void validate_body(const BodySpec& b, int index) {
 World::World(std::vector<BodySpec> bodies, WorldOptions options,
              std::vector<std::unique_ptr<ForceModule>> modules,
              std::vector<std::unique_ptr<StepObserver>> observers)
-    : n_(static_cast<int>(bodies.size())), specs_(std::move(bodies)), options_(options) {
-  validate_contact_rules(options_.contact);
+    : n_(static_cast<int>(bodies.size())),
+      specs_(std::move(bodies)),
+      options_(options),
+      contact_model_(make_contact_model(options_.contact)) {
   if (options_.window.periodic() && !std::isfinite(options_.window.length)) {
     throw std::invalid_argument("window.length must be finite");
   }
@@ -77,6 +79,7 @@ World::World(std::vector<BodySpec> bodies, WorldOptions options,
   v_.assign(dofs, 0.0);
   a_.assign(dofs, 0.0);
   force_.assign(dofs, 0.0);
+  patch_chord_.assign(static_cast<size_t>(n_), 0.0);
   inverse_mass_.assign(dofs, 0.0);
   mass_.resize(n_);
   inertia_.resize(n_);
@@ -348,6 +351,11 @@ void World::reshape_fixed_body(int i, const ConvexPolygon& world_shape) {
   q_[i] = options_.window.periodic() ? options_.window.wrap(p.centroid.x) : p.centroid.x;
   q_[n_ + i] = p.centroid.y;
   q_[2 * n_ + i] = 0.0;
+  // A reshaped piece is new material: its contacts begin anew (a plastic indentation and a
+  // tangential spring belong to the shape that is gone).
+  for (ContactPair& c : pairs_) {
+    if (c.active && (c.i == i || c.j == i)) end_contact(c);
+  }
 }
 
 void World::set_fixed_body_active(int i, bool on) {

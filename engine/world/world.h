@@ -196,6 +196,10 @@ class World {
   double profile_inside_forces() const;
 
   void compute_forces();
+  // The contact force of a pair whose overlap is `o` (frame offsets ci, cj), applied and
+  // tallied; `stiffness_share` is its part of its grain's contact patch (plastic law).
+  void apply_contact(ContactPair& p, const Overlap& o, Vec2 ci, Vec2 cj, double dt, double stiffness_share);
+  int patch_owner(int i, int j) const;
   void end_contact(ContactPair& p);
   void tally_contact_energy(ContactPair& p, const Overlap& o, const ContactForce& f, double dt);
   template <bool kPeriodic>
@@ -214,6 +218,7 @@ class World {
   int n_ = 0;
   std::vector<BodySpec> specs_;
   WorldOptions options_;
+  ContactModel contact_model_;  // options_.contact with its damping ratios, once
   TimeStepChoice time_step_;
   double time_ = 0.0;
   long long steps_ = 0;
@@ -242,6 +247,17 @@ class World {
   std::vector<double> q_at_build_;
   double skin_ = 0.0;
   long long rebuilds_ = 0;
+
+  // Plastic-law contacts of this evaluation, applied once their grains' patches are known, and
+  // each grain's patch chord (reset after use; patch_owners_ lists the ones set).
+  struct DeferredContact {
+    ContactPair* pair;
+    Overlap overlap;
+    Vec2 ci, cj;
+  };
+  std::vector<DeferredContact> deferred_;
+  std::vector<double> patch_chord_;
+  std::vector<int> patch_owners_;
 
   bool priming_ = false;  // the force evaluation before the first step: no history, no tallies
   EnergyLedger ledger_;

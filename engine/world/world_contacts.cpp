@@ -1,5 +1,11 @@
 // The contact part of the force evaluation: every pair in the list, in a frame centred on
 // the smaller body of the pair (overlaps of 1e-11 m next to coordinates of 1e-4 m).
+//
+// Contacts under the plastic surface law are evaluated after the others, once every one of a
+// grain's contacts with the surface is known: their elastic stiffness is shared out over the
+// grain's contact patch by chord (docs/model.md section 2.4), so that a face resting across two
+// surface pieces (the convex decomposition cuts the silicon where it is continuous) is as stiff
+// as on one.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -14,18 +20,6 @@ namespace kerf {
 namespace {
 
 Aabb shifted(const Aabb& b, Vec2 d) { return {b.lo + d, b.hi + d}; }
-
-// Extent of the overlap polygon along the tangent: the contact line's length when the
-// boundaries do not cross exactly twice.
-double extent_along(const OverlapPolygon& polygon, Vec2 direction) {
-  double lo = INFINITY, hi = -INFINITY;
-  for (Vec2 p : polygon) {
-    const double s = dot(p, direction);
-    lo = std::min(lo, s);
-    hi = std::max(hi, s);
-  }
-  return hi - lo;
-}
 
 }  // namespace
 
@@ -82,37 +76,65 @@ void World::compute_contact_forces() {
                " of the smaller moving one's area (limit " + format_number(overlap_limit) + ")",
            std::min(pair_stable_dt(i, j), suggested_dt()));
     }
-    const BodyMotion ma{ci, {v_[i], v_[n + i]}, v_[2 * n + i]};
-    const BodyMotion mb{cj, {v_[j], v_[n + j]}, v_[2 * n + j]};
-    const ContactForce f = evaluate_contact(o, p.parameters, ma, mb, dt, p.history);
-    if (guard && !std::isfinite(f.force_on_b.x + f.force_on_b.y + f.torque_on_a + f.torque_on_b)) {
-      fail("non-finite contact force",
-           "the contact of bodies " + std::to_string(i) + " ('" + specs_[i].name + "') and " +
-               std::to_string(j) + " ('" + specs_[j].name + "') gives a non-finite force",
-           pair_stable_dt(i, j));
+    if (p.parameters.law == NormalLaw::kPlastic) {
+      const int owner = patch_owner(i, j);
+      if (patch_chord_[owner] == 0.0) patch_owners_.push_back(owner);
+      patch_chord_[owner] += contact_chord(o);
+      deferred_.push_back({&p, o, ci, cj});
+      continue;
     }
-    // A fixed body's force is never read (it does not move), so it is not summed: its entries
-    // stay 0, and compute_forces clears only the bodies that move.
-    if (i_moves) {
-      force_[i] -= f.force_on_b.x;
-      force_[n + i] -= f.force_on_b.y;
-      force_[2 * n + i] += f.torque_on_a;
-    }
-    if (j_moves) {
-      force_[j] += f.force_on_b.x;
-      force_[n + j] += f.force_on_b.y;
-      force_[2 * n + j] += f.torque_on_b;
-    }
-    tally_contact_energy(p, o, f, dt);
-    p.active = true;
-    p.last_area = o.area;
-    p.last_point = o.centroid - ci;
-    p.last_normal = o.normal;
-    p.last_normal_force = f.normal_force;
-    p.last_normal_elastic = f.normal_elastic;
-    p.last_tangential_force = f.tangential_force;
-    p.last_sliding = f.sliding;
+    apply_contact(p, o, ci, cj, dt, 1.0);
   }
+  for (const DeferredContact& c : deferred_) {
+    const double chord = contact_chord(c.overlap);
+    const double patch = patch_chord_[patch_owner(c.pair->i, c.pair->j)];
+    apply_contact(*c.pair, c.overlap, c.ci, c.cj, dt, patch > 0.0 ? chord / patch : 1.0);
+  }
+  deferred_.clear();
+  for (int owner : patch_owners_) patch_chord_[owner] = 0.0;
+  patch_owners_.clear();
+}
+
+int World::patch_owner(int i, int j) const {
+  // The body that moves: the grain on the fixed surface (between two free bodies, the second).
+  return specs_[j].kind == BodyKind::kFixed ? i : j;
+}
+
+void World::apply_contact(ContactPair& p, const Overlap& o, Vec2 ci, Vec2 cj, double dt, double stiffness_share) {
+  const int i = p.i, j = p.j;
+  const int n = n_;
+  const bool guard = options_.stability.enabled;
+  const bool i_moves = specs_[i].kind != BodyKind::kFixed, j_moves = specs_[j].kind != BodyKind::kFixed;
+  const BodyMotion ma{ci, {v_[i], v_[n + i]}, v_[2 * n + i]};
+  const BodyMotion mb{cj, {v_[j], v_[n + j]}, v_[2 * n + j]};
+  const ContactForce f = evaluate_contact(o, p.parameters, ma, mb, dt, p.history, stiffness_share);
+  if (guard && !std::isfinite(f.force_on_b.x + f.force_on_b.y + f.torque_on_a + f.torque_on_b)) {
+    fail("non-finite contact force",
+         "the contact of bodies " + std::to_string(i) + " ('" + specs_[i].name + "') and " +
+             std::to_string(j) + " ('" + specs_[j].name + "') gives a non-finite force",
+         pair_stable_dt(i, j));
+  }
+  // A fixed body's force is never read (it does not move), so it is not summed: its entries
+  // stay 0, and compute_forces clears only the bodies that move.
+  if (i_moves) {
+    force_[i] -= f.force_on_b.x;
+    force_[n + i] -= f.force_on_b.y;
+    force_[2 * n + i] += f.torque_on_a;
+  }
+  if (j_moves) {
+    force_[j] += f.force_on_b.x;
+    force_[n + j] += f.force_on_b.y;
+    force_[2 * n + j] += f.torque_on_b;
+  }
+  tally_contact_energy(p, o, f, dt);
+  p.active = true;
+  p.last_area = o.area;
+  p.last_point = o.centroid - ci;
+  p.last_normal = o.normal;
+  p.last_normal_force = f.normal_force;
+  p.last_normal_elastic = f.normal_elastic;
+  p.last_tangential_force = f.tangential_force;
+  p.last_sliding = f.sliding;
 }
 
 template void World::compute_contact_forces<true>();
@@ -128,14 +150,17 @@ void World::tally_contact_energy(ContactPair& p, const Overlap& o, const Contact
   if (priming_) {
     // The initial state: estimate the energy of an existing overlap as 1/2 F x (mean depth,
     // area / chord), exact for a flat face.
-    const double chord = o.normal_source == NormalSource::kCrossingChord ? norm(o.p2 - o.p1)
-                                                                         : extent_along(o.polygon, o.tangent);
+    const double chord = contact_chord(o);
     p.stored_normal = chord > 0.0 ? 0.5 * f.normal_elastic * o.area / chord : 0.0;
     p.last_elastic_power = power;
     return;
   }
   p.stored_normal += 0.5 * (power + (p.active ? p.last_elastic_power : 0.0)) * dt;
   p.last_elastic_power = power;
+  // What yielding took of that work is not stored: it is the plastic law's dissipation.
+  p.stored_normal -= f.plastic_work;
+  ledger_.plastic += f.plastic_work;
+  ledger_.throughput += f.plastic_work;
 
   // Normal dashpot (and the clamp, which also removes elastic force while separating).
   const double normal_loss = (f.normal_force - f.normal_elastic) * f.approach_speed * dt;

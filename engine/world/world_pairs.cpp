@@ -21,16 +21,19 @@ double World::contact_mass(int i) const {
 }
 
 PairParameters World::pair_parameters(int i, int j) const {
-  // Walls (stiffness_size 0) take the partner grain's size (physics.md section 2).
+  // Walls (stiffness_size 0) take the partner grain's size (docs/model.md section 2).
   const double size_i = specs_[i].stiffness_size, size_j = specs_[j].stiffness_size;
   // A wall may also take the grain's contact length, for the same reason.
   const bool partner_i = specs_[i].contact_length_rule == ContactLengthRule::kPartner;
   const bool partner_j = specs_[j].contact_length_rule == ContactLengthRule::kPartner;
   const double a_i = partner_i && !partner_j ? contact_length_[j] : contact_length_[i];
   const double a_j = partner_j && !partner_i ? contact_length_[i] : contact_length_[j];
-  const ContactSide a{specs_[i].material, size_i > 0.0 ? size_i : size_j, contact_mass(i), a_i};
-  const ContactSide b{specs_[j].material, size_j > 0.0 ? size_j : size_i, contact_mass(j), a_j};
-  return make_pair_parameters(a, b, options_.contact);
+  // And its depth: the contact line is as long out of plane as the grain is deep.
+  const double depth_i = partner_i && !partner_j ? specs_[j].depth : specs_[i].depth;
+  const double depth_j = partner_j && !partner_i ? specs_[i].depth : specs_[j].depth;
+  const ContactSide a{specs_[i].material, size_i > 0.0 ? size_i : size_j, contact_mass(i), a_i, depth_i};
+  const ContactSide b{specs_[j].material, size_j > 0.0 ? size_j : size_i, contact_mass(j), a_j, depth_j};
+  return make_pair_parameters(a, b, contact_model_);
 }
 
 void World::rebuild_pair_list() {

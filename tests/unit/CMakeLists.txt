@@ -22,6 +22,8 @@ kerf_unit_test(test_contact
   contact/pair_parameters_test.cpp
   contact/contact_law_test.cpp
   contact/material_test.cpp
+  contact/restitution_test.cpp
+  contact/surface_law_test.cpp
 )
 kerf_unit_test(test_integrate
   integrate/integrator_test.cpp
@@ -35,6 +37,8 @@ kerf_unit_test(test_world
   world/corner_impact_test.cpp
   world/determinism_test.cpp
   world/flat_impact_test.cpp
+  world/impact_closed_form_test.cpp
+  world/grain_events_test.cpp
   world/fracture_run_test.cpp
   world/gas_energy_test.cpp
   world/oblique_impact_test.cpp
@@ -62,6 +66,7 @@ kerf_unit_test(test_fluid
 kerf_unit_test(test_fracture
   fracture/indentation_test.cpp
   fracture/event_rule_test.cpp
+  fracture/grain_event_rule_test.cpp
   fracture/fragment_test.cpp
   fracture/surface_cut_test.cpp
   fracture/surface_cut_random_test.cpp

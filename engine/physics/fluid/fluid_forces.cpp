@@ -12,6 +12,9 @@ namespace {
 
 // Saffman's coefficient (Saffman 1965, in the radius form 6.46 eta a^2 ...).
 constexpr double kSaffman = 6.46;
+// Schiller & Naumann (1933): C_d = 24 / Re (1 + 0.15 Re^0.687).
+constexpr double kSchillerNaumann = 0.15;
+constexpr double kSchillerNaumannExponent = 0.687;
 
 // The slow path: names what is wrong. Kept out of line so that the force loop stays small.
 [[noreturn]] [[gnu::cold]] [[gnu::noinline]] void throw_bad_input(
@@ -71,6 +74,13 @@ SlipIntegrals slip_integrals(double s_lo, double s_hi, double v_lo, double v_hi)
               12.0};
 }
 
+// The same integrals of v itself (not v|v|): i0 = integral v ds, i1 = integral s v ds, exact
+// for v linear in s (the trapezoid and its first moment).
+SlipIntegrals linear_slip_integrals(double s_lo, double s_hi, double v_lo, double v_hi) {
+  const double height = s_hi - s_lo;
+  return {0.5 * height * (v_lo + v_hi), height * (s_lo * (2.0 * v_lo + v_hi) + s_hi * (v_lo + 2.0 * v_hi)) / 6.0};
+}
+
 }  // namespace
 
 FlowFactors flow_factors(const CouetteFlow& flow, const SlurryProperties& slurry) {
@@ -121,14 +131,23 @@ FluidLoad fluid_forces(double y_lo, double y_hi, Vec2 centroid, Vec2 velocity, d
   // The slip's slope in s: the flow's shear, plus the grain's spin when its material's
   // velocity varies with height (v_x(s) = v_x - omega s).
   const double slope = model.slip_rotation == SlipRotation::kRigidBody ? g + angular_velocity : g;
-  const SlipIntegrals in = slip_integrals(s_lo, s_hi, v_c + slope * s_lo, v_c + slope * s_hi);
-
-  const double k = 0.5 * slurry.density * slurry.drag_coefficient * depth;
+  const double v_lo = v_c + slope * s_lo, v_hi = v_c + slope * s_hi;
   const double radius = 0.5 * depth;
   const double torque_sign = model.torque_sign == ShearTorqueSign::kRightHanded ? -1.0 : 1.0;
   FluidLoad load;
-  load.drag_x = k * in.i0;
-  load.torque = torque_sign * k * in.i1;
+  if (model.drag_law == DragLaw::kSchillerNaumann) {
+    const SlipIntegrals in = linear_slip_integrals(s_lo, s_hi, v_lo, v_hi);
+    const double rms = std::sqrt((v_lo * v_lo + v_lo * v_hi + v_hi * v_hi) / 3.0);
+    const double reynolds = slurry.density * rms * depth / slurry.viscosity;
+    const double k = 12.0 * slurry.viscosity * (1.0 + kSchillerNaumann * std::pow(reynolds, kSchillerNaumannExponent));
+    load.drag_x = k * in.i0;
+    load.torque = torque_sign * k * in.i1;
+  } else {
+    const SlipIntegrals in = slip_integrals(s_lo, s_hi, v_lo, v_hi);
+    const double k = 0.5 * slurry.density * slurry.drag_coefficient * depth;
+    load.drag_x = k * in.i0;
+    load.torque = torque_sign * k * in.i1;
+  }
   load.lift_y = kSaffman * slurry.viscosity * radius * radius * v_c * factors.lift_factor;
   return load;
 }

@@ -46,7 +46,15 @@
 //   leads the grain when v_rel < 0 and the lift again points toward the wire. So reversing
 //   wire and grain velocities flips drag and torque and leaves the lift unchanged.
 //
-// What the model leaves out (physics.md's, kept here): no drag on the grain's y-motion, no
+// Drag law, a choice (docs/model.md section 3): the flat plate's constant c_d (DragLaw::kFlatPlate,
+// the paper's), or Schiller-Naumann's particle drag, C_d = 24 / Re (1 + 0.15 Re^0.687), Re =
+// rho_f |v| d_i / eta (DragLaw::kSchillerNaumann): at the slip Reynolds numbers of the kerf
+// (~0.3-1.2) the flat plate is 15-35 times weaker. On a strip, C_d v|v| is
+// 24 eta / (rho_f d_i) v (1 + 0.15 Re^0.687): linear in v but for the correction's slowly
+// varying factor, which is taken at the strip's RMS slip over the grain's height (one power per
+// grain), so that force and torque keep closed forms (exact for a grain without shear across it).
+//
+// What the model leaves out (the paper's, kept here): no drag on the grain's y-motion, no
 // lift from the grain's rotation (Magnus), and u continued linearly outside the gap.
 #pragma once
 
@@ -68,9 +76,15 @@ enum class SlipRotation {
   kIgnored,    // v_rel(y) = u(y) - v_x: physics.md literally; the torque ignores omega
 };
 
+enum class DragLaw {
+  kFlatPlate,        // dF = 1/2 rho_f c_d d_i v|v| dy (the default)
+  kSchillerNaumann,  // dF = 12 eta v (1 + 0.15 Re^0.687) dy
+};
+
 struct FluidModel {
   ShearTorqueSign torque_sign = ShearTorqueSign::kRightHanded;
   SlipRotation slip_rotation = SlipRotation::kRigidBody;
+  DragLaw drag_law = DragLaw::kFlatPlate;
 };
 
 struct FluidLoad {

@@ -27,8 +27,82 @@ FractureModule::FractureModule(FractureSettings settings, int first_slot, int sl
 }
 
 void FractureModule::after_step(World& world) {
-  const int64_t step = world.steps();
   pending_.clear();
+  if (settings_.scope == EventScope::kGrain) {
+    feed_grain_rules(world);
+  } else {
+    feed_contact_rules(world);
+  }
+  if (pending_.empty()) return;
+  for (const Pending& p : pending_) remove_fragment(world, p);
+  world.rebuild_pair_list();
+}
+
+void FractureModule::feed_grain_rules(World& world) {
+  if (grain_rules_.empty()) {
+    const int n = world.body_count();
+    const GrainEventParameters parameters{settings_.events.critical_force, settings_.events.hysteresis};
+    grain_slot_.assign(static_cast<size_t>(n), -1);
+    for (int b = 0; b < n; ++b) {
+      if (world.spec(b).kind != BodyKind::kFree) continue;
+      grain_slot_[b] = static_cast<int>(grains_.size());
+      grains_.push_back(b);
+    }
+    grain_rules_.assign(grains_.size(), GrainEventRule(parameters));
+    loads_.resize(grains_.size());
+    for (const auto& [grain, memory] : pending_grain_memories_) {
+      if (grain >= grain_slot_.size() || grain_slot_[grain] < 0) {
+        throw std::invalid_argument("fracture checkpoint: body " + std::to_string(grain) + " is not a grain of this world");
+      }
+      grain_rules_[grain_slot_[grain]].restore(memory);
+    }
+    pending_grain_memories_.clear();
+  }
+  std::fill(loads_.begin(), loads_.end(), GrainLoad{});
+  const bool elastic_only = settings_.event_force == EventForce::kElastic;
+  // Each grain's load: its forces on every piece it touches, at their force-weighted mean point
+  // (taken relative to the grain across the periodic seam), with their mean normal.
+  world.for_each_contact([&](int i, int j, double total, double elastic, Vec2 point, Vec2 normal) {
+    // Surface slots come before the grains, so i is the surface and the normal points from
+    // the surface into the grain: out of the surface.
+    if (!is_slot(i) || world.spec(j).kind != BodyKind::kFree) return;
+    const double force = elastic_only ? std::max(0.0, elastic) : total;
+    if (!(force > 0.0)) return;
+    GrainLoad& l = loads_[grain_slot_[j]];
+    const Vec2 grain = world.position(j);
+    const Vec2 relative{window_.periodic() ? window_.minimum_image(point.x - grain.x) : point.x - grain.x,
+                        point.y - grain.y};
+    l.force += force;
+    l.point = l.point + force * relative;
+    l.normal = l.normal + force * normal;
+  });
+  const auto span = [this](double force) {
+    return 2.0 * fragment_half_length(force, settings_.indentation);
+  };
+  const auto slide = [this](Vec2 from, Vec2 to) {
+    const Vec2 d = to - from;
+    return Vec2{window_.periodic() ? window_.minimum_image(d.x) : d.x, d.y};
+  };
+  for (size_t k = 0; k < grains_.size(); ++k) {
+    const int g = grains_[k];
+    GrainLoad& l = loads_[k];
+    GrainEventRule& rule = grain_rules_[k];
+    if (l.force > 0.0) {
+      l.point = world.position(g) + (1.0 / l.force) * l.point;
+      const double length = norm(l.normal);
+      l.normal = length > 0.0 ? (1.0 / length) * l.normal : Vec2{0.0, 1.0};
+      peak_normal_force_ = std::max(peak_normal_force_, l.force);
+    } else if (rule.idle()) {
+      continue;  // not touching the surface, nothing pending: nothing to do
+    }
+    if (const std::optional<GrainEvent> e = rule.update(l, span, slide)) {
+      pending_.push_back({g, e->force, e->point, e->normal});
+    }
+  }
+}
+
+void FractureModule::feed_contact_rules(World& world) {
+  const int64_t step = world.steps();
   const bool elastic_only = settings_.event_force == EventForce::kElastic;
   world.for_each_contact([&](int i, int j, double total, double elastic, Vec2 point, Vec2 normal) {
     const double force = elastic_only ? std::max(0.0, elastic) : total;
@@ -57,9 +131,6 @@ void FractureModule::after_step(World& world) {
     }
     it = episodes_.erase(it);
   }
-  if (pending_.empty()) return;
-  for (const Pending& p : pending_) remove_fragment(world, p);
-  world.rebuild_pair_list();
 }
 
 // The state as numbers: removed area, peak force, the event log, then every episode. Integers
@@ -77,6 +148,18 @@ std::vector<double> FractureModule::save_state() const {
                        e.peak_point.y, e.peak_normal.x, e.peak_normal.y, static_cast<double>(e.seen_at),
                        m.in_contact ? 1.0 : 0.0, m.peak_updated ? 1.0 : 0.0, static_cast<double>(m.step), m.peak,
                        static_cast<double>(m.peak_step), m.fired_peak, static_cast<double>(m.events)});
+  }
+  // The grains' rules: only those with something to remember (before the first step after a
+  // restore, the memories restored).
+  std::vector<std::pair<size_t, GrainEventRule::Memory>> remembered = pending_grain_memories_;
+  for (size_t k = 0; k < grain_rules_.size(); ++k) {
+    if (!grain_rules_[k].idle()) remembered.emplace_back(static_cast<size_t>(grains_[k]), grain_rules_[k].memory());
+  }
+  s.push_back(static_cast<double>(remembered.size()));
+  for (const auto& [g, m] : remembered) {
+    s.insert(s.end(), {static_cast<double>(g), m.in_episode ? 1.0 : 0.0, m.spent ? 1.0 : 0.0, m.peak,
+                       m.peak_point.x, m.peak_point.y, m.peak_normal.x, m.peak_normal.y, m.event_point.x,
+                       m.event_point.y, m.event_tangent.x, m.event_tangent.y, m.rearm_distance});
   }
   return s;
 }
@@ -120,6 +203,25 @@ void FractureModule::restore_state(std::span<const double> s) {
     m.events = static_cast<int>(next());
     e.rule.restore(m);
     episodes_.emplace(std::make_pair(slot, grain), e);
+  }
+  // The grain rules are made (idle) at the first step; a checkpoint brings their memories.
+  grain_rules_.clear();
+  grains_.clear();
+  grain_slot_.clear();
+  loads_.clear();
+  pending_grain_memories_.clear();
+  for (auto n = static_cast<size_t>(next()); n > 0; --n) {
+    const auto grain = static_cast<size_t>(next());
+    GrainEventRule::Memory m;
+    m.in_episode = next() != 0.0;
+    m.spent = next() != 0.0;
+    m.peak = next();
+    m.peak_point = {next(), next()};
+    m.peak_normal = {next(), next()};
+    m.event_point = {next(), next()};
+    m.event_tangent = {next(), next()};
+    m.rearm_distance = next();
+    pending_grain_memories_.emplace_back(grain, m);
   }
 }
 
@@ -181,7 +283,7 @@ void FractureModule::remove_fragment(World& world, const Pending& p) {
       }
     }
     event.removed_area += cut.removed_area;
-    // Contacts with reshaped pieces begin anew.
+    // Model 2's contact rules: contacts with reshaped pieces begin anew (the grain rules remember).
     for (auto it = episodes_.begin(); it != episodes_.end();) {
       bool touched = false;
       for (int c : changed) touched = touched || it->first.first == c;

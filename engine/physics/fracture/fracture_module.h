@@ -1,7 +1,9 @@
-// Indentation fracture in the step loop (physics.md section 4): after every step, the normal
-// force of every grain-surface contact feeds that contact's event rule; when it fires, the
-// fragment of that peak force is cut out of the surface pieces, which the world then holds in
-// their new shapes (spare, inactive slots take the extra pieces). Every removal is logged.
+// Indentation fracture in the step loop (docs/model.md section 4): after every step, the
+// elastic normal forces of every grain on the surface pieces it touches feed that grain's event
+// rule (grain_event_rule.h); when it fires, the fragment of that force is cut out of the
+// surface pieces, which the world then holds in their new shapes (spare, inactive slots take
+// the extra pieces). Every removal is logged. EventScope::kContact keeps model 2's rule: one
+// FractureEventRule per grain-surface contact, begun anew when its piece is reshaped.
 #pragma once
 
 #include <cstdint>
@@ -11,6 +13,7 @@
 
 #include "physics/fracture/event_rule.h"
 #include "physics/fracture/fragment.h"
+#include "physics/fracture/grain_event_rule.h"
 #include "physics/fracture/indentation.h"
 #include "physics/fracture/surface_cut.h"
 #include "world/force_module.h"
@@ -30,16 +33,23 @@ struct RemovalEvent {
 };
 
 // Which normal force of a grain-surface contact the event rule follows and sizes the fragment
-// by (physics.md does not say; a choice).
+// by (docs/model.md section 4.1).
 enum class EventForce {
-  kTotal,    // the contact law's normal force, elastic plus damping, clamped at 0 (default)
-  kElastic,  // its elastic part k_n A0 / (a_i + a_j) alone: the dashpot does not break silicon
+  kElastic,  // the elastic (or yield) force alone: the dashpot does not load the silicon (default)
+  kTotal,    // the contact law's normal force, elastic plus damping, clamped at 0 (model 2)
+};
+
+// Whose event rule a contact feeds (docs/model.md section 4.2).
+enum class EventScope {
+  kGrain,    // the grain's, summed over the pieces it touches; survives reshaping (default)
+  kContact,  // each grain-surface contact its own, begun anew when its piece is reshaped (model 2)
 };
 
 struct FractureSettings {
   IndentationParameters indentation;
-  EventRuleParameters events;
-  EventForce event_force = EventForce::kTotal;
+  EventRuleParameters events;  // F_crit and h for both scopes; refire for kContact only
+  EventScope scope = EventScope::kGrain;
+  EventForce event_force = EventForce::kElastic;
   FragmentParameters fragment;
   SurfaceCutParameters cut;
 };
@@ -75,13 +85,22 @@ class FractureModule : public StepObserver {
     Vec2 normal;
   };
   bool is_slot(int i) const { return i >= first_slot_ && i < first_slot_ + slots_; }
+  void feed_contact_rules(World& world);
+  void feed_grain_rules(World& world);
   void remove_fragment(World& world, const Pending& p);
 
   FractureSettings settings_;
   int first_slot_;
   int slots_;
   PeriodicWindow window_;
-  std::map<std::pair<int, int>, Episode> episodes_;  // (surface slot, grain)
+  std::map<std::pair<int, int>, Episode> episodes_;  // (surface slot, grain): EventScope::kContact
+  // EventScope::kGrain: the grains (free bodies) and each one's rule and load this step, by
+  // its slot k (grains_[k] is its body, grain_slot_[body] is k, -1 for other bodies).
+  std::vector<int> grains_;
+  std::vector<int> grain_slot_;
+  std::vector<GrainEventRule> grain_rules_;
+  std::vector<GrainLoad> loads_;
+  std::vector<std::pair<size_t, GrainEventRule::Memory>> pending_grain_memories_;  // restored, not yet placed
   std::vector<Pending> pending_;
   std::vector<RemovalEvent> events_;
   double removed_area_ = 0.0;

@@ -175,7 +175,8 @@ TEST(PairParameters, WallOfInfiniteMassLeavesTheGrainsMass) {
   const Material a = sic(), b = si();
   const ContactSide grain{&a, kGrainSize, kGrainMass, 4.0e-6};
   const ContactSide surface{&b, kGrainSize, kInf, 5.0e-6};  // wall: the grain's size
-  const ContactRules rules;  // restitution 0.5
+  ContactRules rules;  // restitution 0.5
+  rules.damping_sizing = DampingSizing::kNormalStiffness;  // model 2's: zeta of the linear law on k_n
   for (const PairParameters& p :
        {make_pair_parameters(grain, surface, rules), make_pair_parameters(surface, grain, rules)}) {
     EXPECT_EQ(p.effective_mass, kGrainMass);
@@ -186,6 +187,10 @@ TEST(PairParameters, WallOfInfiniteMassLeavesTheGrainsMass) {
     expect_relative(p.tangential_damping,
                     2.0 * zeta * std::sqrt(kGrainMass * p.tangential_stiffness), 1e-14);
   }
+  // Sized on the contact's stiffness (the default), the grain's mass enters the same way:
+  // b = zeta sqrt(chord) * 2 sqrt(m k_n / (a_i + a_j)).
+  const PairParameters p = make_pair_parameters(grain, surface, ContactRules{});
+  expect_relative(p.damping_scale, 2.0 * std::sqrt(kGrainMass * p.normal_stiffness / p.contact_length_sum), 1e-14);
 }
 
 TEST(PairParameters, TwoGrainsUseTheReducedMass) {

@@ -132,25 +132,76 @@ TEST(Validation, FractureChoicesAreNamed) {
   EXPECT_NE(m.find("[0, 1)"), std::string::npos) << m;
   m = error_of([] { validate_scene(resolved(R"({"fracture": {"event_rule": "every_step"}})")); }, &path);
   EXPECT_EQ(path, "fracture.event_rule");
-  EXPECT_NE(m.find("rising_peaks, first_peak"), std::string::npos) << m;
+  EXPECT_NE(m.find("grain, rising_peaks, first_peak"), std::string::npos) << m;
   m = error_of([] { validate_scene(resolved(R"({"fracture": {"lateral_length_meaning": "quarter"}})")); }, &path);
   EXPECT_EQ(path, "fracture.lateral_length_meaning");
   EXPECT_NE(m.find("half_length, full_length"), std::string::npos) << m;
   m = error_of([] { validate_scene(resolved(R"({"fracture": {"event_force": "viscous"}})")); }, &path);
   EXPECT_EQ(path, "fracture.event_force");
-  EXPECT_NE(m.find("total, elastic"), std::string::npos) << m;
+  EXPECT_NE(m.find("elastic, total"), std::string::npos) << m;
+}
+
+TEST(Validation, ContactAndSizeChoicesAreNamed) {
+  std::string path;
+  std::string m = error_of([] { validate_scene(resolved(R"({"contact": {"surface_law": "hertz"}})")); }, &path);
+  EXPECT_EQ(path, "contact.surface_law");
+  EXPECT_NE(m.find("plastic, area"), std::string::npos) << m;
+  m = error_of([] { validate_scene(resolved(R"({"contact": {"damping_sizing": "mass"}})")); }, &path);
+  EXPECT_EQ(path, "contact.damping_sizing");
+  EXPECT_NE(m.find("contact_stiffness, normal_stiffness"), std::string::npos) << m;
+  // With the clamp, no flat face rebounds slower than 0.136, however damped.
+  m = error_of([] { validate_scene(resolved(R"({"contact": {"normal_restitution": 0.1}})")); }, &path);
+  EXPECT_EQ(path, "contact.normal_restitution");
+  EXPECT_NE(m.find("[0.136, 1]"), std::string::npos) << m;
+  EXPECT_NO_THROW(validate_scene(resolved(
+      R"({"contact": {"normal_restitution": 0.1, "damping_sizing": "normal_stiffness"}})")));
+  m = error_of([] { validate_scene(resolved(R"({"grains": {"max_size_um": 5}})")); }, &path);
+  EXPECT_EQ(path, "grains.max_size_um");
+  EXPECT_NE(m.find("above the median"), std::string::npos) << m;
+  m = error_of([] { validate_scene(resolved(R"({"grains": {"lognormal_mu": 2.5, "lognormal_sigma": 0.5,)"
+                                            R"( "size_distribution": "truncated_lognormal"}})")); }, &path);
+  EXPECT_EQ(path, "grains.min_size_um");
+  m = error_of([] { validate_scene(resolved(R"({"run": {"warmup": "never"}})")); }, &path);
+  EXPECT_EQ(path, "run.warmup");
+  m = error_of([] { validate_scene(resolved(R"({"run": {"warmup": "fixed", "warmup_s": 2e-4}})")); }, &path);
+  EXPECT_EQ(path, "run.warmup_s");
+  EXPECT_NE(m.find("below run.sim_time_s"), std::string::npos) << m;
+  m = error_of([] { validate_scene(resolved(R"({"slurry": {"drag_law": "stokes"}})")); }, &path);
+  EXPECT_EQ(path, "slurry.drag_law");
+}
+
+// A grit's sizes are truncated to its physical range, ds94 / 2 to 1.3 ds3 (F500: 2.5 to 32.5 um);
+// a user's lognormal is drawn whole unless a range is given.
+TEST(Defaults, GrainSizesAreTruncatedToTheGritsRange) {
+  const kerf::v1::Scene grit = resolved("{}");
+  EXPECT_EQ(grit.grains().size_distribution(), "truncated_lognormal");
+  EXPECT_DOUBLE_EQ(grit.grains().min_size_um(), 2.5);
+  EXPECT_DOUBLE_EQ(grit.grains().max_size_um(), 32.5);
+  const WireSawSpec spec = wire_saw_spec(grit);
+  EXPECT_DOUBLE_EQ(spec.grain_size_range.min_um, 2.5);
+  EXPECT_DOUBLE_EQ(spec.grain_size_range.max_um, 32.5);
+  const kerf::v1::Scene user = resolved(R"({"grains": {"lognormal_mu": 2.5, "lognormal_sigma": 0.5}})");
+  EXPECT_EQ(user.grains().size_distribution(), "lognormal");
+  EXPECT_EQ(wire_saw_spec(user).grain_size_range.max_um, INFINITY);
+  const kerf::v1::Scene old = resolved(R"({"grains": {"size_distribution": "lognormal"}})");
+  EXPECT_EQ(wire_saw_spec(old).grain_size_range.min_um, 0.0);
 }
 
 TEST(SceneToEngine, FractureChoicesReachTheEngine) {
   const WireSawSpec defaults = wire_saw_spec(resolved("{}"));
   EXPECT_EQ(defaults.fracture_settings.indentation.lc_meaning, LateralLengthMeaning::kHalfLength);
   EXPECT_EQ(defaults.fracture_settings.events.hysteresis, 0.01);
-  EXPECT_EQ(defaults.fracture_settings.events.refire, EpisodeRefire::kHigherPeaks);
-  EXPECT_EQ(defaults.fracture_settings.event_force, EventForce::kTotal);
+  EXPECT_EQ(defaults.fracture_settings.scope, EventScope::kGrain);
+  EXPECT_EQ(defaults.fracture_settings.event_force, EventForce::kElastic);
+  EXPECT_EQ(defaults.world.contact.surface_law, SurfaceLaw::kPlastic);
+  EXPECT_EQ(defaults.world.contact.damping_sizing, DampingSizing::kContactStiffness);
   const WireSawSpec chosen = wire_saw_spec(resolved(
       R"({"fracture": {"lateral_length_meaning": "full_length", "event_hysteresis": 0.05, "event_rule": "first_peak",)"
-      R"( "event_force": "elastic"}})"));
-  EXPECT_EQ(chosen.fracture_settings.event_force, EventForce::kElastic);
+      R"( "event_force": "total"}, "contact": {"surface_law": "area", "damping_sizing": "normal_stiffness"}})"));
+  EXPECT_EQ(chosen.fracture_settings.event_force, EventForce::kTotal);
+  EXPECT_EQ(chosen.fracture_settings.scope, EventScope::kContact);
+  EXPECT_EQ(chosen.world.contact.surface_law, SurfaceLaw::kArea);
+  EXPECT_EQ(chosen.world.contact.damping_sizing, DampingSizing::kNormalStiffness);
   EXPECT_EQ(chosen.fracture_settings.indentation.lc_meaning, LateralLengthMeaning::kFullLength);
   EXPECT_EQ(chosen.fracture_settings.events.hysteresis, 0.05);
   EXPECT_EQ(chosen.fracture_settings.events.refire, EpisodeRefire::kNever);

@@ -31,10 +31,14 @@
 // leaving only a kink, where the unclamped law jumps from b delta' to 0 and so makes the
 // restitution first order in dt with an erratic constant.
 //
-// The damping rule sets b from the rules' restitution for a flat face (the linear law). A
-// corner is far softer at these depths (~70x at 1 m/s), so the same b over-damps it: with the
-// default restitution 0.5 a corner at 1 m/s keeps almost nothing. The tests use the rules'
-// restitution 0.9, which leaves corner restitutions between 0.1 and 0.55 over 0.25-16 m/s.
+// These tests take the dashpot fixed on k_n (DampingSizing::kNormalStiffness, model 2's rule):
+// a constant b, for which the reduced equation above holds and the integrators' orders can be
+// measured on a stiffening contact. It sets b from the rules' restitution for a flat face (the
+// linear law). A corner is far softer at these depths (~70x at 1 m/s), so the same b
+// over-damps it: with the restitution 0.5 a corner at 1 m/s keeps almost nothing. The tests
+// use the rules' restitution 0.9, which leaves corner restitutions between 0.1 and 0.55 over
+// 0.25-16 m/s. The default dashpot, sized on the contact's own stiffness, gives a corner the
+// nominal restitution at every speed (impact_closed_form_test.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -104,6 +108,7 @@ struct CornerImpact {
     o.time_step = dt;
     o.contact.normal_restitution = rules_restitution;
     o.contact.clamp_tensile_normal_force = true;
+    o.contact.damping_sizing = DampingSizing::kNormalStiffness;  // a constant b (see the header)
     return o;
   }
 

@@ -157,14 +157,17 @@ TEST_P(DeterminismTest, ExtraRebuildsDoNotChangeTheDigest) {
 // (the spring alone now holds the cap), and when the integrators stopped stepping fixed bodies
 // (every position and velocity the same bits; only the integrators' stored accelerations of
 // fixed bodies, signed zeros, changed), and when the overlap kernel's clip became the one-walk
-// clip of convex_clip.h (the same polygons to ~1e-13, other last bits; kerf-model-2), built with -ffp-contract=off (the project's rule, so that every build type rounds
-// the same); libm's sin/cos enter through the scene's vertices, so a different libm may differ.
+// clip of convex_clip.h (the same polygons to ~1e-13, other last bits; kerf-model-2), and when
+// the dashpot came to be sized on each contact's own stiffness (kerf-model-3: other forces,
+// another trajectory). Built with -ffp-contract=off (the project's rule, so that every build
+// type rounds the same); libm's sin/cos enter through the scene's vertices, so a different
+// libm may differ.
 TEST(DeterminismPinned, Gear5Digest) {
-  EXPECT_EQ(run(IntegratorKind::kGear5, 0.0).digest, 0xcfa5b223a49d3b19ull);
+  EXPECT_EQ(run(IntegratorKind::kGear5, 0.0).digest, 0x52b43f46d2fec5ffull);
 }
 
 TEST(DeterminismPinned, VelocityVerletDigest) {
-  EXPECT_EQ(run(IntegratorKind::kVelocityVerlet, 0.0).digest, 0xe72d3b745b5f292bull);
+  EXPECT_EQ(run(IntegratorKind::kVelocityVerlet, 0.0).digest, 0x560c656df091b2eaull);
 }
 
 INSTANTIATE_TEST_SUITE_P(BothIntegrators, DeterminismTest,

@@ -16,7 +16,8 @@ struct ClosedForm {
 };
 
 // Derived here from the pair constants, not taken from the engine's own closed form: with
-// A0 = d delta, Fn = k_n d delta / (a_i + a_j) + b_n delta', a spring k_eff = k_n d/(a_i+a_j).
+// A0 = d delta, Fn = k_n d delta / (a_i + a_j) + b delta', a spring k_eff = k_n d/(a_i+a_j),
+// and b sized on it (zeta sqrt(chord d) times the pair's damping scale), or on k_n (model 2).
 ClosedForm closed_form(const ImpactSpec& spec) {
   const ImpactCase c = make_impact(spec);
   const World w(c.bodies, c.options);
@@ -24,7 +25,10 @@ ClosedForm closed_form(const ImpactSpec& spec) {
   const double k_eff = p.normal_stiffness * spec.size / p.contact_length_sum;
   const double m = w.mass(0);  // the wall is fixed: the reduced mass is the square's
   const double omega = std::sqrt(k_eff / m);
-  const double zeta = p.normal_damping / (2.0 * std::sqrt(m * k_eff));
+  const double b = p.damping_sizing == DampingSizing::kContactStiffness
+                       ? p.damping_ratio * p.damping_scale * std::sqrt(spec.size)
+                       : p.normal_damping;
+  const double zeta = b / (2.0 * std::sqrt(m * k_eff));
   const double root = std::sqrt(1.0 - zeta * zeta);
   return {std::exp(-std::numbers::pi * zeta / root), std::numbers::pi / (omega * root)};
 }

@@ -31,7 +31,14 @@ TEST(FractureRun, RemovedAreaIsWhatTheSurfaceLostAndThePiecesStayValid) {
   size_t seen = 0;
   double logged = 0.0;
   while (k.world->time() < 2e-5 && k.built.fracture->events().size() < 40) {
-    k.world->step();
+    // The harsh kerf (50 m/s, 20 times the paper's pressure) may reach the overlap guard; the
+    // events before it are what is checked.
+    try {
+      k.world->step();
+    } catch (const SimulationError& e) {
+      EXPECT_EQ(e.quantity(), "overlap") << e.what();
+      break;
+    }
     const auto& events = k.built.fracture->events();
     for (; seen < events.size(); ++seen) {
       logged += events[seen].removed_area;
@@ -90,12 +97,15 @@ EventForces run_with(EventForce event_force) {
       r.stopped = true;
       break;
     }
-    // Before the events of this step are read: the forces the rule saw this step.
+    // Before the events of this step are read: the loads the rule saw this step, each grain's
+    // elastic forces on the surface pieces it touches, summed.
+    std::map<int, double> load;
     k.world->for_each_contact([&](int i, int j, double, double elastic, Vec2, Vec2) {
       if (i >= k.scene.first_surface && i < k.scene.first_surface + k.scene.surface_count) {
-        max_elastic[j] = std::max(max_elastic[j], elastic);
+        load[j] += std::max(0.0, elastic);
       }
     });
+    for (const auto& [grain, l] : load) max_elastic[grain] = std::max(max_elastic[grain], l);
     const auto& events = k.fracture->events();
     for (; r.events < events.size(); ++r.events) {
       const RemovalEvent& e = events[r.events];
@@ -107,8 +117,9 @@ EventForces run_with(EventForce event_force) {
 }
 
 TEST(FractureRun, TheElasticEventForceLeavesTheDashpotOut) {
-  // "elastic": every event's peak is one of the elastic forces the grain felt; "total" (the
-  // default) also fires on peaks that the damping lifts above them, in this harsh kerf.
+  // "elastic" (the default): every event's force is one of the elastic loads the grain put on
+  // the surface; "total" also fires on peaks that the damping lifts above them, in this harsh
+  // kerf.
   // Each run stops at 30 events, 40 us or the overlap guard.
   const EventForces elastic = run_with(EventForce::kElastic);
   const EventForces total = run_with(EventForce::kTotal);

@@ -16,7 +16,7 @@
 // point: the circumradius for a vertex contact, less the overlap's depth (measured 0.4% at
 // most here). e_n is the measured normal restitution of the same run.
 //
-// The Cundall-Strack spring (physics.md section 2) does not change the sliding result: while
+// The Cundall-Strack spring (docs/model.md section 2) does not change the sliding result: while
 // the cap binds the force is mu Fn whatever the spring holds. It does change sticking: the
 // spring stores the stopped slip and gives part of it back, so J_t / J_n below rho_c is the
 // rigid value only approximately (at 0.5 rho_c measured 0.9984 and 0.974 of it for the rules'
@@ -75,6 +75,10 @@ class ObliqueImpact {
     WorldOptions o;
     o.integrator = integrator_;
     o.contact.normal_restitution = rules_restitution_;
+    // The friction law under the area law with model 2's dashpot, whose restitutions the header
+    // quotes; the plastic law's shorter, stiffer contact is not what the rigid theory compares.
+    o.contact.surface_law = SurfaceLaw::kArea;
+    o.contact.damping_sizing = DampingSizing::kNormalStiffness;
     World world({g, w}, o);
     EXPECT_EQ(world.pair_parameters(0, 1).friction, friction());
 

@@ -311,6 +311,9 @@ TEST_P(SeamTest, TangentialHistoryIsDroppedWhenAContactEnds) {
   // spring when the contact ends: there is history to drop (with the clamp the spring relaxes
   // to nothing with the normal force).
   o.contact.clamp_tensile_normal_force = false;
+  // The dashpot fixed on k_n: at first touch it gives the normal force, and so the Coulomb cap,
+  // that keeps the first step of the second contact sticking, so that its spring shows.
+  o.contact.damping_sizing = DampingSizing::kNormalStiffness;
   World w({g, f, c}, o);
   const PairParameters pp = w.pair_parameters(0, 1);
 
