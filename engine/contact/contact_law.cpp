@@ -116,7 +116,13 @@ ContactForce evaluate_contact(const Overlap& overlap, const PairParameters& pair
 
   double& s = history.tangential_displacement;
   s += f.sliding_velocity * dt;
-  double ft = -(pair.tangential_stiffness * s + pair.tangential_damping * f.sliding_velocity);
+  // The plastic law's tangential spring is shared over the grain's patch as its normal one is.
+  const bool shared = pair.law == NormalLaw::kPlastic;
+  const double k_t = shared ? stiffness_share * pair.tangential_stiffness : pair.tangential_stiffness;
+  const double b_t = shared ? std::sqrt(stiffness_share) * pair.tangential_damping : pair.tangential_damping;
+  f.tangential_stiffness = k_t;
+  f.tangential_damping = b_t;
+  double ft = -(k_t * s + b_t * f.sliding_velocity);
   const double cap = pair.friction * std::abs(f.normal_force);
   if (std::abs(ft) > cap) {
     ft = std::copysign(cap, ft);
@@ -124,7 +130,7 @@ ContactForce evaluate_contact(const Overlap& overlap, const PairParameters& pair
     // leave room for the dashpot instead (k s + b v = cap); but when the dashpot alone exceeds
     // the cap, as in fast sliding, that turns the spring against the motion and stores energy
     // no contact has (found by the energy guard at 50 m/s). With k_t = 0 there is no spring.
-    if (pair.tangential_stiffness > 0.0) s = -ft / pair.tangential_stiffness;
+    if (k_t > 0.0) s = -ft / k_t;
     f.sliding = true;
   }
   f.tangential_force = ft;

@@ -54,6 +54,8 @@ struct ContactForce {
   double approach_speed = 0.0;     // vn, > 0 while closing
   double sliding_velocity = 0.0;   // vt, b relative to a along e_t
   double plastic_work = 0.0;       // J dissipated by yielding in this evaluation
+  double tangential_stiffness = 0.0;  // k_t and b_t as applied (the plastic law's are shared)
+  double tangential_damping = 0.0;
   bool sliding = false;            // the Coulomb cap binds
   bool yielding = false;           // the plastic law is at its yield force
 };

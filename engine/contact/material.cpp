@@ -9,7 +9,7 @@
 namespace kerf {
 
 const std::vector<Material>& builtin_materials() {
-  // Table 2 of Liedke & Kuna (2013). Poisson ratios are physics.md's choice.
+  // Table 2 of Liedke & Kuna (2013). Poisson ratios are the model's choice.
   static const std::vector<Material> materials = {
       {"SiC", 3210.0, 3.30e11, 0.17, 0.7, 0.0, 0.0, 0.0},
       {"steel", 7880.0, 2.10e11, 0.29, 0.7, 0.0, 0.0, 0.0},

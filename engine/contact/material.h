@@ -1,4 +1,4 @@
-// Materials: the per-body constants of the contact law (physics.md section 6, Table 2).
+// Materials: the per-body constants of the contact law (docs/model.md section 6, Table 2).
 #pragma once
 
 #include <optional>

@@ -10,7 +10,7 @@ namespace kerf {
 struct ContactSide {
   const Material* material = nullptr;
   // d_i, m: the size that sets the particle stiffness k = Y d f. Walls (wire, surface) pass
-  // the partner grain's size, as physics.md says.
+  // the partner grain's size, as docs/model.md says.
   double stiffness_size = 0.0;
   double mass = 0.0;            // kg; +inf for fixed or prescribed bodies
   double contact_length = 0.0;  // a_i, m: mean centroid-to-vertex distance

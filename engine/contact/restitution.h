@@ -3,7 +3,7 @@
 //
 // A contact whose elastic force grows as a power of the penetration, F = K x^n, with a dashpot
 // sized on its own tangent stiffness, b = 2 zeta sqrt(m dF/dx), has no length or time scale
-// but the impact's: in the units x* = ((n + 1) m v^2 / (2 K))^(1 / (n + 1)) and x* / v it is
+// but the impact's: in the units x* = (m v^2 / K)^(1 / (n + 1)) and x* / v it is
 //
 //     x'' = -(x^n + 2 zeta sqrt(n x^(n - 1)) x'),   x(0) = 0,  x'(0) = 1,
 //

@@ -1,4 +1,4 @@
-// The overlap of two convex polygons: what the contact law needs (physics.md section 2).
+// The overlap of two convex polygons: what the contact law needs (docs/model.md section 2).
 //
 // Call it with both polygons in one pair-local frame (for example centred on one body):
 // overlaps are ~1e-11 m deep on grains of ~1e-5 m, and coordinates of ~1e-4 m would lose

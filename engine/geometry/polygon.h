@@ -120,7 +120,7 @@ struct PolygonProperties {
   double area = 0.0;              // m^2
   Vec2 centroid;                  // m
   double polar_moment = 0.0;      // J = integral of |r - c|^2 dA about the centroid, m^4
-  double mean_vertex_distance = 0.0;  // a_i of physics.md section 2: mean |v - c|, m
+  double mean_vertex_distance = 0.0;  // a_i of docs/model.md section 2: mean |v - c|, m
 };
 PolygonProperties polygon_properties(std::span<const Vec2> vertices);
 

@@ -1,4 +1,4 @@
-// Running statistics of the median crack depth hc_m of removal events (physics.md section 4:
+// Running statistics of the median crack depth hc_m of removal events (docs/model.md section 4:
 // the subsurface damage, reported but not removed), in bounded memory.
 //
 // Exact: count, mean, sample standard deviation (Welford's recurrence), min and max.

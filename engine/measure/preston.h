@@ -1,4 +1,4 @@
-// The Preston coefficient kp = rr / (p0 * v_wire) (physics.md section 7), m^2/N: the removal
+// The Preston coefficient kp = rr / (p0 * v_wire) (docs/model.md section 7), m^2/N: the removal
 // rate per unit of pressure times sliding speed. The paper finds ~50 um^2/N = 5e-11 m^2/N.
 //
 // Error propagation, to first order, with independent errors:

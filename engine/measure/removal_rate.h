@@ -1,4 +1,4 @@
-// The removal rate (physics.md section 7): the slope of the mean surface position y_s(t)
+// The removal rate (docs/model.md section 7): the slope of the mean surface position y_s(t)
 // against time, with a statistical uncertainty that is honest for a staircase curve.
 //
 // Sign and unit: y points up (from the surface towards the wire), so removal lowers y_s. The

@@ -1,4 +1,4 @@
-// The surface profile, its roughness Rz and the mean surface position (physics.md section 7).
+// The surface profile, its roughness Rz and the mean surface position (docs/model.md section 7).
 //
 // Profile: the upper envelope y_top(x) of the surface polygons over the periodic window
 // [x0, x0 + L): at each sampling point, the highest point of any polygon (or of any periodic

@@ -1,4 +1,4 @@
-// The start-up of a wire-saw run, left out of its rates (docs/model.md section 6.2).
+// The start-up of a wire-saw run, left out of its rates (docs/model.md section 7.2).
 //
 // The wire is placed above the grains and falls onto them under its load; its first landing
 // (at ~2 m/s in the reference scene) is an artefact of the placement, not of sawing. The

@@ -156,7 +156,7 @@ class RecordWriter {
 };
 
 // Rz counts craters, not a stationary roughness, until the removed depth is this many times
-// the mean crater depth hc (docs/model.md section 6.3).
+// the mean crater depth hc (docs/model.md section 7.3).
 constexpr double kStationaryRoughnessCraterDepths = 3.0;
 
 void fill_result(RunResult& out, SceneRunState& run, const RunMeasures& measures, double warmup_s,

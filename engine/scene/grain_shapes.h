@@ -1,4 +1,4 @@
-// Grain shapes: Voronoi cells scaled to drawn sizes (physics.md section 5).
+// Grain shapes: Voronoi cells scaled to drawn sizes (docs/model.md section 5).
 //
 // What "size" means for a polygon. The size d of a grain is the diameter of the circle of
 // equal area, d = sqrt(4 A / pi). Why this one:

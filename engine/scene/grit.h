@@ -1,4 +1,4 @@
-// Grit sizes and their lognormal fit (physics.md section 5, Table 1).
+// Grit sizes and their lognormal fit (docs/model.md section 5, Table 1).
 //
 // A FEPA F-grit is given by three sizes: ds3 (3 % of the grains are coarser), ds50 (the
 // median) and ds94 (94 % are coarser). The grains' size d follows a lognormal distribution,
@@ -44,7 +44,7 @@ struct LognormalSize {
 inline constexpr double kDs3CumulativeFraction = 0.97;
 inline constexpr double kDs94CumulativeFraction = 0.06;
 
-// The fit of physics.md section 5: mu = ln(ds50) (the median is the one size given with a
+// The fit of docs/model.md section 5: mu = ln(ds50) (the median is the one size given with a
 // tolerance, and anchors the distribution), sigma by least squares in log space to the two
 // tails, ln ds = mu + sigma z with z the standard normal quantile of each tail's cumulative
 // fraction:  sigma = sum z_k (ln ds_k - mu) / sum z_k^2.

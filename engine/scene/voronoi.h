@@ -1,4 +1,4 @@
-// Random Voronoi tessellations of a rectangle: the grain shapes of physics.md section 5
+// Random Voronoi tessellations of a rectangle: the grain shapes of docs/model.md section 5
 // ("cells of a random Voronoi tessellation, almost equal-sized convex polygons").
 //
 // Method: each site's cell is the rectangle clipped by the perpendicular-bisector half-plane

@@ -98,7 +98,7 @@ WireSawScene build_wire_saw_scene(const WireSawSpec& spec) {
     g.kind = BodyKind::kFree;
     g.shape = grains.shapes[k].transformed(RigidTransform::from(2 * std::numbers::pi * uniform(), centre));
     g.material = spec.grain_material;
-    g.depth = grains.sizes_m[k];  // a prism of depth d_i (physics.md section 1)
+    g.depth = grains.sizes_m[k];  // a prism of depth d_i (docs/model.md section 1)
     g.stiffness_size = grains.sizes_m[k];
     scene.bodies.push_back(g);
   }

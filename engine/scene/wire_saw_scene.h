@@ -1,4 +1,4 @@
-// The wire-sawing scene of physics.md section 1, built from its parameters: a row of static
+// The wire-sawing scene of docs/model.md section 1, built from its parameters: a row of static
 // silicon blocks along the bottom of a window periodic in x, grains (Voronoi cells scaled to
 // sizes drawn from the grit's lognormal) placed without overlap above it, and the wire on top:
 // a load-controlled steel strip pressed down by p0 L D and dragged along x at v_wire.
@@ -27,7 +27,7 @@ struct WireSawSpec {
   const Material* grain_material = nullptr;
   double wire_speed = 10.0;       // m/s
   double pressure = 1e5;          // Pa
-  double slice_depth = 0.0;       // D, m; 0: the median grain size exp(mu) um (physics.md)
+  double slice_depth = 0.0;       // D, m; 0: the median grain size exp(mu) um (docs/model.md)
   double wire_thickness = 120e-6; // m: the wire's y-inertia is a steel strip L x D x this
   const Material* wire_material = nullptr;
   double block_length = 25e-6;    // m, surface blocks
@@ -35,7 +35,7 @@ struct WireSawSpec {
   const Material* surface_material = nullptr;
   bool slurry = true;
   SlurryProperties slurry_properties;
-  FluidModel fluid_model;         // the choices physics.md leaves open (fluid_forces.h)
+  FluidModel fluid_model;         // the choices docs/model.md leaves open (fluid_forces.h)
   bool fracture = true;
   FractureSettings fracture_settings;
   // Slots for surface pieces: fracture cuts blocks into more pieces than there were.

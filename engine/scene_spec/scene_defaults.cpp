@@ -209,7 +209,7 @@ void validate_scene(const v1::Scene& s) {
   const v1::Fracture& f = s.fracture();
   check("fracture.critical_force_n", f.critical_force_n(), {0.0, 10.0, true, false, "N"});
   check("fracture.crack_length_coefficient_um", f.crack_length_coefficient_um(), {0.0, 1e4, true, false, "um/N^n"});
-  check("fracture.crack_length_exponent", f.crack_length_exponent(), {0.0, 3.0, true, false, ""});
+  check("fracture.crack_length_exponent", f.crack_length_exponent(), {0.0, 2.0, true, false, ""});
   check("fracture.plastic_zone_factor", f.plastic_zone_factor(), {0.0, 100.0, true, false, ""});
   check("fracture.indenter_half_angle_deg", f.indenter_half_angle_deg(), {0.0, 90.0, true, true, "deg"});
   check("fracture.vickers_factor", f.vickers_factor(), {0.0, 100.0, true, false, ""});

@@ -1,4 +1,4 @@
-// The paper's values for every field a scene leaves out (physics.md), and the check of every
+// The paper's values for every field a scene leaves out (docs/model.md), and the check of every
 // field against its allowed range.
 #pragma once
 

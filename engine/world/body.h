@@ -8,7 +8,7 @@
 
 namespace kerf {
 
-// How a body moves (physics.md section 1: grains are free, the surface is fixed, the wire is
+// How a body moves (docs/model.md section 1: grains are free, the surface is fixed, the wire is
 // pushed by a load along y while its x velocity is prescribed).
 enum class BodyKind {
   kFree,            // x, y and phi follow Newton's laws
@@ -20,7 +20,7 @@ enum class BodyKind {
 
 enum class Axis { kX = 0, kY = 1 };
 
-// Where a body's contact length a_i (physics.md section 2) comes from.
+// Where a body's contact length a_i (docs/model.md section 2) comes from.
 enum class ContactLengthRule {
   kOwn,      // `contact_length` if > 0, else the mean centroid-to-vertex distance (grains)
   kPartner,  // the partner grain's a_i: for walls (wire, surface), whose own size is arbitrary
@@ -31,13 +31,13 @@ struct BodySpec {
   BodyKind kind = BodyKind::kFree;
   ConvexPolygon shape;       // vertices in the world frame at t = 0 (centroid anywhere)
   const Material* material = nullptr;
-  // Out-of-plane depth, m: m = rho A depth, I = rho depth J (physics.md section 1; a grain of
+  // Out-of-plane depth, m: m = rho A depth, I = rho depth J (docs/model.md section 1; a grain of
   // size d has depth d).
   double depth = 0.0;
-  // The size d that sets the contact stiffness k = Y d f (physics.md section 2); for walls
+  // The size d that sets the contact stiffness k = Y d f (docs/model.md section 2); for walls
   // (wire, surface), 0: the partner grain's size is used instead. Two walls do not interact.
   double stiffness_size = 0.0;
-  // a_i of physics.md section 2; 0 means the mean centroid-to-vertex distance of the shape.
+  // a_i of docs/model.md section 2; 0 means the mean centroid-to-vertex distance of the shape.
   double contact_length = 0.0;
   ContactLengthRule contact_length_rule = ContactLengthRule::kOwn;
   Vec2 velocity;                  // initial (or prescribed) velocity of the centroid

@@ -1,4 +1,4 @@
-// Load control (physics.md section 1): a constant force along one axis on each
+// Load control (docs/model.md section 1): a constant force along one axis on each
 // load-controlled body (the wire pushed down by the lapping pressure), and the work it does.
 // Allocated only when a scene has such a body.
 #pragma once

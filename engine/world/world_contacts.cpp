@@ -166,14 +166,14 @@ void World::tally_contact_energy(ContactPair& p, const Overlap& o, const Contact
   const double normal_loss = (f.normal_force - f.normal_elastic) * f.approach_speed * dt;
   // Tangential: spring energy is a state; what the force extracts beyond it is lost, to the
   // dashpot while sticking and to friction while sliding.
-  const double k_t = p.parameters.tangential_stiffness;
+  const double k_t = f.tangential_stiffness;
   const double s = p.history.tangential_displacement;
   const double spring = 0.5 * k_t * s * s;
   double dashpot_loss = 0.0, friction_loss = 0.0;
   if (f.sliding) {
     friction_loss = -f.tangential_force * f.sliding_velocity * dt - (spring - p.stored_tangential);
   } else {
-    dashpot_loss = p.parameters.tangential_damping * f.sliding_velocity * f.sliding_velocity * dt;
+    dashpot_loss = f.tangential_damping * f.sliding_velocity * f.sliding_velocity * dt;
   }
   p.stored_tangential = spring;
   ledger_.damping_normal += normal_loss;

@@ -71,7 +71,7 @@ void World::rebuild_pair_list() {
     b = body[b];
   }
   // Two walls (no size of their own) have no contact stiffness in the model: they do not
-  // interact (physics.md section 2 gives a wall the stiffness of the grain it touches).
+  // interact (docs/model.md section 2 gives a wall the stiffness of the grain it touches).
   std::erase_if(candidates, [this](const std::pair<int, int>& c) {
     const BodySpec& a = specs_[c.first];
     const BodySpec& b = specs_[c.second];

@@ -13,10 +13,10 @@ sys.path.insert(0, str(ROOT / "clients" / "python"))
 from kerf import sensitivity  # noqa: E402
 
 
-def row(variant, areas, sim_time=1e-3, window=500e-6):
-    return {"variant": variant, "seed": 1, "sim_time_s": sim_time, "window_m": window, "events": len(areas),
-            "removed_area_m2": sum(areas), "cascade_area_sq_m4": sum(a * a for a in areas),
-            "removal_rate_m_per_s": 0.0, "stop_reason": "sim_time"}
+def row(variant, areas, sim_time=1e-3, window=500e-6, warmup=0.0):
+    return {"variant": variant, "seed": 1, "sim_time_s": sim_time, "measured_time_s": sim_time - warmup,
+            "window_m": window, "events": len(areas), "removed_area_m2": sum(areas),
+            "cascade_area_sq_m4": sum(a * a for a in areas), "removal_rate_m_per_s": 0.0, "stop_reason": "sim_time"}
 
 
 def test_pooled_rate_is_removed_area_over_window_and_time_with_a_compound_poisson_error():
@@ -34,14 +34,26 @@ def test_pooled_rate_is_removed_area_over_window_and_time_with_a_compound_poisso
 
 def test_scatter_between_runs_sets_the_error_when_it_is_larger():
     # 1 and 9 events of 1e-12 m^2 in equal times: rates 1 and 9, mean 5, and the standard
-    # error of the mean of two is |9 - 1| / 2 = 4, a log error of 0.8 (Poisson: sqrt(10) / 10).
+    # error of the mean of two is |9 - 1| / 2 = 4, a log error of 0.8 (Poisson: sqrt(10) / 10),
+    # widened for a 95 % interval on one degree of freedom: t(1) / 1.96 = 12.706 / 1.96.
     rows = [row("baseline", [1e-12]), row("baseline", [1e-12] * 9)]
     assert math.isclose(sensitivity.between_runs_log_stderr(rows), 0.8, rel_tol=1e-12)
-    assert math.isclose(sensitivity.pooled(rows)["log_rate_stderr"], 0.8, rel_tol=1e-12)
+    assert math.isclose(sensitivity.pooled(rows)["log_rate_stderr"], 0.8 * 12.706 / 1.96, rel_tol=1e-4)
+
+
+def test_the_warm_up_is_left_out_and_a_censored_run_is_counted():
+    # The same removal in a run whose first half was warm-up: twice the rate.
+    whole, half = sensitivity.pooled([row("b", [4e-12])]), sensitivity.pooled([row("b", [4e-12], warmup=0.5e-3)])
+    assert math.isclose(half["rate_m_per_s"], 2 * whole["rate_m_per_s"], rel_tol=1e-12)
+    censored = sensitivity.censored_row("b", 2, "unstable at t = 3.5e-05 s (step 10): bodies ...", 500e-6)
+    assert censored["sim_time_s"] == 3.5e-05 and censored["measured_time_s"] == 0.0
+    p = sensitivity.pooled([row("b", [4e-12]), censored])
+    assert p["runs"] == 2 and p["censored"] == 1
+    assert math.isclose(p["rate_m_per_s"], whole["rate_m_per_s"], rel_tol=1e-12)
 
 
 def test_ratio_splits_into_event_rate_and_area_per_event():
-    chosen = [("baseline", "", {}), ("twice the area", "x", {}), ("twice the events", "y", {})]
+    chosen = [("baseline", "", "", {}), ("twice the area", "choices", "x", {}), ("twice the events", "choices", "y", {})]
     rows = [row("baseline", [1e-12] * 16), row("twice the area", [2e-12] * 16), row("twice the events", [1e-12] * 32)]
     lines = {l["variant"]: l for l in sensitivity.table(rows, chosen)}
     area, events = lines["twice the area"], lines["twice the events"]
@@ -57,7 +69,8 @@ def test_ratio_splits_into_event_rate_and_area_per_event():
 def test_a_full_length_lc_halves_the_first_fragment_of_the_same_run(tmp_path):
     # Same seed, same trajectory up to the first event: the same time and force, half the area.
     args = [sys.executable, "-m", "kerf.sensitivity", "--kerf-sim", os.environ["KERF_SIM"], "--out", str(tmp_path),
-            "--seeds", "1", "--sim-time", "5.5e-5", "--set", "wire.speed_m_per_s=20", "--only", "lc full length"]
+            "--seeds", "1", "--sim-time", "5.5e-5", "--set", "wire.speed_m_per_s=20", "--set", "run.warmup=fixed",
+            "--only", "lc full length"]
     out = subprocess.run(args, capture_output=True, text=True, timeout=600,
                          env={**os.environ, "PYTHONPATH": str(ROOT / "clients" / "python")})
     assert out.returncode == 0, out.stderr

@@ -1,28 +1,42 @@
-"""How much the removal rate depends on each modelling choice of physics.md (section 9).
+"""How much the removal rate depends on each numerical parameter and modelling choice.
 
-Each choice is moved by a factor of 2 down and up (or to its alternative) from physics.md's
-default, one at a time, on the reference scene; every variant runs the same seeds. The
-removal rate of a variant is measured from its event log, pooled over the seeds:
+Each one is moved from its default (docs/model.md) one at a time, on the reference scene at a
+base point; every variant runs the same seeds. Two groups:
 
-    rate = (sum of removed areas) / (L * total simulated time)
+  numerics  the contact stiffness fraction (x2, x4), the steps per collision (x2), the event
+            hysteresis (/2): the removal rate must not change beyond its statistical error
+            (docs/model.md section 10: a rate a numerical knob moves is not a prediction);
+  choices   the physical choices the paper leaves open (damping as restitution, the wire's
+            y-inertia, the slice depth D, lc's meaning, the drag law, the surface law, the
+            event rule and force): what they still move, with intervals.
+
+The removal rate of a variant is measured from its event log after each run's warm-up, pooled
+over the seeds:
+
+    rate = (sum of removed areas after warm-up) / (L * total measured time)
 
 the mean surface position's slope in expectation, with a smaller error at a given run time
-than the slope's batch means, because it needs no fit. Its error is the larger of two:
-the cascades (runs of events of one grain, each within 1 us of the last) as a compound
-Poisson process, var = sum of squared cascade areas, since the events of a cascade are not
-independent; and the scatter between the runs (seeds), time-weighted. Each variant's rate
-is split into its event rate and its mean area per event: which of the two a choice moves
-says how it acts.
+than the slope's batch means, because it needs no fit. Its error is the larger of two: the
+cascades (runs of events of one grain, each within 1 us of the last) as a compound Poisson
+process, var = sum of squared cascade areas, since the events of a cascade are not
+independent; and the scatter between the runs (seeds), time-weighted. Each variant's rate is
+split into its event rate and its mean area per event: which of the two a choice moves says how
+it acts. A run stopped by the stability guard is censored: counted in the tables, its
+measured time and events kept up to its stop (from kerf-sim) or none (a server keeps no record
+of a failed job), never left out silently.
 
-    /usr/bin/python3 -m kerf.sensitivity --kerf-sim build/release/bin/kerf-sim --out DIR \\
-        [--seeds 2] [--sim-time 1e-3] [--jobs 2] [--set wire.speed_m_per_s=20] [--only NAME...]
+    /usr/bin/python3 -m kerf.sensitivity (--kerf-sim build/release/bin/kerf-sim | --server HOST:PORT) \\
+        --out DIR [--seeds 4] [--sim-time 2e-3] [--jobs 2] [--set wire.speed_m_per_s=20] \\
+        [--group numerics|choices|all] [--only NAME...]
 
-Writes DIR/runs.csv (one line per run), DIR/sensitivity.csv (one line per variant, with the
-ratio to the baseline and its 95 % interval), DIR/sensitivity.json and DIR/sensitivity.png.
-A rerun keeps the runs in DIR/runs.csv (a larger --seeds adds seeds). `--reanalyse` rebuilds
-the tables from DIR without running; `--compare DIR... --out FILE.csv` puts the pooled rates
-of several such studies (for example one per wire speed) side by side.
-Uses Debian's python3-h5py and python3-matplotlib.
+With --server the runs are jobs on kerf-server (its workers run them; a run made before, by
+anyone, comes from its result cache; a stopped server goes on from its checkpoints), and each
+record is downloaded for its event log. Writes DIR/runs.csv (one line per run), DIR/records/,
+DIR/sensitivity.csv (one line per variant, with the ratio to the baseline and its 95 %
+interval), DIR/sensitivity.json and DIR/sensitivity.png. A rerun keeps the runs in
+DIR/runs.csv (a larger --seeds adds seeds). `--reanalyse` rebuilds the tables from DIR without
+running; `--compare DIR... --out FILE.csv` puts the pooled rates of several such studies (for
+example one per wire speed) side by side. Uses Debian's python3-h5py and python3-matplotlib.
 """
 import argparse
 import concurrent.futures
@@ -30,15 +44,17 @@ import csv
 import json
 import math
 import pathlib
+import re
 import sys
 
-from kerf.study import run_one
+from kerf.fit import t975
+from kerf.study import REFERENCE, run_one
 
-DS50_UM = {"F400": 17.3, "F500": 12.8, "F600": 9.3, "F800": 6.5}  # physics.md Table 1
+DS50_UM = {"F400": 17.3, "F500": 12.8, "F600": 9.3, "F800": 6.5}  # docs/model.md Table 1
 
 
 def damping_ratio(e):
-    """The damping ratio of a normal restitution e (the engine's pair rule)."""
+    """The damping ratio of a normal restitution e (the linear spring-dashpot's)."""
     return -math.log(e) / math.sqrt(math.pi ** 2 + math.log(e) ** 2)
 
 
@@ -47,107 +63,141 @@ def restitution(zeta):
 
 
 def variants(grit="F500"):
-    """Every variant: (name, the choice it moves, {key: value}), the baseline first. physics.md's
-    defaults: wire strip 120 um thick, slice depth D = ds50 of the grit, k = Y d 0.1,
-    restitution 0.5, hysteresis 0.01, lc a half-length, a higher peak of the same episode fires
-    again, and the event rule follows the contact's whole normal force, damping included."""
+    """Every variant: (name, group, the parameter or choice it moves, {key: value}), the
+    baseline first. The defaults (docs/model.md): k = Y d 0.1, 50 steps per collision,
+    hysteresis 0.01, restitution 0.5, a steel strip 120 um thick, D = ds50 of the grit, lc a
+    half-length, flat-plate drag, the plastic surface law, the grain's event rule on its
+    elastic load."""
     d = DS50_UM[grit]
     zeta = damping_ratio(0.5)
     return [
-        ("baseline", "", {}),
-        ("wire mass x0.5", "wire y-inertia", {"wire.thickness_um": 60}),
-        ("wire mass x2", "wire y-inertia", {"wire.thickness_um": 240}),
-        ("slice depth x0.5", "slice depth D (load and wire mass)", {"wire.slice_depth_um": d / 2}),
-        ("slice depth x2", "slice depth D (load and wire mass)", {"wire.slice_depth_um": 2 * d}),
-        ("stiffness x0.5", "contact stiffness", {"contact.stiffness_size_fraction": 0.05}),
-        ("stiffness x2", "contact stiffness", {"contact.stiffness_size_fraction": 0.2}),
-        ("damping x0.5", "contact damping", {"contact.normal_restitution": round(restitution(zeta / 2), 4)}),
-        ("damping x2", "contact damping", {"contact.normal_restitution": round(restitution(2 * zeta), 4)}),
-        ("lc full length", "lc half or full length", {"fracture.lateral_length_meaning": "full_length"}),
-        ("first peak only", "event rule", {"fracture.event_rule": "first_peak"}),
-        ("event force elastic", "event force", {"fracture.event_force": "elastic"}),
-        ("hysteresis x0.5", "event rule", {"fracture.event_hysteresis": 0.005}),
-        ("hysteresis x2", "event rule", {"fracture.event_hysteresis": 0.02}),
+        ("baseline", "", "", {}),
+        ("stiffness x2", "numerics", "contact stiffness", {"contact.stiffness_size_fraction": 0.2}),
+        ("stiffness x4", "numerics", "contact stiffness", {"contact.stiffness_size_fraction": 0.4}),
+        ("steps per collision x2", "numerics", "time step", {"numerics.steps_per_collision": 100}),
+        ("hysteresis x0.5", "numerics", "event hysteresis", {"fracture.event_hysteresis": 0.005}),
+        ("damping x0.5", "choices", "damping (restitution 0.71)",
+         {"contact.normal_restitution": round(restitution(zeta / 2), 4)}),
+        ("damping x2", "choices", "damping (restitution 0.22)",
+         {"contact.normal_restitution": round(restitution(2 * zeta), 4)}),
+        ("wire mass x0.5", "choices", "wire y-inertia", {"wire.thickness_um": 60}),
+        ("wire mass x2", "choices", "wire y-inertia", {"wire.thickness_um": 240}),
+        ("slice depth x0.5", "choices", "slice depth D (load and wire mass)", {"wire.slice_depth_um": d / 2}),
+        ("slice depth x2", "choices", "slice depth D (load and wire mass)", {"wire.slice_depth_um": 2 * d}),
+        ("lc full length", "choices", "lc half or full length", {"fracture.lateral_length_meaning": "full_length"}),
+        ("drag Schiller-Naumann", "choices", "drag law", {"slurry.drag_law": "schiller_naumann"}),
+        ("surface law area", "choices", "surface law", {"contact.surface_law": "area"}),
+        ("area law stiffness x2", "choices", "surface law",
+         {"contact.surface_law": "area", "contact.stiffness_size_fraction": 0.2}),
+        ("event rule per contact", "choices", "event rule (model 2's)", {"fracture.event_rule": "rising_peaks"}),
+        ("event force total", "choices", "event force", {"fracture.event_force": "total"}),
     ]
 
 
 # An event of the grain that made another less than this long before is a follower: the grain
-# is still pressed above F_crit and cuts the fresh edge the last fragment left (a ploughing run).
+# is still pressed above F_crit and cuts the fresh surface beside its last fragment (a chain).
 CASCADE_GAP_S = 1e-6
 
 
 def event_totals(record):
-    """The event log of a record, summed: events, removed area (m^2) and its sum of squares
-    (m^4), the mean peak force (N), and the followers (events within CASCADE_GAP_S of the same
-    grain's previous one)."""
+    """The event log of a record after its warm-up, summed: the measured time (s), events,
+    removed area (m^2) and its sum of squares by cascade (m^4), the mean peak force (N), the
+    followers (events within CASCADE_GAP_S of the same grain's previous one) and the mean
+    spacing of followers in fragment lengths."""
     import h5py  # python3-h5py
     with h5py.File(record, "r") as f:
-        areas = [float(a) for a in f["events/removed_area_m2"][()]]
-        forces = [float(x) for x in f["events/normal_force_n"][()]]
-        times = [float(t) for t in f["events/t"][()]]
-        grains = [int(g) for g in f["events/grain"][()]]
-    n = len(areas)
-    last = {}        # grain -> time of its last event
+        result = f["result"].attrs
+        warmup = float(result["warmup_s"]) if "warmup_s" in result else 0.0
+        sim_time = float(result["sim_time_s"])
+        ev = f["events"]
+        rows = sorted(zip((float(t) for t in ev["t"][()]), (int(g) for g in ev["grain"][()]),
+                          (float(a) for a in ev["removed_area_m2"][()]), (float(x) for x in ev["normal_force_n"][()]),
+                          (float(x) for x in ev["x_m"][()]), (float(x) for x in ev["lateral_length_m"][()])))
+    rows = [r for r in rows if r[0] >= warmup]
+    last = {}        # grain -> (time, x) of its last event
     cascade = {}     # grain -> area of its running cascade
     finished = []    # areas of the cascades that ended
-    followers = 0
-    for t, g, a in sorted(zip(times, grains, areas)):
-        if g in last and t - last[g] < CASCADE_GAP_S:
+    followers, spacing = 0, 0.0
+    for t, g, a, _, x, lc in rows:
+        if g in last and t - last[g][0] < CASCADE_GAP_S:
             followers += 1
+            spacing += abs(x - last[g][1]) / (2.0 * lc)
             cascade[g] += a
         else:
             if g in cascade:
                 finished.append(cascade[g])
             cascade[g] = a
-        last[g] = t
+        last[g] = (t, x)
     finished += cascade.values()
-    return {"events": n, "removed_area_m2": sum(areas), "cascade_area_sq_m4": sum(c * c for c in finished),
-            "cascades": len(finished), "mean_event_force_n": sum(forces) / n if n else math.nan,
-            "followers": followers}
+    n = len(rows)
+    return {"measured_time_s": sim_time - warmup, "warmup_s": warmup, "events": n,
+            "removed_area_m2": sum(r[2] for r in rows), "cascade_area_sq_m4": sum(c * c for c in finished),
+            "cascades": len(finished), "mean_event_force_n": sum(r[3] for r in rows) / n if n else math.nan,
+            "followers": followers, "follower_spacing_in_2lc": spacing / followers if followers else math.nan}
 
 
-# The fields a run row takes from kerf-sim's result as they are, with their types for reading
-# them back from runs.csv (the event totals are read again from the record instead).
+# The fields a run row takes from the result as they are, with their types for reading them
+# back from runs.csv (the event totals are read again from the record instead).
 RESULT_FIELDS = {"removal_rate_m_per_s": float, "removal_rate_stderr_m_per_s": float,
                  "max_overlap_fraction": float, "stop_reason": str, "wall_s": float}
 
 
-def run_row(name, seed, result, record):
-    return {"variant": name, "seed": seed, "sim_time_s": result["sim_time_s"],
-            "window_m": result["scene"]["window"]["length_um"] * 1e-6,
+def run_row(name, seed, result, record, window_m):
+    return {"variant": name, "seed": seed, "sim_time_s": result["sim_time_s"], "window_m": window_m,
             **event_totals(record), **{key: result[key] for key in RESULT_FIELDS},
             "error": result["error"] or ""}
 
 
+def censored_row(name, seed, error, window_m):
+    """A run the server could not finish (the stability guard stopped it): no record, no events;
+    the time it stopped at, read from the guard's message."""
+    found = re.search(r"unstable at t = ([0-9.eE+-]+) s", error or "")
+    return {"variant": name, "seed": seed, "sim_time_s": float(found.group(1)) if found else 0.0, "window_m": window_m,
+            "measured_time_s": 0.0, "warmup_s": 0.0, "events": 0, "removed_area_m2": 0.0, "cascade_area_sq_m4": 0.0,
+            "cascades": 0, "mean_event_force_n": math.nan, "followers": 0, "follower_spacing_in_2lc": math.nan,
+            "removal_rate_m_per_s": math.nan, "removal_rate_stderr_m_per_s": math.nan,
+            "max_overlap_fraction": math.nan, "stop_reason": "unstable", "wall_s": math.nan, "error": error or ""}
+
+
 def between_runs_log_stderr(rows):
     """The standard error of log(pooled rate) from the scatter of the runs' own rates, each
-    weighted by its simulated time (the pooled rate is their time-weighted mean); 0 for one run."""
+    weighted by its measured time (the pooled rate is their time-weighted mean); 0 for one run."""
+    rows = [r for r in rows if r["measured_time_s"] > 0]
     if len(rows) < 2:
         return 0.0
-    total = sum(r["sim_time_s"] for r in rows)
-    rates = [r["removed_area_m2"] / (r["window_m"] * r["sim_time_s"]) for r in rows]
-    mean = sum(r["sim_time_s"] * x for r, x in zip(rows, rates)) / total
+    total = sum(r["measured_time_s"] for r in rows)
+    rates = [r["removed_area_m2"] / (r["window_m"] * r["measured_time_s"]) for r in rows]
+    mean = sum(r["measured_time_s"] * x for r, x in zip(rows, rates)) / total
     if mean <= 0:
         return math.inf
-    var = len(rows) / (len(rows) - 1) * sum((r["sim_time_s"] / total) ** 2 * (x - mean) ** 2 for r, x in zip(rows, rates))
+    var = len(rows) / (len(rows) - 1) * sum((r["measured_time_s"] / total) ** 2 * (x - mean) ** 2
+                                            for r, x in zip(rows, rates))
     return math.sqrt(var) / mean
 
 
 def pooled(rows):
     """The event-log rate of the runs of one variant, pooled: rate, the standard error of its
-    logarithm, events per second, mean area per event, and the mean of the batch-means rates."""
-    time_length = sum(r["sim_time_s"] * r["window_m"] for r in rows)
-    sim_time = sum(r["sim_time_s"] for r in rows)
-    area = sum(r["removed_area_m2"] for r in rows)
-    cascade_sq = sum(r["cascade_area_sq_m4"] for r in rows)
-    events = sum(r["events"] for r in rows)
-    return {"runs": len(rows), "stopped_by_guard": sum(1 for r in rows if r["stop_reason"] == "unstable"),
+    logarithm, events per second, mean area per event, and the mean of the batch-means rates.
+    The between-run error is widened to a 95 % interval with Student's t on the runs' degrees
+    of freedom, expressed as a normal-equivalent standard error."""
+    measured = [r for r in rows if r["measured_time_s"] > 0]
+    time_length = sum(r["measured_time_s"] * r["window_m"] for r in measured)
+    sim_time = sum(r["measured_time_s"] for r in measured)
+    area = sum(r["removed_area_m2"] for r in measured)
+    cascade_sq = sum(r["cascade_area_sq_m4"] for r in measured)
+    events = sum(r["events"] for r in measured)
+    between = between_runs_log_stderr(measured)
+    if len(measured) >= 2:
+        between *= t975(len(measured) - 1) / 1.96
+    batch = [r["removal_rate_m_per_s"] for r in measured if not math.isnan(r["removal_rate_m_per_s"])]
+    return {"runs": len(rows), "censored": sum(1 for r in rows if r["stop_reason"] == "unstable"),
+            "measured_time_s": sim_time,
             "events": events, "event_rate_per_s": events / sim_time if sim_time else math.nan,
-            "follower_fraction": sum(r.get("followers", 0) for r in rows) / events if events else math.nan,
+            "follower_fraction": sum(r.get("followers", 0) for r in measured) / events if events else math.nan,
             "area_per_event_m2": area / events if events else math.nan,
             "rate_m_per_s": area / time_length if time_length else math.nan,
-            "log_rate_stderr": max(math.sqrt(cascade_sq) / area if area > 0 else math.inf, between_runs_log_stderr(rows)),
-            "batch_means_rate_m_per_s": sum(r["removal_rate_m_per_s"] for r in rows) / len(rows) if rows else math.nan}
+            "log_rate_stderr": max(math.sqrt(cascade_sq) / area if area > 0 else math.inf, between),
+            "batch_means_rate_m_per_s": sum(batch) / len(batch) if batch else math.nan}
 
 
 def _ratio(a, b):
@@ -155,17 +205,17 @@ def _ratio(a, b):
 
 
 def table(rows, chosen):
-    """One line per variant of `chosen` ((name, choice, overrides), the baseline first): its
-    pooled rate and its ratio to the baseline with a 95 % interval."""
-    by_name = {n: pooled([r for r in rows if r["variant"] == n]) for n, _, _ in chosen}
+    """One line per variant of `chosen` ((name, group, choice, overrides), the baseline first):
+    its pooled rate and its ratio to the baseline with a 95 % interval."""
+    by_name = {n: pooled([r for r in rows if r["variant"] == n]) for n, _, _, _ in chosen}
     base = by_name["baseline"]
     lines = []
-    for name, choice, overrides in chosen:
+    for name, group, choice, overrides in chosen:
         v = by_name[name]
         ratio = _ratio(v["rate_m_per_s"], base["rate_m_per_s"])
         se = math.hypot(v["log_rate_stderr"], base["log_rate_stderr"]) if name != "baseline" else 0.0
-        lines.append({"variant": name, "choice": choice, "set": " ".join(f"{k}={x}" for k, x in overrides.items()),
-                      **v, "ratio_to_baseline": ratio,
+        lines.append({"variant": name, "group": group, "choice": choice,
+                      "set": " ".join(f"{k}={x}" for k, x in overrides.items()), **v, "ratio_to_baseline": ratio,
                       "ratio_ci95_low": ratio * math.exp(-1.96 * se), "ratio_ci95_high": ratio * math.exp(1.96 * se),
                       "event_rate_ratio": _ratio(v["event_rate_per_s"], base["event_rate_per_s"]),
                       "area_per_event_ratio": _ratio(v["area_per_event_m2"], base["area_per_event_m2"])})
@@ -176,16 +226,20 @@ def draw(lines, path, title):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    lines = [l for l in lines if l["variant"] != "baseline"]
+    lines = [l for l in lines if l["variant"] != "baseline" and not math.isnan(l["ratio_to_baseline"])]
+    if not lines:
+        return
     fig, ax = plt.subplots(figsize=(7, 0.45 * len(lines) + 1.2))
     y = list(range(len(lines)))[::-1]
     for yi, l in zip(y, lines):
-        ax.errorbar(l["ratio_to_baseline"], yi, fmt="o", color="C0",
+        color = "C0" if l["group"] == "numerics" else "C1"
+        ax.errorbar(l["ratio_to_baseline"], yi, fmt="o", color=color,
                     xerr=[[l["ratio_to_baseline"] - l["ratio_ci95_low"]], [l["ratio_ci95_high"] - l["ratio_to_baseline"]]])
     ax.axvline(1.0, color="0.5", lw=1)
+    ax.axvspan(0.75, 1.25, color="0.9", zorder=0)
     ax.set_xscale("log")
     ax.set_yticks(y, [l["variant"] for l in lines])
-    ax.set_xlabel("removal rate / baseline (event log, 95 % interval)")
+    ax.set_xlabel("removal rate / baseline (event log after warm-up, 95 % interval)")
     ax.set_title(title, fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
@@ -204,26 +258,59 @@ def write_runs(out, rows):
     (out / "runs.csv.tmp").replace(out / "runs.csv")
 
 
-def run_all(a, out, base, names, overrides_of):
-    """Every variant's runs through kerf-sim subprocesses, a.jobs at a time. The runs already
-    in DIR/runs.csv are kept and not run again, and runs.csv is rewritten after every run: a
-    stopped study goes on where it stopped, and a larger --seeds adds seeds."""
-    rows = reanalysed(out) if (out / "runs.csv").exists() else []
-    done_before = {(r["variant"], r["seed"]) for r in rows}
-    jobs = [(n, seed) for n in names for seed in range(1, a.seeds + 1) if (n, seed) not in done_before]
-    (out / "records").mkdir(exist_ok=True)
+def run_overrides(base, overrides, seed, sim_time):
+    # Snapshots every 10 us: the event log is what is read; output keys are not physics.
+    return {**base, **overrides, "seed": seed, "run.sim_time_s": sim_time, "output.snapshot_interval_s": 1e-5}
+
+
+def local_runs(a, out, jobs, base, overrides_of, window_m, rows):
+    """The runs through kerf-sim subprocesses, a.jobs at a time; runs.csv is rewritten after
+    every run, so that a stopped study goes on where it stopped."""
     with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
         futures = {}
         for name, seed in jobs:
             record = record_path(out, name, seed)
-            # Snapshots every 10 us: the event log is what is read; output keys are not physics.
-            overrides = {**base, **overrides_of[name], "output.snapshot_interval_s": 1e-5}
-            futures[pool.submit(run_one, a.kerf_sim, overrides, seed, a.sim_time, record)] = (name, seed, record)
+            o = run_overrides(base, overrides_of[name], seed, a.sim_time)
+            futures[pool.submit(run_one, a.kerf_sim, o, seed, a.sim_time, record)] = (name, seed, record)
         for done, future in enumerate(concurrent.futures.as_completed(futures), 1):
             name, seed, record = futures[future]
-            rows.append(run_row(name, seed, future.result(), record))
+            rows.append(run_row(name, seed, future.result(), record, window_m))
             write_runs(out, rows)
             print(f"\rsensitivity: {done}/{len(jobs)} runs", end="", file=sys.stderr, flush=True)
+
+
+def server_runs(a, out, jobs, base, overrides_of, window_m, rows):
+    """The runs as jobs on kerf-server, all submitted first (the server's workers stay busy and
+    cache hits return at once), then awaited in order; each record is downloaded."""
+    from kerf import errors
+    from kerf.client import Client
+    with Client(a.server) as client:
+        submitted = []
+        for name, seed in jobs:
+            o = run_overrides(base, overrides_of[name], seed, a.sim_time)
+            job = client.submit(str(REFERENCE), o, labels={"study": "sensitivity", "variant": name})
+            submitted.append((name, seed, job))
+        for done, (name, seed, job) in enumerate(submitted, 1):
+            try:
+                result = job.result()
+            except errors.JobFailed:
+                rows.append(censored_row(name, seed, job.error, window_m))
+            else:
+                record = job.download(record_path(out, name, seed))
+                rows.append(run_row(name, seed, result, record, window_m))
+            write_runs(out, rows)
+            print(f"\rsensitivity: {done}/{len(jobs)} runs", end="", file=sys.stderr, flush=True)
+
+
+def run_all(a, out, base, names, overrides_of):
+    """Every variant's runs; those already in DIR/runs.csv are kept and not run again, and a
+    larger --seeds adds seeds."""
+    rows = reanalysed(out) if (out / "runs.csv").exists() else []
+    done_before = {(r["variant"], r["seed"]) for r in rows}
+    jobs = [(n, seed) for n in names for seed in range(1, a.seeds + 1) if (n, seed) not in done_before]
+    (out / "records").mkdir(exist_ok=True)
+    window_m = float(base.get("window.length_um", 500)) * 1e-6
+    (server_runs if a.server else local_runs)(a, out, jobs, base, overrides_of, window_m, rows)
     print(file=sys.stderr)
     return rows
 
@@ -234,9 +321,12 @@ def reanalysed(out):
         kept = list(csv.DictReader(f))
     rows = []
     for k in kept:
-        r = {"variant": k["variant"], "seed": int(k["seed"]), "sim_time_s": float(k["sim_time_s"]),
-             "window_m": float(k["window_m"])}
-        r.update(event_totals(record_path(out, r["variant"], r["seed"])))
+        name, seed, window_m = k["variant"], int(k["seed"]), float(k["window_m"])
+        if k["stop_reason"] == "unstable" and not record_path(out, name, seed).exists():
+            rows.append(censored_row(name, seed, k.get("error", ""), window_m))
+            continue
+        r = {"variant": name, "seed": seed, "sim_time_s": float(k["sim_time_s"]), "window_m": window_m}
+        r.update(event_totals(record_path(out, name, seed)))
         r.update({key: kind(k[key]) for key, kind in RESULT_FIELDS.items()})
         r["error"] = k.get("error", "")
         rows.append(r)
@@ -253,9 +343,8 @@ def compare(dirs, path):
         rows = reanalysed(d)
         for name in dict.fromkeys(r["variant"] for r in rows):
             p = pooled([r for r in rows if r["variant"] == name])
-            lines.append({"dir": d.name, **base, "variant": name, "runs": p["runs"],
-                          "stopped_by_guard": p["stopped_by_guard"], "events": p["events"],
-                          "rate_m_per_s": p["rate_m_per_s"],
+            lines.append({"dir": d.name, **base, "variant": name, "runs": p["runs"], "censored": p["censored"],
+                          "events": p["events"], "rate_m_per_s": p["rate_m_per_s"],
                           "rate_ci95_low": p["rate_m_per_s"] * math.exp(-1.96 * p["log_rate_stderr"]),
                           "rate_ci95_high": p["rate_m_per_s"] * math.exp(1.96 * p["log_rate_stderr"]),
                           "log_rate_stderr": p["log_rate_stderr"]})
@@ -269,13 +358,16 @@ def compare(dirs, path):
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--kerf-sim", help="required unless --reanalyse")
+    where = parser.add_mutually_exclusive_group()
+    where.add_argument("--kerf-sim", help="run locally with this kerf-sim")
+    where.add_argument("--server", help="run on this kerf-server (HOST:PORT)")
     parser.add_argument("--out", required=True)
-    parser.add_argument("--seeds", type=int, default=2)
-    parser.add_argument("--sim-time", type=float, default=1e-3)
-    parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--seeds", type=int, default=4)
+    parser.add_argument("--sim-time", type=float, default=2e-3)
+    parser.add_argument("--jobs", type=int, default=2, help="kerf-sim runs at a time (the server has its own workers)")
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                         help="applied to every variant (the base point), e.g. wire.speed_m_per_s=20")
+    parser.add_argument("--group", choices=["numerics", "choices", "all"], default="all")
     parser.add_argument("--only", nargs="*", help="run these variants (and the baseline) only")
     parser.add_argument("--reanalyse", action="store_true",
                         help="run nothing: rebuild the tables from DIR/runs.csv and the records in DIR/records")
@@ -284,36 +376,35 @@ def main(argv=None):
     a = parser.parse_args(argv)
     if a.compare:
         for l in compare(a.compare, a.out):
-            print(f"{l['dir']:8s} {l['variant']:20s} {l['rate_m_per_s']:.3g} m/s [{l['rate_ci95_low']:.3g}, "
-                  f"{l['rate_ci95_high']:.3g}]  {l['events']} events, {l['stopped_by_guard']} of {l['runs']} runs stopped",
+            print(f"{l['dir']:8s} {l['variant']:24s} {l['rate_m_per_s']:.3g} m/s [{l['rate_ci95_low']:.3g}, "
+                  f"{l['rate_ci95_high']:.3g}]  {l['events']} events, {l['censored']} of {l['runs']} runs censored",
                   file=sys.stderr)
         return 0
-    if not a.reanalyse and not a.kerf_sim:
-        parser.error("--kerf-sim is required (or --reanalyse)")
+    if not a.reanalyse and not (a.kerf_sim or a.server):
+        parser.error("--kerf-sim or --server is required (or --reanalyse)")
     out = pathlib.Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
     base = dict(s.split("=", 1) for s in a.set)
-    chosen = variants(base.get("grains.grit", "F500"))
-    names = [n for n, _, _ in chosen]
+    every = variants(base.get("grains.grit", "F500"))
+    chosen = [v for v in every if v[0] == "baseline" or a.group in ("all", v[1])]
+    names = [v[0] for v in every]
     if a.only:
         unknown = [n for n in a.only if n not in names]
         if unknown:
             parser.error(f"--only: unknown variants {unknown}; known: {names}")
-        chosen = [v for v in chosen if v[0] == "baseline" or v[0] in a.only]
+        chosen = [v for v in every if v[0] == "baseline" or v[0] in a.only]
     if a.reanalyse:
         rows = reanalysed(out)
         present = {r["variant"] for r in rows}
         chosen = [v for v in chosen if v[0] in present]
         a.seeds = max(r["seed"] for r in rows)
         a.sim_time = max(r["sim_time_s"] for r in rows)
-    names = [n for n, _, _ in chosen]
-    if not a.reanalyse:
-        rows = run_all(a, out, base, names, {n: o for n, _, o in chosen})
-    # runs.csv keeps every run, also of variants left out by --only; the tables show the chosen.
-    every = [n for n, _, _ in variants(base.get("grains.grit", "F500"))]
-    rows.sort(key=lambda r: (every.index(r["variant"]), r["seed"]))
+    else:
+        rows = run_all(a, out, base, [v[0] for v in chosen], {v[0]: v[3] for v in chosen})
+    # runs.csv keeps every run, also of variants left out this time; the tables show the chosen.
+    rows.sort(key=lambda r: (names.index(r["variant"]), r["seed"]))
     write_runs(out, rows)
-    rows = [r for r in rows if r["variant"] in names]
+    rows = [r for r in rows if r["variant"] in {v[0] for v in chosen}]
     lines = table(rows, chosen)
     with open(out / "sensitivity.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(lines[0]))
@@ -324,9 +415,9 @@ def main(argv=None):
     (out / "sensitivity.json").write_text(json.dumps(summary, indent=1) + "\n")
     draw(lines, out / "sensitivity.png", f"{point}; {a.seeds} seeds x {a.sim_time * 1e3:g} ms per variant")
     for l in lines:
-        print(f"{l['variant']:18s} ratio {l['ratio_to_baseline']:.2f} [{l['ratio_ci95_low']:.2f}, {l['ratio_ci95_high']:.2f}]"
+        print(f"{l['variant']:24s} ratio {l['ratio_to_baseline']:.2f} [{l['ratio_ci95_low']:.2f}, {l['ratio_ci95_high']:.2f}]"
               f"  events/s x{l['event_rate_ratio']:.2f}  area/event x{l['area_per_event_ratio']:.2f}"
-              f"  followers {l['follower_fraction']:.2f}", file=sys.stderr)
+              f"  followers {l['follower_fraction']:.2f}  censored {l['censored']}/{l['runs']}", file=sys.stderr)
     return 0
 
 

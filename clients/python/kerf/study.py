@@ -28,7 +28,7 @@ from kerf.fit import mean_ci95, through_origin  # the Student t table lives in k
 
 REFERENCE = pathlib.Path(__file__).resolve().parents[3] / "engine" / "scenes" / "reference.json"
 
-# The paper's study (physics.md section 7).
+# The paper's study (docs/model.md section 7).
 SPEEDS = [1, 5, 10, 20, 50]                  # m/s at 1.0e5 Pa
 PRESSURES = [0.1e5, 0.5e5, 1.0e5, 1.5e5, 2.0e5]  # Pa at 10 m/s
 GRITS = ["F400", "F500", "F600", "F800"]

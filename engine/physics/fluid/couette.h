@@ -1,12 +1,12 @@
-// The slurry (physics.md sections 1 and 3): a stationary laminar Couette flow between the
+// The slurry (docs/model.md sections 1 and 3): a stationary laminar Couette flow between the
 // surface (at rest) and the wire, and the constants of the fluid.
 //
 //   u(y) = wire_speed * (y - y_surface) / h,   h = y_wire - y_surface,   g = wire_speed / h
 //
-// The flow is prescribed: the grains do not feed back on it (physics.md section 1), so it is
+// The flow is prescribed: the grains do not feed back on it (docs/model.md section 1), so it is
 // a plain value the step loop rebuilds whenever the wire moves in y. u is the straight line
 // everywhere, also outside the gap: a grain that dips below the mean surface line sees it
-// continued (u < 0 there for wire_speed > 0), as physics.md defines u for all y.
+// continued (u < 0 there for wire_speed > 0), as docs/model.md defines u for all y.
 #pragma once
 
 namespace kerf {
@@ -23,8 +23,8 @@ struct CouetteFlow {
 
 struct SlurryProperties {
   double viscosity = 0.06;        // eta, Pa s (Table 2)
-  double density = 1120.0;        // rho_f, kg/m^3: not in the paper, physics.md's choice (PEG-200)
-  double drag_coefficient = 1.1;  // c_d, 1 (a flat plate, physics.md section 3)
+  double density = 1120.0;        // rho_f, kg/m^3: not in the paper, the model's choice (PEG-200)
+  double drag_coefficient = 1.1;  // c_d, 1 (a flat plate, docs/model.md section 3)
 
   double kinematic_viscosity() const { return viscosity / density; }  // nu_f, m^2/s
 };

@@ -1,19 +1,19 @@
-// The slurry's forces on one grain (physics.md section 3, Eq. 3-5): drag, Saffman lift and
+// The slurry's forces on one grain (docs/model.md section 3, Eq. 3-5): drag, Saffman lift and
 // shear torque in the Couette flow of couette.h. Pure functions: the world's step loop calls
 // them per grain per step; nothing is allocated and the vertices are read once.
 //
 // The grain is a strip model: at each height y of its projected height h_i, the vertical
-// extent from its lowest to its highest vertex [y_lo, y_hi] (physics.md), a plate of height
+// extent from its lowest to its highest vertex [y_lo, y_hi] (docs/model.md), a plate of height
 // dy and depth d_i out of plane meets the slip velocity
 //
 //   v_rel(y) = u(y) - v_x(y)                       (u from couette.h)
 //   v_x(y)   = v_x - omega (y - y_c)               (the grain's own x-velocity at height y)
 //   dF_x     = 1/2 rho_f c_d d_i v_rel(y) |v_rel(y)| dy
 //
-// v_x(y) is the rigid-body velocity of the grain's material at height y: physics.md writes
+// v_x(y) is the rigid-body velocity of the grain's material at height y: the paper writes
 // "v_grain_x", and a rotating grain's x-velocity varies with height. With it the torque brakes
 // a grain spinning faster than the flow turns it (it settles at omega = -du/dy), where the
-// centroid-only reading (SlipRotation::kIgnored, physics.md taken literally) has a torque that
+// centroid-only reading (SlipRotation::kIgnored, the paper taken literally) has a torque that
 // does not depend on omega, so a grain in shear spins up without bound until a corner, swept
 // at many m/s, drives into the wire (the reference scene at 20 m/s stopped so at 44 us).
 //
@@ -24,10 +24,10 @@
 // Torque: M = -integral (y - y_c) dF_x, counter-clockwise positive, about the centroid.
 //   An x-force at height y has the z-moment cross(r, F) = -(y - y_c) F_x (the same cross
 //   product the contact law uses): a push along +x above the centroid turns the grain
-//   clockwise. physics.md writes M = +integral (y - y_c) dF, which with counter-clockwise
+//   clockwise. The paper writes M = +integral (y - y_c) dF, which with counter-clockwise
 //   positive angles spins a grain against the shear (a grain in a flow faster above it would
 //   turn counter-clockwise, the wrong way for u increasing with y). The right-handed sign is
-//   the default; ShearTorqueSign::kAsWrittenInPhysicsMd keeps the literal reading.
+//   the default; ShearTorqueSign::kLiteralReading keeps the literal reading.
 // Both integrals are closed forms: v_rel is linear in y, so v|v| is piecewise quadratic.
 //   The interval is split at the root of v_rel when it lies inside, and each piece, where
 //   v|v| = sign * v^2, is integrated exactly from its end values (no division by the shear
@@ -38,7 +38,7 @@
 //   Direction: the vector form of Saffman's force, 6.46 eta a^2 sqrt(1/(nu_f |g|)) *
 //   (v_rel x omega) with the vorticity omega = -g e_z, has the y-component
 //   F_y = 6.46 eta a^2 sqrt(|g| / nu_f) * sign(g) * v_rel(y_c).
-//   For a wire moving along +x (g > 0) that is physics.md's rule, toward the wire (+y)
+//   For a wire moving along +x (g > 0) that is the model's rule, toward the wire (+y)
 //   where the fluid leads the grain (v_rel > 0), and away from it (-y, toward the surface)
 //   where the grain leads the fluid (v_rel < 0): Saffman's force changes sign with the slip
 //   velocity, a grain faster than the fluid migrates to slower streamlines. The sign(g)
@@ -49,7 +49,7 @@
 // Drag law, a choice (docs/model.md section 3): the flat plate's constant c_d (DragLaw::kFlatPlate,
 // the paper's), or Schiller-Naumann's particle drag, C_d = 24 / Re (1 + 0.15 Re^0.687), Re =
 // rho_f |v| d_i / eta (DragLaw::kSchillerNaumann): at the slip Reynolds numbers of the kerf
-// (~0.3-1.2) the flat plate is 15-35 times weaker. On a strip, C_d v|v| is
+// (~0.3-1.2) the flat plate is 20-80 times weaker (C_d / 1.1 = 77 at Re 0.3, 21 at 1.2). On a strip, C_d v|v| is
 // 24 eta / (rho_f d_i) v (1 + 0.15 Re^0.687): linear in v but for the correction's slowly
 // varying factor, which is taken at the strip's RMS slip over the grain's height (one power per
 // grain), so that force and torque keep closed forms (exact for a grain without shear across it).
@@ -68,12 +68,12 @@ namespace kerf {
 
 enum class ShearTorqueSign {
   kRightHanded,            // M = -integral (y - y_c) dF_x: the z-moment of the strip forces
-  kAsWrittenInPhysicsMd,   // M = +integral (y - y_c) dF_x: physics.md's formula, literally
+  kLiteralReading,   // M = +integral (y - y_c) dF_x: the model's formula, literally
 };
 
 enum class SlipRotation {
   kRigidBody,  // v_rel(y) = u(y) - (v_x - omega (y - y_c)): the default
-  kIgnored,    // v_rel(y) = u(y) - v_x: physics.md literally; the torque ignores omega
+  kIgnored,    // v_rel(y) = u(y) - v_x: the paper literally; the torque ignores omega
 };
 
 enum class DragLaw {

@@ -1,5 +1,5 @@
 // The slurry as a module of the step loop: drag, Saffman lift and shear torque of the Couette
-// flow between the surface (at rest) and the wire, on every free grain (physics.md section 3).
+// flow between the surface (at rest) and the wire, on every free grain (docs/model.md section 3).
 // The flow follows the wire: its height and speed are read each step from the wire body; the
 // surface line is where the fluid rests (the mean top of the surface).
 #pragma once

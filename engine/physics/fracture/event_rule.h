@@ -1,4 +1,4 @@
-// When a grain-surface contact breaks the surface (physics.md section 4, the event rule).
+// When a grain-surface contact breaks the surface (docs/model.md section 4, the event rule).
 //
 // A small state machine per contact episode (from the step the contact begins to the step it
 // ends). Feed it the contact's normal force every step; it fires when the force starts to fall
@@ -30,9 +30,9 @@ namespace kerf {
 
 inline constexpr double kDefaultEventHysteresis = 0.01;
 
-// Whether an episode that has fired may fire again (physics.md section 4 leaves it open).
+// Whether an episode that has fired may fire again (docs/model.md section 4 leaves it open).
 enum class EpisodeRefire {
-  kHigherPeaks,  // a later peak above the one that fired fires again (physics.md's choice)
+  kHigherPeaks,  // a later peak above the one that fired fires again (the model's choice)
   kNever,        // one event per contact episode at most
 };
 

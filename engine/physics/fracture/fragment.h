@@ -1,4 +1,4 @@
-// The fragment an indentation event removes (physics.md section 4): "of length 2 lc along the
+// The fragment an indentation event removes (docs/model.md section 4): "of length 2 lc along the
 // surface around the contact point and depth hc below it".
 //
 // Shape, a choice: a rectangle aligned with the local surface, in the frame of the contact
@@ -23,7 +23,7 @@
 namespace kerf {
 
 // A convex polygon given relative to an origin in the world (the contact point), so that a
-// micrometre fragment on a 500 um window keeps its digits (physics.md section 9).
+// micrometre fragment on a 500 um window keeps its digits (docs/model.md section 9).
 struct Fragment {
   Vec2 origin;          // world, m
   ConvexPolygon shape;  // relative to origin, m, counter-clockwise

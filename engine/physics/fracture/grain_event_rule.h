@@ -76,10 +76,11 @@ class GrainEventRule {
     if (m.spent) {
       if (load.force < (1.0 - parameters_.hysteresis) * parameters_.critical_force) {
         m.spent = false;  // unloaded: a new indentation may begin
-      } else if (std::abs(dot(slide(m.event_point, load.point), m.event_tangent)) >= m.rearm_distance) {
+      } else if (load.force > parameters_.critical_force &&
+                 std::abs(dot(slide(m.event_point, load.point), m.event_tangent)) >= m.rearm_distance) {
         return fire({load.force, load.point, load.normal, true}, fragment_span(load.force));
       } else {
-        return std::nullopt;
+        return std::nullopt;  // still in the last indentation (or within h of F_crit)
       }
     }
     if (!m.in_episode) {

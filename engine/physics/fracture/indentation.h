@@ -1,4 +1,4 @@
-// Indentation fracture of the silicon surface under a grain (physics.md section 4, Eq. 10-15):
+// Indentation fracture of the silicon surface under a grain (docs/model.md section 4, Eq. 10-15):
 // how far the lateral crack of a normal force FN runs along the surface, how deep it lies, and
 // how deep the median crack reaches. Pure functions of the force and a validated parameter set.
 //
@@ -15,9 +15,9 @@
 namespace kerf {
 
 // Whether the paper's lc is the full length of the removed fragment along the surface or its
-// half-length: the paper does not say (physics.md section 4, a choice).
+// half-length: the paper does not say (docs/model.md section 4, a choice).
 enum class LateralLengthMeaning {
-  kHalfLength,  // the fragment spans 2 lc, centred on the contact point (physics.md default)
+  kHalfLength,  // the fragment spans 2 lc, centred on the contact point (docs/model.md default)
   kFullLength,  // the fragment spans lc
 };
 

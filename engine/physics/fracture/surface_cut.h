@@ -1,4 +1,4 @@
-// Removing a fragment from the surface (physics.md section 4): each surface polygon the
+// Removing a fragment from the surface (docs/model.md section 4): each surface polygon the
 // fragment cuts is replaced by the convex pieces of (polygon minus fragment).
 //
 // The difference P - F of two convex polygons, as a convex decomposition: with H_1..H_m the
@@ -18,7 +18,7 @@
 // first, so a fragment in a flat surface leaves one wide piece below the crack and two
 // shoulders, rather than two tall columns.
 //
-// Precision (physics.md section 9): all splitting is done in coordinates relative to the
+// Precision (docs/model.md section 9): all splitting is done in coordinates relative to the
 // fragment's origin (the contact point). Vertices of the input polygon keep their exact world
 // coordinates in the pieces (they are carried by index, not by a round trip through the local
 // frame), so untouched neighbours still match them bit for bit; only new crossing points are

@@ -1,4 +1,4 @@
-// The contact law (physics.md section 2, Eq. 1-2) on real overlaps of convex polygons:
+// The contact law (docs/model.md section 2, Eq. 1-2) on real overlaps of convex polygons:
 // closed-form flat contacts, damping and its clamp, the tangential history and Coulomb cap,
 // and the conservation and invariance properties any correct force law must have.
 #include "contact/contact_law.h"
@@ -34,7 +34,7 @@ void expect_vec_near(Vec2 actual, Vec2 expected, double tol) {
                                           << ")";
 }
 
-// Hand-set pair constants of the order of a 12.8 um SiC grain on silicon (physics.md section
+// Hand-set pair constants of the order of a 12.8 um SiC grain on silicon (docs/model.md section
 // 8), so that expected forces follow from the law alone, not from the pair rules.
 PairParameters pair_constants(double contact_length_sum) {
   PairParameters p;
@@ -79,7 +79,7 @@ struct FlatContact {
   BodyMotion square_motion(Vec2 velocity = {}, double omega = 0.0) const {
     return {square_center(), velocity, omega};
   }
-  // The elastic normal force of physics.md: k_n A0 / (a_i + a_j), A0 = L delta.
+  // The elastic normal force of docs/model.md: k_n A0 / (a_i + a_j), A0 = L delta.
   double elastic_force(const PairParameters& p) const {
     return p.normal_stiffness * L * delta / contact_length_sum();
   }
@@ -88,7 +88,7 @@ struct FlatContact {
 constexpr double kDt = 1e-9;  // s
 
 TEST(FlatContact, AreaAndNormalForceMatchTheClosedForm) {
-  // 0.1 um of overlap (near F_crit) and 4e-11 m (static load): physics.md section 9.
+  // 0.1 um of overlap (near F_crit) and 4e-11 m (static load): docs/model.md section 9.
   for (double delta : {1e-7, 4e-11}) {
     SCOPED_TRACE(delta);
     const FlatContact scene{delta};

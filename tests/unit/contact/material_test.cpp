@@ -1,4 +1,4 @@
-// Materials: the built-in table (physics.md section 6) and the range checks of user input.
+// Materials: the built-in table (docs/model.md section 6) and the range checks of user input.
 #include "contact/material.h"
 
 #include <gtest/gtest.h>
@@ -12,8 +12,8 @@
 namespace kerf {
 namespace {
 
-// Table 2 of the paper as physics.md section 6 gives it, typed in from the document (not from
-// the engine), with physics.md's choice of Poisson ratios.
+// Table 2 of the paper as docs/model.md section 6 gives it, typed in from the document (not from
+// the engine), with the model's choice of Poisson ratios.
 struct TableRow {
   const char* name;
   double density, youngs_modulus, poisson_ratio, friction;

@@ -1,4 +1,4 @@
-// Pair rules (physics.md section 2): from two bodies to one contact's stiffness, damping and
+// Pair rules (docs/model.md section 2): from two bodies to one contact's stiffness, damping and
 // friction, and the restitution <-> damping-ratio conversion that sets the damping.
 #include "contact/pair_parameters.h"
 
@@ -21,7 +21,7 @@ void expect_relative(double actual, double expected, double rel) {
       << "actual " << actual << ", expected " << expected;
 }
 
-// Materials typed in from physics.md section 6, so that these tests do not lean on the
+// Materials typed in from docs/model.md section 6, so that these tests do not lean on the
 // engine's own table (material_test checks that table against the same numbers).
 Material sic() { return {"SiC", 3210.0, 3.30e11, 0.17, 0.7, 0.0, 0.0, 0.0}; }
 Material si() { return {"Si", 2300.0, 1.27e11, 0.22, 0.5, 9.0e5, 0.03, 10.6e9}; }
@@ -109,11 +109,11 @@ TEST(PairParameters, SeriesRuleForTwoEqualGrainsHalvesTheParticleStiffness) {
   const ContactRules rules;  // defaults: series, f = 0.1
   const PairParameters p = make_pair_parameters(grain, grain, rules);
 
-  // Two equal springs k = Y d f in series: k / 2. With Y d / 10 as physics.md states.
+  // Two equal springs k = Y d f in series: k / 2. With Y d / 10 as docs/model.md states.
   const double k_n = 3.30e11 * kGrainSize * 0.1 / 2.0;
   expect_relative(p.normal_stiffness, k_n, 1e-14);
   expect_relative(p.tangential_stiffness, k_n / (2.0 * (1.0 + 0.17)), 1e-14);
-  // physics.md section 8: a 12.8 um grain has k_n ~ 4e5 N/m per particle.
+  // docs/model.md section 9: a 12.8 um grain has k_n ~ 4e5 N/m per particle.
   EXPECT_NEAR(2.0 * p.normal_stiffness, 4.0e5, 0.3e5);
 }
 

@@ -1,4 +1,4 @@
-// The slurry's forces on a grain (physics.md section 3): drag, Saffman lift and shear torque
+// The slurry's forces on a grain (docs/model.md section 3): drag, Saffman lift and shear torque
 // against integrals worked by hand, against a fine quadrature, under symmetries, in the
 // relaxation of a free grain to the flow, and on bad input.
 #include "physics/fluid/fluid_forces.h"
@@ -20,7 +20,7 @@
 namespace kerf {
 namespace {
 
-// physics.md section 3, typed in from the document: eta (Table 2), rho_f (PEG-200), c_d.
+// docs/model.md section 3, typed in from the document: eta (Table 2), rho_f (PEG-200), c_d.
 constexpr double kEta = 0.06;
 constexpr double kRhoF = 1120.0;
 constexpr double kCd = 1.1;
@@ -184,7 +184,7 @@ TEST(FluidHand, PowerIsForceTimesVelocityPlusTorqueTimesSpin) {
   EXPECT_EQ(fluid_power(f, {0.0, 0.0}, 0.0), 0.0);
 }
 
-TEST(FluidHand, DefaultsArePhysicsMdsValues) {
+TEST(FluidHand, DefaultsAreTheModelsValues) {
   const SlurryProperties p;
   EXPECT_EQ(p.viscosity, kEta);
   EXPECT_EQ(p.density, kRhoF);
@@ -204,7 +204,7 @@ TEST(FluidHand, LiteralTorqueSignOptionFlipsOnlyTheTorque) {
   const auto v = square_vertices(c, L);
   const FluidLoad right = fluid_forces(v, c, {2.0, 0.0}, L, kFlow, SlurryProperties{});
   const FluidLoad literal = fluid_forces(v, c, {2.0, 0.0}, L, kFlow, SlurryProperties{},
-                                         {ShearTorqueSign::kAsWrittenInPhysicsMd});
+                                         {ShearTorqueSign::kLiteralReading});
   EXPECT_EQ(literal.torque, -right.torque);
   EXPECT_EQ(literal.drag_x, right.drag_x);
   EXPECT_EQ(literal.lift_y, right.lift_y);

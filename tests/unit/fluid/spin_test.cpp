@@ -1,7 +1,7 @@
 // The grain's own rotation in the slip velocity (SlipRotation::kRigidBody, the default): the
 // material of a grain turning at omega moves at v_x - omega (y - y_c), so the shear torque
 // brakes a grain spinning faster than the flow turns it. Checked against the torque by hand,
-// against the analytic spin-down of a square, and against physics.md's literal reading, whose
+// against the analytic spin-down of a square, and against the model's literal reading, whose
 // torque ignores omega (and so spins a grain up without bound).
 #include <gtest/gtest.h>
 
@@ -54,7 +54,7 @@ TEST(FluidSpin, TorqueBrakesSpinAwayFromTheShearAsWorkedByHand) {
   }
 }
 
-TEST(FluidSpin, PhysicsMdsLiteralTorqueIgnoresTheSpin) {
+TEST(FluidSpin, LiteralTorqueIgnoresTheSpin) {
   const double still = load_at(0.0, SlipRotation::kIgnored).torque;
   EXPECT_NEAR(still, torque_by_hand(kG), 1e-12 * std::abs(still));
   for (const double omega : {-1e7, -kG, 1e6}) {

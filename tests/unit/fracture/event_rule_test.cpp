@@ -1,4 +1,4 @@
-// The event rule (physics.md section 4) on synthetic force histories.
+// The event rule (docs/model.md section 4) on synthetic force histories.
 #include "physics/fracture/event_rule.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Indentation fracture (physics.md section 4): the worked values, the formulas' scaling, the
+// Indentation fracture (docs/model.md section 4): the worked values, the formulas' scaling, the
 // half-length choice and the range checks.
 #include "physics/fracture/indentation.h"
 
@@ -13,7 +13,7 @@
 namespace kerf {
 namespace {
 
-// physics.md section 4: "Worked values at FN = 0.05 N: lc = 1.08 um, hc = 2.48 um,
+// docs/model.md section 4: "Worked values at FN = 0.05 N: lc = 1.08 um, hc = 2.48 um,
 // hc_m = 3.98 um". Tested to the digits given: within half a unit of the last digit.
 TEST(Indentation, WorkedValuesAtFiftyMillinewtons) {
   const double force = 0.05;
@@ -22,7 +22,7 @@ TEST(Indentation, WorkedValuesAtFiftyMillinewtons) {
   EXPECT_NEAR(median_crack_depth(force) * 1e6, 3.98, 0.005);
 }
 
-TEST(Indentation, FormulasWrittenOutFromPhysicsMd) {
+TEST(Indentation, FormulasWrittenOutFromTheModel) {
   // The formulas of section 4 with Table 2's constants, evaluated here independently.
   const double force = 0.0731;
   const double lc = 13.75e-6 * std::pow(force, 0.85);

@@ -1,4 +1,4 @@
-// Thousands of random removal events on a row of 20 rectangles (physics.md section 4): the
+// Thousands of random removal events on a row of 20 rectangles (docs/model.md section 4): the
 // surface stays a valid set of convex polygons that do not overlap, and its area goes down by
 // exactly what each event reports as removed.
 #include <gtest/gtest.h>

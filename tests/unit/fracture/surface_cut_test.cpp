@@ -1,4 +1,4 @@
-// Cutting a fragment out of the surface: the cases of physics.md section 4, each against the
+// Cutting a fragment out of the surface: the cases of docs/model.md section 4, each against the
 // area the geometry gives in closed form.
 #include "physics/fracture/surface_cut.h"
 

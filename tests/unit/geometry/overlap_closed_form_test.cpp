@@ -111,7 +111,7 @@ TEST(OverlapClosedForm, MinimumPenetrationFallbackPointsOutOfTheNearestFace) {
 
 TEST(OverlapClosedForm, FlatFaceOverlapIsEdgeTimesPenetration) {
   // A 12.8 um square pressed 40 pm into a wide block: area = edge x depth. This is the
-  // physical regime (physics.md section 9), computed in the grain's local frame.
+  // physical regime (docs/model.md section 9), computed in the grain's local frame.
   const double side = 12.8e-6, depth = 4e-11;
   const ConvexPolygon grain = square({0, 0}, side);
   const ConvexPolygon block = rectangle({-250e-6, -side / 2 - 20e-6},

@@ -1,4 +1,4 @@
-// Accuracy against closed-form solutions (physics.md section 3: Gear, compared with Verlet):
+// Accuracy against closed-form solutions (docs/model.md section 3: Gear, compared with Verlet):
 // the harmonic and the damped oscillator, observed orders of the global error, Verlet's
 // energy, and the integrators' own error estimates.
 #include <gtest/gtest.h>

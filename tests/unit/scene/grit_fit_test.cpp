@@ -1,4 +1,4 @@
-// The FEPA grit table and the lognormal fit of physics.md section 5, against Table 1.
+// The FEPA grit table and the lognormal fit of docs/model.md section 5, against Table 1.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,7 +13,7 @@ struct Expected {
   const char* name;
   double ds3, ds50, ds94;
   double paper_mu, paper_sigma;      // Liedke & Kuna (2013), Table 1
-  double stated_mu, stated_sigma;    // physics.md: what the anchored fit gives, rounded
+  double stated_mu, stated_sigma;    // docs/model.md: what the anchored fit gives, rounded
 };
 constexpr Expected kExpected[] = {
     {"F400", 32, 17.3, 8, 2.84, 0.43, 2.85, 0.40},
@@ -57,8 +57,8 @@ TEST(GritTable, LookupIgnoresCaseAndReportsUnknownNames) {
   EXPECT_FALSE(find_grit("F40").has_value());
 }
 
-TEST(LognormalFit, DerivedFitMatchesTheValuesPhysicsMdStates) {
-  // Checks physics.md itself, with no program code involved.
+TEST(LognormalFit, DerivedFitMatchesTheTabulatedValues) {
+  // Checks docs/model.md itself, with no program code involved.
   for (const Expected& e : kExpected) {
     const LognormalSize d = derived_fit(e);
     EXPECT_NEAR(d.mu, e.stated_mu, 0.01) << e.name;
@@ -81,7 +81,7 @@ TEST(LognormalFit, ReproducesTable1WithinFiveHundredths) {
     std::printf("[ measured ] %s: mu %.4f (paper %.2f, diff %+.4f), sigma %.4f (paper %.2f, diff %+.4f)\n",
                 e.name, fit.mu, e.paper_mu, fit.mu - e.paper_mu, fit.sigma, e.paper_sigma,
                 fit.sigma - e.paper_sigma);
-    // The compromise of physics.md ("no single sigma meets both tails"), for the record.
+    // The compromise of docs/model.md ("no single sigma meets both tails"), for the record.
     std::printf("[ measured ] %s: fitted fraction finer than ds3 %.4f (FEPA 0.97), than ds94 %.4f (FEPA 0.06)\n",
                 e.name, lognormal_cdf(fit, e.ds3), lognormal_cdf(fit, e.ds94));
     EXPECT_NEAR(fit.mu, e.paper_mu, 0.05) << e.name;

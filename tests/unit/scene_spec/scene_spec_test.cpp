@@ -38,7 +38,7 @@ TEST(SceneFile, ReferenceSceneIsThePapersExample) {
   EXPECT_EQ(s.wire().pressure_pa(), 1.0e5);
   EXPECT_TRUE(s.slurry().enabled());
   EXPECT_TRUE(s.fracture().enabled());
-  // Defaults the file leaves out are the paper's (Table 2) and physics.md's choices.
+  // Defaults the file leaves out are the paper's (Table 2) and the model's choices.
   EXPECT_EQ(s.slurry().viscosity_pa_s(), 0.06);
   EXPECT_EQ(s.fracture().critical_force_n(), 0.03);
   EXPECT_EQ(s.contact().normal_restitution(), 0.5);

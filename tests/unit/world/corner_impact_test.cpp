@@ -1,7 +1,7 @@
 // Corner-first impact: a square turned by 45 degrees falls on a flat fixed wall.
 //
 // The overlap is a right isosceles triangle of depth delta and area A0 = delta^2, so the normal
-// law of physics.md section 2 becomes a quadratic spring plus the linear dashpot,
+// law of docs/model.md section 2 becomes a quadratic spring plus the linear dashpot,
 //
 //   m delta'' = -(K delta^2 + b delta'),   K = k_n / (a_i + a_j),  b = b_n,
 //

@@ -10,7 +10,7 @@
 // The scene: 20 grains (regular 5- to 8-gons, 13-15 um, 0.02-2 um apart, moving at up to
 // 2 m/s, one column on the seam) in a window
 // periodic in x, on a fixed floor, under a top wall pressed down by 1e5 Pa over the window and
-// dragged along x at 1 m/s (BodyKind::kLoadControlled, physics.md section 1's wire).
+// dragged along x at 1 m/s (BodyKind::kLoadControlled, docs/model.md section 1's wire).
 #include <gtest/gtest.h>
 
 #include <cstdint>

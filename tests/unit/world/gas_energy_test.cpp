@@ -270,7 +270,7 @@ TEST(AreaLawCollisions, VertexOnEdgeImpactIsConservative) {
 // kinetic energy changes by an amount that does not go to 0 with dt (measured -1.4872e-3 at
 // t_c/200, -1.4853e-3 at t_c/800; -1.53e-3 at t_c/50 with its integration error), and the
 // ledger books it as released at the contact's end. This documents a property of the paper's
-// law (physics.md section 2), not an integration error; it is what limits energy conservation
+// law (docs/model.md section 2), not an integration error; it is what limits energy conservation
 // in the gas above.
 TEST(AreaLawCollisions, QuadrilateralOverlapDoesWorkIndependentOfDt) {
   const double d = 12.8e-6, r = 0.5 * d;

@@ -1,4 +1,4 @@
-// The periodic seam (physics.md section 1: the window is periodic in x). A contact must not
+// The periodic seam (docs/model.md section 1: the window is periodic in x). A contact must not
 // know where the seam is: pairs interact through the nearest image, positions wrap into
 // [x_lo, x_lo + length), and contact histories survive both the wrap and pair-list rebuilds.
 //

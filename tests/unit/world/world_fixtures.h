@@ -28,7 +28,7 @@ inline ConvexPolygon regular(int sides, double circumradius, Vec2 center, double
   return regular_polygon(sides, circumradius, center, rotation);
 }
 
-// A free grain of size d (depth d, stiffness size d), as physics.md section 1 describes.
+// A free grain of size d (depth d, stiffness size d), as docs/model.md section 1 describes.
 inline BodySpec grain(std::string name, ConvexPolygon shape, double d, Vec2 velocity = {},
                       double spin = 0.0, const Material* material = &sic()) {
   BodySpec b;
@@ -85,7 +85,7 @@ class PortableRandom {
 };
 
 // A body pressed along y by a constant load while its x velocity is held (the wire of
-// physics.md section 1): kLoadControlled, not rotating.
+// docs/model.md section 1): kLoadControlled, not rotating.
 inline BodySpec pressed_wall(std::string name, ConvexPolygon shape, double depth, double load,
                              double x_speed, const Material* material = &steel()) {
   BodySpec b;
