@@ -1,4 +1,5 @@
 // The JSON object of `kerf-sim run --json`: the contract's fields first, then the diagnostics.
+#include <cmath>
 #include <string>
 
 #include "run/model_version.h"
@@ -21,7 +22,8 @@ class ObjectWriter {
     text_.append("\": ");
     text_.append(value);
   }
-  void number(const char* key, double x) { raw(key, format_number(x)); }
+  // JSON has no NaN or infinity: a value that is not finite is null.
+  void number(const char* key, double x) { raw(key, std::isfinite(x) ? format_number(x) : "null"); }
   void integer(const char* key, long long x) { raw(key, std::to_string(x)); }
   void string(const char* key, const std::string& s) { raw(key, json_string(s)); }
   std::string close() { return "{" + text_ + "}"; }

@@ -166,14 +166,16 @@ void fill_result(RunResult& out, SceneRunState& run, const RunMeasures& measures
   const EnergyLedger e = world.energy();
   const RemovalRateEstimate estimate = measures.rate.batch_means();
   out.warmup_s = warmup_s;
-  out.removal_rate_m_per_s = estimate.rate_m_per_s;
+  // No full batch yet (a run that ended within or just after its warm-up): no rate measured,
+  // reported as 0 with no error (the warnings say why).
+  out.removal_rate_m_per_s = std::isfinite(estimate.rate_m_per_s) ? estimate.rate_m_per_s : 0.0;
   out.removal_rate_stderr_m_per_s = estimate.has_error() ? estimate.standard_error_m_per_s : 0.0;
   out.removal_rate_relative_error =
       estimate.has_error() && estimate.rate_m_per_s > 0.0 ? estimate.relative_error : -1.0;
   out.removal_rate_batches = estimate.effective_batches;
   const std::vector<ConvexPolygon> surface = run.surface();
   out.rz_m = roughness_rz(surface_profile(surface, built.options.window, built.surface_top - built.block_height));
-  out.preston_m2_per_n = estimate.rate_m_per_s / (scene.wire().pressure_pa() * scene.wire().speed_m_per_s());
+  out.preston_m2_per_n = out.removal_rate_m_per_s / (scene.wire().pressure_pa() * scene.wire().speed_m_per_s());
   out.sim_time_s = world.time();
   out.steps = world.steps();
   out.removal_events = run.events();

@@ -45,6 +45,7 @@ kerf_unit_test(test_world
   world/pair_outcomes_test.cpp
   world/periodic_seam_test.cpp
   world/stress_test.cpp
+  world/time_step_test.cpp
 )
 kerf_unit_test(test_scene_spec
   scene_spec/scene_spec_test.cpp
@@ -62,6 +63,8 @@ kerf_unit_test(test_scene
 kerf_unit_test(test_fluid
   fluid/fluid_forces_test.cpp
   fluid/spin_test.cpp
+  fluid/couette_drift_test.cpp
+  fluid/schiller_naumann_test.cpp
 )
 kerf_unit_test(test_fracture
   fracture/indentation_test.cpp
@@ -78,6 +81,7 @@ kerf_unit_test(test_measure
   measure/preston_test.cpp
   measure/depth_statistics_test.cpp
   measure/surface_after_cut_test.cpp
+  measure/warmup_test.cpp
 )
 # Run records (engine/io): the test reads its file back with HDF5's C++ API, and, when Debian's
 # /usr/bin/python3 has h5py (python3-h5py), a second test reads one with h5py: the fixture
@@ -111,7 +115,7 @@ find_package(SQLite3 REQUIRED)
 target_link_libraries(test_store PRIVATE kerf_store SQLite::SQLite3)
 target_compile_definitions(test_store PRIVATE KERF_SCENES_DIR="${PROJECT_SOURCE_DIR}/engine/scenes")
 # The run loop's own files (engine/run).
-kerf_unit_test(test_run run/checkpoint_file_test.cpp run/resumed_record_test.cpp)
+kerf_unit_test(test_run run/checkpoint_file_test.cpp run/resumed_record_test.cpp run/reference_scene_test.cpp)
 target_link_libraries(test_run PRIVATE kerf_run)
 target_compile_definitions(test_run PRIVATE KERF_SCENES_DIR="${PROJECT_SOURCE_DIR}/engine/scenes")
 # The server's job manager and watch feeds, without a network.

@@ -73,6 +73,40 @@ TEST(SizeSampler, SameSeedSameSizesDifferentSeedDifferentSizes) {
   for (double d : sa) EXPECT_TRUE(std::isfinite(d) && d > 0.0);
 }
 
+// Truncated to the grit's range (F500: ds94 / 2 = 2.5 um to 1.3 ds3 = 32.5 um): every size
+// inside it, and their distribution the truncated lognormal, (F(d) - F(min)) / (F(max) - F(min)).
+TEST(SizeSampler, TruncatedDrawsFollowTheTruncatedLognormal) {
+  const Grit grit = require_grit("F800");  // the widest: sigma 0.56, range 1 to 18.2 um
+  const LognormalSize fit = fit_lognormal(grit.sizes);
+  const SizeRange range{0.5 * grit.sizes.ds94_um, 1.3 * grit.sizes.ds3_um};
+  std::mt19937_64 rng(kSeed);
+  std::vector<double> d_um = draw_sizes_m(fit, kSamples, rng, range);
+  for (double& d : d_um) d *= 1e6;
+  std::sort(d_um.begin(), d_um.end());
+  EXPECT_GE(d_um.front(), range.min_um);
+  EXPECT_LE(d_um.back(), range.max_um);
+  const double lo = lognormal_cdf(fit, range.min_um), hi = lognormal_cdf(fit, range.max_um);
+  double ks = 0.0;
+  const double n = kSamples;
+  for (int i = 0; i < kSamples; ++i) {
+    const double f = (lognormal_cdf(fit, d_um[i]) - lo) / (hi - lo);
+    ks = std::max({ks, f - i / n, (i + 1) / n - f});
+  }
+  EXPECT_LT(ks, 1.63 / std::sqrt(n));
+  // What the untruncated draw puts outside the range (F800: 0.7 % below 1 um).
+  EXPECT_GT(lo + (1.0 - hi), 0.005);
+}
+
+// The whole range maps u onto itself: the untruncated draw is the same, bit for bit.
+TEST(SizeSampler, AnUnboundedRangeIsTheUntruncatedDraw) {
+  const LognormalSize fit = fit_lognormal(require_grit("F500").sizes);
+  std::mt19937_64 a(kSeed), b(kSeed);
+  for (int i = 0; i < 1000; ++i) EXPECT_EQ(draw_size_m(fit, a), draw_size_m(fit, b, SizeRange{}));
+  std::mt19937_64 c(kSeed);
+  EXPECT_THROW(draw_sizes_m(fit, 3, c, SizeRange{40.0, 20.0}), std::invalid_argument);
+  EXPECT_THROW(draw_sizes_m(fit, 3, c, SizeRange{1000.0, 2000.0}), std::invalid_argument);
+}
+
 TEST(UnitUniform, IsBuiltFromTheStandardisedEngineOutputs) {
   // mt19937_64's outputs are fixed by the standard (its first for the default seed is
   // 14514284786278117030), so these doubles are the same with every standard library.

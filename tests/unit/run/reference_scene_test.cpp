@@ -1,0 +1,91 @@
+// The reference scene as kerf-sim runs it: its automatic time step against the rule worked by
+// hand over every pair (docs/model.md section 8), and a pinned digest of a short run with the
+// slurry and fracture on.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "contact/restitution.h"
+#include "run/scene_run.h"
+#include "scene_spec/scene_defaults.h"
+#include "scene_spec/scene_file.h"
+#include "scene_spec/scene_to_world.h"
+
+namespace kerf {
+namespace {
+
+kerf::v1::Scene reference() {
+  return resolve_defaults(load_scene_file(std::string(KERF_SCENES_DIR) + "/reference.json"));
+}
+
+double plane_strain(const Material& a, const Material& b) {
+  return 1.0 / ((1 - a.poisson_ratio * a.poisson_ratio) / a.youngs_modulus +
+                (1 - b.poisson_ratio * b.poisson_ratio) / b.youngs_modulus);
+}
+
+// omega of a free body on a spring k_eff against a partner of mass m_partner (inf: a wall).
+double omega(const World& w, int body, double k_eff, double m_partner) {
+  const double m = w.mass(body);
+  const double m_eff = std::isinf(m_partner) ? m : m * m_partner / (m + m_partner);
+  const double r = w.circumradius(body);
+  return std::sqrt(std::max(k_eff / m_eff, k_eff * r * r / w.moment_of_inertia(body)));
+}
+
+TEST(ReferenceScene, TimeStepIsTheStiffestPairByHand) {
+  const WireSawScene s = build_wire_saw_scene(wire_saw_spec(reference()));
+  const World w(s.bodies, s.options);
+  const Material& sic = builtin_material("SiC");
+  const Material& si = builtin_material("Si");
+  const Material& steel = builtin_material("steel");
+  const double f = 0.1;
+  auto series = [](double a, double b) { return a * b / (a + b); };
+  double fastest = 0.0;
+  std::string which;
+  for (int g = s.first_grain; g < s.first_grain + s.grain_count; ++g) {
+    const double d = w.spec(g).stiffness_size;
+    // On the silicon: the plastic law's elastic branch, E* D with D the grain's depth.
+    const double on_surface = omega(w, g, plane_strain(sic, si) * d, INFINITY);
+    // Under the wire (load-controlled: its y-mass): the area law, the wire taking the grain's d and a_i.
+    const double k_wire = series(sic.youngs_modulus * d * f, steel.youngs_modulus * d * f);
+    const double chord_wire = 2.0 * std::min(w.circumradius(g), w.circumradius(s.wire));
+    const double on_wire = omega(w, g, k_wire * chord_wire / (2.0 * w.contact_length(g)), w.contact_mass(s.wire));
+    if (on_surface > fastest) fastest = on_surface, which = "body " + std::to_string(g);
+    fastest = std::max(fastest, on_wire);
+    // Against every other grain: the area law, SiC on SiC.
+    for (int h = s.first_grain; h < s.first_grain + s.grain_count; ++h) {
+      if (h == g) continue;
+      const double dh = w.spec(h).stiffness_size;
+      const double k = series(sic.youngs_modulus * d * f, sic.youngs_modulus * dh * f);
+      const double chord = 2.0 * std::min(w.circumradius(g), w.circumradius(h));
+      fastest = std::max(fastest, omega(w, g, k * chord / (w.contact_length(g) + w.contact_length(h)), w.mass(h)));
+    }
+  }
+  const double zeta = damping_ratio_for_power_law(0.5, 1.0, true);
+  const double t_c = std::numbers::pi / (fastest * std::sqrt(1.0 - zeta * zeta));
+  EXPECT_NEAR(w.time_step_choice().contact_time, t_c, 1e-9 * t_c) << w.time_step_choice().reason;
+  EXPECT_NEAR(w.dt(), t_c / 50.0, 1e-9 * t_c);
+  // The smallest grain on the silicon is the stiffest pair, and the reason says so.
+  EXPECT_EQ(w.time_step_choice().reason.rfind("stiffest pair: " + which + " (", 0), 0u) << w.time_step_choice().reason;
+  EXPECT_NE(w.time_step_choice().reason.find("('surface "), std::string::npos) << w.time_step_choice().reason;
+}
+
+// The pinned digest of 16 us of the reference scene at 20 m/s, with the slurry and fracture on:
+// the one sanctioned number taken from the program's own output. It changes whenever the
+// physics, the integrators, the time-step rule, the scene's construction or the digest's
+// layout change: update it deliberately, in the same commit, and say why in its message.
+TEST(ReferenceScene, PinnedDigestWithSlurryAndFracture) {
+  kerf::v1::Scene scene = reference();
+  scene.mutable_wire()->set_speed_m_per_s(20.0);
+  scene.mutable_run()->set_sim_time_s(1.6e-5);
+  scene.mutable_output()->set_snapshot_interval_s(0.0);
+  const RunResult r = run_scene(scene, RunControl{});
+  ASSERT_EQ(r.stop_reason, "sim_time") << r.error;
+  EXPECT_GE(r.removal_events, 3) << "the digest should cover fracture";
+  EXPECT_EQ(r.state_digest, "1d038f897d8cfc8b");
+}
+
+}  // namespace
+}  // namespace kerf
