@@ -16,7 +16,9 @@ FRACTURE = str(SCENES / "fracture_only.json")
 
 
 def test_the_dashboard_follows_a_job_live_to_its_result(dashboard_server, browser, kerf, tmp_path):
+    # Rates from the start (run.warmup=fixed): these runs are shorter than the wire's landing.
     submitted = kerf(dashboard_server, "submit", FLUID, "--set", "run.sim_time_s=6e-5", "--set", "seed=37",
+                     "--set", "run.warmup=fixed",
                      "--snapshots", "2e-6", "--label", "study=browser", "--json")
     assert submitted.returncode == 0, submitted.stderr
     job_id = json.loads(submitted.stdout)["job_id"]
@@ -97,6 +99,7 @@ def rate_at_curve_end(browser):
 def test_the_rate_curve_grows_live_and_ends_on_the_result(dashboard_server, browser, kerf, tmp_path):
     # Live: a long job's curve gains points from its progress as it runs.
     long = json.loads(kerf(dashboard_server, "submit", FLUID, "--set", "run.sim_time_s=0.05", "--set", "seed=43",
+                           "--set", "run.warmup=fixed",
                            "--set", "output.snapshot_interval_s=1e-4", "--json").stdout)["job_id"]
     browser.open(f"http://{dashboard_server.http}/?job={long}")
     first = int(browser.wait_for("""const c = document.getElementById('rate-chart');
@@ -109,7 +112,7 @@ def test_the_rate_curve_grows_live_and_ends_on_the_result(dashboard_server, brow
 
     # Finished: a run with removal draws its recorded curve, which ends on the result's rate.
     done = kerf(dashboard_server, "submit", FRACTURE, "--set", "run.sim_time_s=6e-5", "--set", "seed=44",
-                "--watch", "--json")
+                "--set", "run.warmup=fixed", "--watch", "--json")
     assert done.returncode == 0, done.stderr
     finished = json.loads(done.stdout)
     result = finished["result"]

@@ -131,7 +131,8 @@ def test_study_quick_writes_its_tables_and_figures(kerf_sim, tmp_path):
     pytest.importorskip("h5py")
     env = dict(os.environ, PYTHONPATH=str(SCENES.parents[1] / "clients" / "python"))
     subprocess.run([sys.executable, "-m", "kerf.study", "--kerf-sim", os.environ["KERF_SIM"], "--out", str(tmp_path),
-                    "--quick", "--replicas", "2", "--sim-time", "2e-7"], check=True, env=env, capture_output=True)
+                    "--quick", "--seeds", "2", "--max-seeds", "2", "--sim-time", "2e-7"], check=True, env=env,
+                   capture_output=True)
     with open(tmp_path / "study.csv", newline="") as f:
         table = list(csv.DictReader(f))
     assert [(r["series"], r["x"]) for r in table] == [("speed", "10"), ("speed", "50"), ("pressure", "50000.0"),
@@ -141,9 +142,10 @@ def test_study_quick_writes_its_tables_and_figures(kerf_sim, tmp_path):
     assert len(runs) == 2 * len(table)
     for run in runs:
         assert int(run["removal_events"]) == 0 or float(run["peak_surface_force_n"]) > 0.03, run
-    assert "preston_m2_per_n" in json.loads((tmp_path / "preston.json").read_text())
+    summary = json.loads((tmp_path / "study.json").read_text())
+    assert "preston_m2_per_n" in summary and "speed_exponent" in summary and summary["runs"] == len(runs)
     for png in ("fig8_surface_position", "fig9_removal_rate_vs_speed", "fig10_removal_rate_vs_pressure",
-                "fig11_rz_vs_speed", "fig12_removal_rate_vs_grit"):
+                "fig11_rz_vs_speed", "fig12_removal_rate_vs_grit", "fig_preston"):
         assert png_size(tmp_path / f"{png}.png") == (450, 350), png
 
 

@@ -209,7 +209,8 @@ def test_a_finished_jobs_time_series_comes_from_its_run_record(kerf, gateway, tm
     import h5py
     import numpy as np
 
-    job = submit(kerf, gateway, "--set", "run.sim_time_s=2e-5", "--set", "seed=40", "--watch")
+    # Rates from the start (run.warmup=fixed): 20 us is within the wire's landing.
+    job = submit(kerf, gateway, "--set", "run.sim_time_s=2e-5", "--set", "seed=40", "--set", "run.warmup=fixed", "--watch")
     assert job["state"] == "SUCCEEDED"
     record = tmp_path / "run.h5"
     assert kerf(gateway, "download", job["job_id"], "--out", str(record)).returncode == 0

@@ -148,7 +148,8 @@ def test_a_sweep_with_replicas_its_preston_fit_and_a_rerun_from_the_cache(client
 
     grid = {"wire.pressure_pa": [3e6, 4e6, 5e6]}
     shown = io.StringIO()
-    table = kerf.sweep(client, FRACTURE, grid, replicas=2, progress=shown, run__sim_time_s=5e-6)
+    table = kerf.sweep(client, FRACTURE, grid, replicas=2, progress=shown, run__sim_time_s=5e-6,
+                        run__warmup="fixed")  # rates from the start: 5 us is within the wire's landing
     assert len(table) == 3 and len(table.runs) == 6
     assert "sweep: 6/6 done" in shown.getvalue()
     for row, pressure in zip(table, grid["wire.pressure_pa"]):
@@ -178,7 +179,7 @@ def test_a_sweep_with_replicas_its_preston_fit_and_a_rerun_from_the_cache(client
 
     # The same sweep again: every run is answered from the store, with the same numbers.
     shown = io.StringIO()
-    again = kerf.sweep(client, FRACTURE, grid, replicas=2, progress=shown, run__sim_time_s=5e-6)
+    again = kerf.sweep(client, FRACTURE, grid, replicas=2, progress=shown, run__sim_time_s=5e-6, run__warmup="fixed")
     assert again.cached == len(again.runs) == 6
     assert sum(r["cached"] for r in again) == 6
     assert [r["removal_rate_m_per_s"] for r in again] == y
@@ -289,7 +290,7 @@ def test_every_grpc_code_is_its_own_exception(client, server):
         long.result()
 
     # A run the stability guard stops (a time step 125 x the automatic one) ends FAILED.
-    unstable = client.submit(FLUID, overrides=SHORT, numerics__time_step_s=1e-8)
+    unstable = client.submit(FLUID, overrides=SHORT, numerics__time_step_s=3e-8)  # a fifth of a collision: unstable within 2 us
     with pytest.raises(kerf.JobFailed) as failed:
         unstable.result()
     assert failed.value.job.state == "FAILED" and "unstable" in failed.value.message
@@ -383,7 +384,7 @@ def test_python_m_kerf_speaks_like_the_cpp_cli(server, request, tmp_path):
     rows = json.loads(py("query", "--range", "seed=67:67", "--json").stdout)
     assert len(rows) == 1 and rows[0]["job_id"] == outcome["job_id"] and rows[0]["scene"]["seed"] == "67"
 
-    crashed = py("submit", str(FLUID), "--set", "run.sim_time_s=2e-6", "--set", "numerics.time_step_s=1e-8",
+    crashed = py("submit", str(FLUID), "--set", "run.sim_time_s=2e-6", "--set", "numerics.time_step_s=3e-8",
                  "--watch", "--json")
     assert crashed.returncode == 1, crashed.stderr  # a job that did not succeed
     assert json.loads(crashed.stdout)["state"] == "FAILED" and json.loads(crashed.stdout)["result"] is None
@@ -412,7 +413,7 @@ def test_python_m_kerf_speaks_like_the_cpp_cli(server, request, tmp_path):
 
 
 def test_the_study_on_the_server_is_answered_from_the_cache_when_rerun(server, tmp_path):
-    args = ["kerf.study", "--server", server.address, "--quick", "--replicas", "1", "--sim-time", "2e-7"]
+    args = ["kerf.study", "--server", server.address, "--quick", "--seeds", "1", "--max-seeds", "1", "--sim-time", "2e-7"]
     first = run_module(*args, "--out", str(tmp_path / "a"))
     assert first.returncode == 0, first.stderr
     second = run_module(*args, "--out", str(tmp_path / "b"))
@@ -420,7 +421,8 @@ def test_the_study_on_the_server_is_answered_from_the_cache_when_rerun(server, t
     one, two = json.loads(first.stdout.splitlines()[-1]), json.loads(second.stdout.splitlines()[-1])
     assert one["runs"] == two["runs"] == 5  # --quick: 2 speeds, 2 pressures, 1 grit
     assert two["cached_runs"] == 5
-    assert two["preston_m2_per_n"] == one["preston_m2_per_n"]
+    # The same analysis, number for number (NaN where 0.2 us measures nothing after the warm-up).
+    assert {k: repr(v) for k, v in one.items() if k != "cached_runs"} == {k: repr(v) for k, v in two.items() if k != "cached_runs"}
     assert (tmp_path / "a" / "study.csv").read_text() == (tmp_path / "b" / "study.csv").read_text()
     for png in ("fig8_surface_position", "fig9_removal_rate_vs_speed", "fig10_removal_rate_vs_pressure"):
         assert image(tmp_path / "b" / f"{png}.png")[0] == (350, 450), png

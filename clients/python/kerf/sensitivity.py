@@ -44,10 +44,10 @@ import csv
 import json
 import math
 import pathlib
-import re
 import sys
 
-from kerf.fit import t975
+from kerf.event_log import (between_runs_log_stderr, censored_row, event_totals,  # noqa: F401 (re-exported)
+                            pooled)
 from kerf.study import REFERENCE, run_one
 
 DS50_UM = {"F400": 17.3, "F500": 12.8, "F600": 9.3, "F800": 6.5}  # docs/model.md Table 1
@@ -94,48 +94,6 @@ def variants(grit="F500"):
     ]
 
 
-# An event of the grain that made another less than this long before is a follower: the grain
-# is still pressed above F_crit and cuts the fresh surface beside its last fragment (a chain).
-CASCADE_GAP_S = 1e-6
-
-
-def event_totals(record):
-    """The event log of a record after its warm-up, summed: the measured time (s), events,
-    removed area (m^2) and its sum of squares by cascade (m^4), the mean peak force (N), the
-    followers (events within CASCADE_GAP_S of the same grain's previous one) and the mean
-    spacing of followers in fragment lengths."""
-    import h5py  # python3-h5py
-    with h5py.File(record, "r") as f:
-        result = f["result"].attrs
-        warmup = float(result["warmup_s"]) if "warmup_s" in result else 0.0
-        sim_time = float(result["sim_time_s"])
-        ev = f["events"]
-        rows = sorted(zip((float(t) for t in ev["t"][()]), (int(g) for g in ev["grain"][()]),
-                          (float(a) for a in ev["removed_area_m2"][()]), (float(x) for x in ev["normal_force_n"][()]),
-                          (float(x) for x in ev["x_m"][()]), (float(x) for x in ev["lateral_length_m"][()])))
-    rows = [r for r in rows if r[0] >= warmup]
-    last = {}        # grain -> (time, x) of its last event
-    cascade = {}     # grain -> area of its running cascade
-    finished = []    # areas of the cascades that ended
-    followers, spacing = 0, 0.0
-    for t, g, a, _, x, lc in rows:
-        if g in last and t - last[g][0] < CASCADE_GAP_S:
-            followers += 1
-            spacing += abs(x - last[g][1]) / (2.0 * lc)
-            cascade[g] += a
-        else:
-            if g in cascade:
-                finished.append(cascade[g])
-            cascade[g] = a
-        last[g] = (t, x)
-    finished += cascade.values()
-    n = len(rows)
-    return {"measured_time_s": sim_time - warmup, "warmup_s": warmup, "events": n,
-            "removed_area_m2": sum(r[2] for r in rows), "cascade_area_sq_m4": sum(c * c for c in finished),
-            "cascades": len(finished), "mean_event_force_n": sum(r[3] for r in rows) / n if n else math.nan,
-            "followers": followers, "follower_spacing_in_2lc": spacing / followers if followers else math.nan}
-
-
 # The fields a run row takes from the result as they are, with their types for reading them
 # back from runs.csv (the event totals are read again from the record instead).
 RESULT_FIELDS = {"removal_rate_m_per_s": float, "removal_rate_stderr_m_per_s": float,
@@ -146,58 +104,6 @@ def run_row(name, seed, result, record, window_m):
     return {"variant": name, "seed": seed, "sim_time_s": result["sim_time_s"], "window_m": window_m,
             **event_totals(record), **{key: result[key] for key in RESULT_FIELDS},
             "error": result["error"] or ""}
-
-
-def censored_row(name, seed, error, window_m):
-    """A run the server could not finish (the stability guard stopped it): no record, no events;
-    the time it stopped at, read from the guard's message."""
-    found = re.search(r"unstable at t = ([0-9.eE+-]+) s", error or "")
-    return {"variant": name, "seed": seed, "sim_time_s": float(found.group(1)) if found else 0.0, "window_m": window_m,
-            "measured_time_s": 0.0, "warmup_s": 0.0, "events": 0, "removed_area_m2": 0.0, "cascade_area_sq_m4": 0.0,
-            "cascades": 0, "mean_event_force_n": math.nan, "followers": 0, "follower_spacing_in_2lc": math.nan,
-            "removal_rate_m_per_s": math.nan, "removal_rate_stderr_m_per_s": math.nan,
-            "max_overlap_fraction": math.nan, "stop_reason": "unstable", "wall_s": math.nan, "error": error or ""}
-
-
-def between_runs_log_stderr(rows):
-    """The standard error of log(pooled rate) from the scatter of the runs' own rates, each
-    weighted by its measured time (the pooled rate is their time-weighted mean); 0 for one run."""
-    rows = [r for r in rows if r["measured_time_s"] > 0]
-    if len(rows) < 2:
-        return 0.0
-    total = sum(r["measured_time_s"] for r in rows)
-    rates = [r["removed_area_m2"] / (r["window_m"] * r["measured_time_s"]) for r in rows]
-    mean = sum(r["measured_time_s"] * x for r, x in zip(rows, rates)) / total
-    if mean <= 0:
-        return math.inf
-    var = len(rows) / (len(rows) - 1) * sum((r["measured_time_s"] / total) ** 2 * (x - mean) ** 2
-                                            for r, x in zip(rows, rates))
-    return math.sqrt(var) / mean
-
-
-def pooled(rows):
-    """The event-log rate of the runs of one variant, pooled: rate, the standard error of its
-    logarithm, events per second, mean area per event, and the mean of the batch-means rates.
-    The between-run error is widened to a 95 % interval with Student's t on the runs' degrees
-    of freedom, expressed as a normal-equivalent standard error."""
-    measured = [r for r in rows if r["measured_time_s"] > 0]
-    time_length = sum(r["measured_time_s"] * r["window_m"] for r in measured)
-    sim_time = sum(r["measured_time_s"] for r in measured)
-    area = sum(r["removed_area_m2"] for r in measured)
-    cascade_sq = sum(r["cascade_area_sq_m4"] for r in measured)
-    events = sum(r["events"] for r in measured)
-    between = between_runs_log_stderr(measured)
-    if len(measured) >= 2:
-        between *= t975(len(measured) - 1) / 1.96
-    batch = [r["removal_rate_m_per_s"] for r in measured if not math.isnan(r["removal_rate_m_per_s"])]
-    return {"runs": len(rows), "censored": sum(1 for r in rows if r["stop_reason"] == "unstable"),
-            "measured_time_s": sim_time,
-            "events": events, "event_rate_per_s": events / sim_time if sim_time else math.nan,
-            "follower_fraction": sum(r.get("followers", 0) for r in measured) / events if events else math.nan,
-            "area_per_event_m2": area / events if events else math.nan,
-            "rate_m_per_s": area / time_length if time_length else math.nan,
-            "log_rate_stderr": max(math.sqrt(cascade_sq) / area if area > 0 else math.inf, between),
-            "batch_means_rate_m_per_s": sum(batch) / len(batch) if batch else math.nan}
 
 
 def _ratio(a, b):

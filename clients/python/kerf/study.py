@@ -1,37 +1,47 @@
-"""The parametric study of Liedke & Kuna (2013), rerun with kerf-sim on this machine.
+"""The parametric study of Liedke & Kuna (2013), rerun on kerf: every point to a target error.
 
 Removal rate and Rz against wire speed (1-50 m/s at 1.0e5 Pa) and against lapping pressure
-(0.1e5-2.0e5 Pa at 10 m/s), and the removal rate for F400, F500, F600 and F800, each as the
-mean over replicas (seeds) with a 95 % interval; the Preston coefficient kp = rr / (p0 v)
-fitted through the origin with its interval; the figures 9-12 of the paper and the mean
-surface position against time (figure 8) as PNG files.
+(0.1e5-2.0e5 Pa at 10 m/s), and the removal rate for F400, F500, F600 and F800. Each point's
+removal rate is pooled over its runs (seeds) from their event logs after the warm-up
+(kerf.event_log), with a 95 % interval on the log scale (a rate is positive); seeds are added,
+`--seeds` a round, to every point whose relative error is above `--target-rel-error`, up to
+`--max-seeds`. From the table: the exponent of the rate against the wire speed with its
+interval (the paper: 1), the pressure threshold of the two regimes, Rz where it is stationary
+(docs/model.md section 7.3), the grit order, and the Preston coefficient kp = rr / (p0 v)
+fitted through the origin with its 95 % band (the paper: ~50 um^2/N).
 
-    /usr/bin/python3 -m kerf.study --kerf-sim build/release/bin/kerf-sim --out study/ \\
-        [--replicas 3] [--sim-time 1e-4] [--jobs 2] [--quick]
-    /usr/bin/python3 -m kerf.study --server HOST:PORT --out study/ [--replicas 3] ...
+    /usr/bin/python3 -m kerf.study --server HOST:PORT --out study/ [--seeds 2] [--max-seeds 8] \\
+        [--sim-time 2e-3] [--target-rel-error 0.2] [--quick]
+    /usr/bin/python3 -m kerf.study --kerf-sim build/release/bin/kerf-sim --out study/ ...
 
-With --kerf-sim the runs go to kerf-sim as subprocesses, `--jobs` at a time. With --server
-they go to kerf-server through kerf.sweep: the server's workers run them, and a rerun (or a
-colleague's run of the same points) is answered from its result cache; runs.csv then says
-which runs were cached, and the printed summary counts them. Uses Debian's
-python3-matplotlib and, for figure 8, python3-h5py (the runs' HDF5 records).
+With --server the runs are jobs on kerf-server: its workers run them, a run made before (by
+anyone) comes from its result cache, and a stopped study goes on from the cache and the
+server's checkpoints; each record is downloaded for its event log. With --kerf-sim they are
+kerf-sim subprocesses, `--jobs` at a time. A run the stability guard stopped is censored: it
+is counted in the table, never dropped silently. Writes runs.csv, study.csv, study.json and the
+figures (PNG). Uses Debian's python3-h5py and python3-matplotlib.
 """
 import argparse
 import concurrent.futures
 import csv
 import json
+import math
 import pathlib
 import subprocess
 import sys
 
-from kerf.fit import mean_ci95, through_origin  # the Student t table lives in kerf.fit
+from kerf import event_log
+from kerf.fit import t975, through_origin
 
 REFERENCE = pathlib.Path(__file__).resolve().parents[3] / "engine" / "scenes" / "reference.json"
+WINDOW_M = 500e-6  # the reference scene's window
 
 # The paper's study (docs/model.md section 7).
 SPEEDS = [1, 5, 10, 20, 50]                  # m/s at 1.0e5 Pa
 PRESSURES = [0.1e5, 0.5e5, 1.0e5, 1.5e5, 2.0e5]  # Pa at 10 m/s
 GRITS = ["F400", "F500", "F600", "F800"]
+PAPER_PRESTON_UM2_PER_N = 50.0
+PAPER_SPEED_EXPONENT = 1.0
 
 
 def grid(quick):
@@ -57,63 +67,196 @@ def run_one(kerf_sim, overrides, seed, sim_time, record):
     return json.loads(result.stdout)
 
 
-def preston_fit(rows):
-    """kp from rr = kp p v through the origin over every run, weighted equally, with its 95 % interval."""
-    return through_origin([r["pressure_pa"] * r["speed_m_per_s"] for r in rows],
-                          [r["removal_rate_m_per_s"] for r in rows])
+def point_key(series, x):
+    return f"{series}_{x}"
 
 
-def run_row(series, x, seed, result):
-    """One run's line of runs.csv, from its kerf-sim JSON object."""
+def record_path(out, series, x, seed):
+    return out / "records" / f"{point_key(series, x)}_{seed}.h5"
+
+
+def run_overrides(overrides, seed, sim_time):
+    # Snapshots every 10 us: the event log is what is read; output keys are not physics.
+    return {**overrides, "seed": seed, "run.sim_time_s": sim_time, "output.snapshot_interval_s": 1e-5}
+
+
+def run_row(series, x, seed, result, record):
+    """One run's line of runs.csv: its event log after the warm-up and its result's fields."""
     scene = result["scene"]
-    return {"series": series, "x": x, "seed": seed, "speed_m_per_s": scene["wire"]["speed_m_per_s"],
-            "pressure_pa": scene["wire"]["pressure_pa"], "grit": scene["grains"]["grit"],
-            "removal_rate_m_per_s": result["removal_rate_m_per_s"],
-            "removal_rate_stderr_m_per_s": result["removal_rate_stderr_m_per_s"],
-            "rz_m": result["rz_m"], "removal_events": result["removal_events"],
-            "peak_surface_force_n": result["peak_surface_force_n"],
-            "stop_reason": result["stop_reason"], "wall_s": result["wall_s"]}
+    return {"series": series, "x": x, "seed": seed, "variant": point_key(series, x), "window_m": WINDOW_M,
+            "sim_time_s": result["sim_time_s"], **event_log.event_totals(record),
+            "speed_m_per_s": scene["wire"]["speed_m_per_s"], "pressure_pa": scene["wire"]["pressure_pa"],
+            "grit": scene["grains"]["grit"], "removal_rate_m_per_s": result["removal_rate_m_per_s"],
+            "removal_rate_stderr_m_per_s": result["removal_rate_stderr_m_per_s"], "rz_m": result["rz_m"],
+            "rz_stationary": result.get("rz_stationary", False), "removal_events": result["removal_events"],
+            "peak_surface_force_n": result["peak_surface_force_n"], "stop_reason": result["stop_reason"],
+            "wall_s": result["wall_s"], "error": result["error"] or ""}
 
 
-def local_runs(a, out):
-    """Every run of the study through kerf-sim subprocesses, a.jobs at a time."""
-    jobs = []
-    for series, x, overrides in grid(a.quick):
-        for seed in range(1, a.replicas + 1):
-            record = out / f"{series}_{x}_{seed}.h5" if series == "speed" and x == 10 and seed == 1 else None
-            jobs.append((series, x, overrides, seed, record))
+def censored(series, x, seed, error, overrides):
+    row = event_log.censored_row(point_key(series, x), seed, error, WINDOW_M)
+    return {"series": series, "x": x, **row, "speed_m_per_s": overrides.get("wire.speed_m_per_s", 10),
+            "pressure_pa": overrides.get("wire.pressure_pa", 1e5), "grit": overrides.get("grains.grit", "F500"),
+            "rz_m": math.nan, "rz_stationary": False, "removal_events": 0, "peak_surface_force_n": math.nan}
+
+
+def local_runs(a, out, jobs):
     rows = []
     with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
-        futures = {pool.submit(run_one, a.kerf_sim, o, seed, a.sim_time, rec): (s, x, o, seed)
-                   for s, x, o, seed, rec in jobs}
-        for done, future in enumerate(concurrent.futures.as_completed(futures), 1):
-            series, x, overrides, seed = futures[future]
-            rows.append(run_row(series, x, seed, future.result()))
-            print(f"\rstudy: {done}/{len(jobs)} runs", end="", file=sys.stderr, flush=True)
-    print(file=sys.stderr)
+        futures = {pool.submit(run_one, a.kerf_sim, run_overrides(o, seed, a.sim_time), seed, a.sim_time,
+                               record_path(out, s, x, seed)): (s, x, seed) for s, x, o, seed in jobs}
+        for future in concurrent.futures.as_completed(futures):
+            s, x, seed = futures[future]
+            rows.append({**run_row(s, x, seed, future.result(), record_path(out, s, x, seed)), "cached": False})
     return rows
 
 
-def server_runs(a, out):
-    """Every run of the study on kerf-server, through kerf.sweep (seeds 1..replicas, as
-    locally); the record of figure 8 is downloaded. A run the server could not finish (the
-    stability guard stops it: FAILED) has no result and is left out, as sweep reports."""
+def server_runs(a, out, jobs):
+    """Every run submitted first (the server's workers stay busy, cache hits return at once),
+    then awaited; each record downloaded. A run the guard stopped (FAILED) is censored."""
+    from kerf import errors
     from kerf.client import Client
-    from kerf.sweep import sweep
-
-    points = grid(a.quick)
+    rows = []
     with Client(a.server) as client:
-        table = sweep(client, REFERENCE, [o for _, _, o in points], replicas=a.replicas,
-                      overrides={"seed": 1, "run.sim_time_s": a.sim_time}, labels={"study": "liedke-kuna-2013"})
-        rows = []
-        for run in table.runs:
-            series, x, _ = points[run.point_index]
-            if run.result is None:
+        submitted = [(s, x, o, seed, client.submit(str(REFERENCE), run_overrides(o, seed, a.sim_time),
+                                                   labels={"study": "liedke-kuna-2013", "point": point_key(s, x)}))
+                     for s, x, o, seed in jobs]
+        for s, x, o, seed, job in submitted:
+            try:
+                result = job.result()
+            except errors.JobFailed:
+                rows.append({**censored(s, x, seed, job.error, o), "cached": job.cached})
                 continue
-            rows.append({**run_row(series, x, run.seed, run.result), "job_id": run.job.id, "cached": run.cached})
-            if series == "speed" and x == 10 and run.seed == 1:
-                run.job.download(out / f"speed_{x}_1.h5")
+            rows.append({**run_row(s, x, seed, result, job.download(record_path(out, s, x, seed))), "cached": job.cached})
     return rows
+
+
+def read_runs(out):
+    """The runs of an earlier invocation (runs.csv), their event totals read again from the records."""
+    path = out / "runs.csv"
+    if not path.exists():
+        return []
+    rows = []
+    with open(path, newline="") as f:
+        for k in csv.DictReader(f):
+            row = {key: value for key, value in k.items()}
+            for key in ("seed", "events", "removal_events", "followers", "cascades"):
+                row[key] = int(float(row[key])) if row.get(key) not in (None, "") else 0
+            for key in ("window_m", "sim_time_s", "measured_time_s", "warmup_s", "removed_area_m2", "cascade_area_sq_m4",
+                        "removal_rate_m_per_s", "removal_rate_stderr_m_per_s", "rz_m", "peak_surface_force_n",
+                        "speed_m_per_s", "pressure_pa", "wall_s", "mean_event_force_n", "follower_spacing_in_2lc"):
+                if key in row:
+                    row[key] = float(row[key]) if row[key] not in ("", "nan") else math.nan
+            row["rz_stationary"] = row.get("rz_stationary") == "True"
+            row["cached"] = row.get("cached") == "True"
+            rows.append(row)
+    return rows
+
+
+def write_runs(out, rows):
+    keys = list(dict.fromkeys(k for r in rows for k in r))
+    with open(out / "runs.csv.tmp", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=keys)
+        w.writeheader()
+        w.writerows(rows)
+    (out / "runs.csv.tmp").replace(out / "runs.csv")
+
+
+def point_rows(rows, series, x):
+    return [r for r in rows if r["series"] == series and str(r["x"]) == str(x)]
+
+
+def summarise(rows, series, x):
+    """A point of the table: its pooled rate, interval, relative error and Rz."""
+    here = point_rows(rows, series, x)
+    p = event_log.pooled(here)
+    rate, se = p["rate_m_per_s"], p["log_rate_stderr"]
+    stationary = [r for r in here if r["rz_stationary"]]
+    rz = [r["rz_m"] for r in stationary]
+    rz_mean = sum(rz) / len(rz) if rz else math.nan
+    rz_half = (t975(len(rz) - 1) * math.sqrt(sum((v - rz_mean) ** 2 for v in rz) / (len(rz) - 1)) / math.sqrt(len(rz))
+               if len(rz) > 1 else math.nan)
+    upper = math.nan
+    if p["events"] == 0 and p["measured_time_s"] > 0:
+        # No event: Poisson's 95 % upper bound of 3 events, each as large as the study's mean one.
+        areas = [r["removed_area_m2"] / r["events"] for r in rows if r["events"] > 0]
+        if areas:
+            upper = 3.0 * (sum(areas) / len(areas)) / (WINDOW_M * p["measured_time_s"])
+    return {"series": series, "x": x, "runs": p["runs"], "censored": p["censored"],
+            "measured_time_s": p["measured_time_s"], "events": p["events"], "follower_fraction": p["follower_fraction"],
+            "removal_rate_m_per_s": rate,
+            "removal_rate_ci95_low_m_per_s": rate * math.exp(-1.96 * se) if rate > 0 else 0.0,
+            "removal_rate_ci95_high_m_per_s": rate * math.exp(1.96 * se) if rate > 0 else upper,
+            "relative_error": p["relative_error"], "log_rate_stderr": se,
+            "rz_m": rz_mean, "rz_ci95_m": rz_half, "rz_stationary_runs": len(stationary),
+            "preston_m2_per_n": rate / (float(here[0]["pressure_pa"]) * float(here[0]["speed_m_per_s"])) if here else math.nan}
+
+
+def plan(points, rows, a):
+    """The runs still to make: every point's first a.seeds seeds, then a.seeds more for each
+    point whose relative error is above the target, up to a.max_seeds."""
+    jobs = []
+    for s, x, o in points:
+        seeds = sorted(r["seed"] for r in point_rows(rows, s, x))
+        have = len(seeds)
+        if have >= a.seeds:
+            summary = summarise(rows, s, x)
+            if not (summary["relative_error"] > a.target_rel_error) or have >= a.max_seeds:
+                continue
+        want = min(a.max_seeds, max(a.seeds, have + a.seeds))
+        jobs += [(s, x, o, seed) for seed in range(1, want + 1) if seed not in seeds]
+    return jobs
+
+
+def speed_exponent(table):
+    """The exponent n of rr ~ v^n over the speed series: weighted least squares of log rr on
+    log v (weights 1 / log_rate_stderr^2), with a 95 % interval (Student t on n - 2)."""
+    pts = [(math.log(float(t["x"])), math.log(t["removal_rate_m_per_s"]), t["log_rate_stderr"])
+           for t in table if t["series"] == "speed" and t["removal_rate_m_per_s"] > 0 and
+           math.isfinite(t["log_rate_stderr"]) and t["log_rate_stderr"] > 0]
+    if len(pts) < 2:
+        return math.nan, math.nan
+    w = [1.0 / s ** 2 for _, _, s in pts]
+    sw = sum(w)
+    mx = sum(wi * x for wi, (x, _, _) in zip(w, pts)) / sw
+    my = sum(wi * y for wi, (_, y, _) in zip(w, pts)) / sw
+    sxx = sum(wi * (x - mx) ** 2 for wi, (x, _, _) in zip(w, pts))
+    n = sum(wi * (x - mx) * (y - my) for wi, (x, y, _) in zip(w, pts)) / sxx
+    # The slope's error from the points' own errors, scaled up by the scatter when it is larger.
+    chi2 = sum(wi * (y - my - n * (x - mx)) ** 2 for wi, (x, y, _) in zip(w, pts))
+    dof = len(pts) - 2
+    scale = max(1.0, chi2 / dof) if dof > 0 else 1.0
+    se = math.sqrt(scale / sxx)
+    return n, (t975(dof) if dof > 0 else 1.96) * se
+
+
+def pressure_threshold(table):
+    """The pressure where the straight line through the pressure series' rates above 0.5e5 Pa
+    meets zero: the onset of the Preston-like regime."""
+    pts = [(float(t["x"]), t["removal_rate_m_per_s"]) for t in table
+           if t["series"] == "pressure" and float(t["x"]) >= 0.5e5 and t["removal_rate_m_per_s"] > 0]
+    if len(pts) < 2:
+        return math.nan
+    mx = sum(p for p, _ in pts) / len(pts)
+    my = sum(r for _, r in pts) / len(pts)
+    slope = sum((p - mx) * (r - my) for p, r in pts) / sum((p - mx) ** 2 for p, _ in pts)
+    return mx - my / slope if slope > 0 else math.nan
+
+
+def analyse(table):
+    preston_rows = [t for t in table if t["series"] in ("speed", "pressure") and math.isfinite(t["removal_rate_m_per_s"])]
+    pv = [float(t["x"]) * 1e5 if t["series"] == "speed" else 10.0 * float(t["x"]) for t in preston_rows]
+    kp, kp_half = (through_origin(pv, [t["removal_rate_m_per_s"] for t in preston_rows])
+                   if preston_rows else (math.nan, math.nan))
+    n, n_half = speed_exponent(table)
+    grits = {t["x"]: t["removal_rate_m_per_s"] for t in table if t["series"] == "grit"}
+    order = [g for g in GRITS if g in grits]
+    return {"preston_m2_per_n": kp, "preston_ci95_m2_per_n": kp_half, "preston_um2_per_n": kp * 1e12,
+            "paper_preston_um2_per_n": PAPER_PRESTON_UM2_PER_N, "speed_exponent": n, "speed_exponent_ci95": n_half,
+            "paper_speed_exponent": PAPER_SPEED_EXPONENT, "pressure_threshold_pa": pressure_threshold(table),
+            "grit_rates_m_per_s": grits,
+            "grit_order_coarse_to_fine_decreasing": all(grits[a] > grits[b] for a, b in zip(order, order[1:])),
+            "points_above_target": [f"{t['series']} {t['x']}" for t in table if not t["relative_error"] <= 0.2]}
 
 
 def main(argv=None):
@@ -122,52 +265,46 @@ def main(argv=None):
     where.add_argument("--kerf-sim", help="run locally with this kerf-sim")
     where.add_argument("--server", help="run on this kerf-server (HOST:PORT), answered from its cache if run before")
     parser.add_argument("--out", required=True)
-    parser.add_argument("--replicas", type=int, default=3)
-    parser.add_argument("--sim-time", type=float, default=1e-4)
+    parser.add_argument("--seeds", "--replicas", type=int, default=2, help="seeds a point first, and added a round")
+    parser.add_argument("--max-seeds", type=int, default=8)
+    parser.add_argument("--target-rel-error", type=float, default=0.2)
+    parser.add_argument("--sim-time", type=float, default=2e-3)
     parser.add_argument("--jobs", type=int, default=2, help="kerf-sim runs at a time (the server has its own workers)")
     parser.add_argument("--quick", action="store_true", help="two points per series, F500 only")
     a = parser.parse_args(argv)
     out = pathlib.Path(a.out)
-    out.mkdir(parents=True, exist_ok=True)
-
-    rows = server_runs(a, out) if a.server else local_runs(a, out)
-    summary = write_outputs(rows, a.quick, out, server=bool(a.server))
+    (out / "records").mkdir(parents=True, exist_ok=True)
+    points = grid(a.quick)
+    rows = read_runs(out)
+    while True:
+        jobs = plan(points, rows, a)
+        if not jobs:
+            break
+        print(f"study: {len(jobs)} runs", file=sys.stderr, flush=True)
+        rows += server_runs(a, out, jobs) if a.server else local_runs(a, out, jobs)
+        write_runs(out, rows)
+    summary = write_outputs(rows, points, out)
     print(json.dumps(summary))
     return 0
 
 
-def write_outputs(rows, quick, out, server=False):
-    """runs.csv, study.csv (means and 95 % intervals per point), preston.json and the figures,
-    from the rows of every run (run_row's fields); returns the Preston summary."""
+def write_outputs(rows, points, out):
+    """runs.csv, study.csv (one line per point), study.json (the analysis) and the figures."""
     rows.sort(key=lambda r: (r["series"], str(r["x"]), r["seed"]))
-    with open(out / "runs.csv", "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
-
-    table = []
-    for series, x, _ in grid(quick):
-        here = [r for r in rows if r["series"] == series and str(r["x"]) == str(x)]
-        rr, rr_half = mean_ci95([r["removal_rate_m_per_s"] for r in here])
-        rz, rz_half = mean_ci95([r["rz_m"] for r in here])
-        table.append({"series": series, "x": x, "replicas": len(here), "removal_rate_m_per_s": rr,
-                      "removal_rate_ci95_m_per_s": rr_half, "rz_m": rz, "rz_ci95_m": rz_half,
-                      # A point whose every run failed (the guard stopped them) has no mean.
-                      "events_mean": mean_ci95([r["removal_events"] for r in here])[0]})
+    write_runs(out, rows)
+    table = [summarise(rows, s, x) for s, x, _ in points]
     with open(out / "study.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(table[0]))
         w.writeheader()
         w.writerows(table)
-    kp, kp_half = preston_fit([r for r in rows if r["series"] in ("speed", "pressure")])
-    summary = {"preston_m2_per_n": kp, "preston_ci95_m2_per_n": kp_half,
-               "preston_um2_per_n": kp * 1e12, "paper_preston_um2_per_n": 50.0}
-    if server:
-        summary.update(runs=len(rows), cached_runs=sum(1 for r in rows if r["cached"]))
-    (out / "preston.json").write_text(json.dumps(summary, indent=1) + "\n")
-
+    summary = analyse(table)
+    summary.update(runs=len(rows), cached_runs=sum(1 for r in rows if r.get("cached")),
+                   censored_runs=sum(1 for r in rows if r["stop_reason"] == "unstable"),
+                   simulated_s=sum(r["sim_time_s"] for r in rows))
+    (out / "study.json").write_text(json.dumps(summary, indent=1) + "\n")
     from kerf.plots import study as study_plots  # matplotlib only from here on
-    study_plots.draw(table, out)
-    records = sorted(out.glob("speed_10_1.h5"))
+    study_plots.draw(table, summary, out)
+    records = sorted((out / "records").glob("speed_10_1.h5"))
     if records:
         study_plots.surface_position(records[0], out / "fig8_surface_position.png")
     return summary

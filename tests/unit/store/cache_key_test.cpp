@@ -35,16 +35,18 @@ TEST(StoreCacheKey, IsTheDigestOfVersionNewlineAndCanonicalPhysics) {
   // encoding changes, every stored key changes with it, and this test says so.
   const std::string expected_text =
       std::string(kVersion) + "\n" +
-      R"({"contact":{"clamp_tensile_normal_force":true,"friction_rule":"minimum","normal_restitution":0.5,)"
-      R"("stiffness_rule":"series","stiffness_size_fraction":0.1},)"
+      R"({"contact":{"clamp_tensile_normal_force":true,"damping_sizing":"contact_stiffness","friction_rule":"minimum",)"
+      R"("normal_restitution":0.5,"stiffness_rule":"series","stiffness_size_fraction":0.1,"surface_law":"plastic"},)"
       R"("fracture":{"crack_length_coefficient_um":13.75,"crack_length_exponent":0.85,"critical_force_n":0.03,)"
-      R"("enabled":true,"event_force":"total","event_hysteresis":0.01,"event_rule":"rising_peaks","indenter_half_angle_deg":45,)"
+      R"("enabled":true,"event_force":"elastic","event_hysteresis":0.01,"event_rule":"grain","indenter_half_angle_deg":45,)"
       R"("lateral_length_meaning":"half_length","median_crack_factor":0.14285714285714285,)"
       R"("plastic_zone_factor":2.65,"vickers_factor":2},)"
-      R"("grains":{"count":40,"grit":"F500","lloyd_iterations":2,"material":"SiC"},)"
+      R"("grains":{"count":40,"grit":"F500","lloyd_iterations":2,"material":"SiC","max_size_um":32.5,"min_size_um":2.5,)"
+      R"("size_distribution":"truncated_lognormal"},)"
       R"("numerics":{"integrator":"velocity_verlet","steps_per_collision":50,"time_step_s":0},)"
-      R"("run":{"sim_time_s":1e-04,"target_rel_error":0,"wall_time_limit_s":0},"seed":1,)"
-      R"("slurry":{"density_kg_per_m3":1120,"drag_coefficient":1.1,"enabled":true,"slip_includes_rotation":true,"viscosity_pa_s":0.06},)"
+      R"("run":{"sim_time_s":1e-04,"target_rel_error":0,"wall_time_limit_s":0,"warmup":"wire_settled","warmup_s":0},"seed":1,)"
+      R"("slurry":{"density_kg_per_m3":1120,"drag_coefficient":1.1,"drag_law":"flat_plate","enabled":true,)"
+      R"("slip_includes_rotation":true,"viscosity_pa_s":0.06},)"
       R"("surface":{"block_height_um":25,"block_length_um":25,"material":"Si","piece_capacity":1280},)"
       R"("window":{"length_um":500},)"
       R"("wire":{"material":"steel","pressure_pa":1e+05,"slice_depth_um":0,"speed_m_per_s":10,"thickness_um":120}})";
@@ -111,9 +113,15 @@ TEST(StoreCacheKey, EveryPhysicsFieldChangesIt) {
       "fracture.lateral_length_meaning=full_length",
       "fracture.event_hysteresis=0.05",
       "fracture.event_rule=first_peak",
-      "fracture.event_force=elastic",
+      "fracture.event_force=total",
       "contact.normal_restitution=0.4",
       "contact.friction_rule=arithmetic_mean",
+      "contact.damping_sizing=normal_stiffness",
+      "contact.surface_law=area",
+      "grains.size_distribution=lognormal",
+      "grains.min_size_um=3",
+      "slurry.drag_law=schiller_naumann",
+      "run.warmup=fixed",
       "numerics.integrator=gear5",
       "numerics.time_step_s=1e-9",
       "run.sim_time_s=2e-4",
