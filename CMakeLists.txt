@@ -46,6 +46,7 @@ install(DIRECTORY engine/scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/kerf/scene
 install(FILES deploy/kerf-server.service deploy/kerf-server.default deploy/kerf-worker.service deploy/kerf-worker.default
         DESTINATION ${CMAKE_INSTALL_DATADIR}/kerf/deploy)
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs FILES_MATCHING PATTERN "*.md")
 # Debian's interpreter, the one with python3-grpcio (not whatever python3 is first on PATH).
 set(KERF_PYTHON_VERSION 3.11)
 if(EXISTS /usr/bin/python3)

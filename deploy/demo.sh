@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# The kerf demo (architecture.md): install what is missing, build, start a kerf-server on
+# The kerf demo: install what is missing, build, start a kerf-server on
 # loopback with its own SQLite database, submit the reference scene with the kerf CLI and
 # stream its progress, print the result, submit it again to show the cache answering at once,
 # show the jobs through the web dashboard's API (the dashboard is open while it runs), and stop
 # the server. After the build it takes well under two minutes (the reference scene
-# is 0.1 ms of sawing, about 15 s on one core).
+# is 0.1 ms of sawing).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 

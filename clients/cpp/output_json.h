@@ -1,5 +1,5 @@
 // The --json output of every verb: one JSON value on stdout, then a newline. The job object
-// of submit --watch, watch and result is the public contract (architecture.md):
+// of submit --watch, watch and result is the public contract:
 //   {"job_id", "hash", "cached", "state", "error": null|string, "result": object|null}
 // where "result" is RunResult.json verbatim (what kerf-sim run --json prints).
 #pragma once

@@ -102,7 +102,7 @@ RunResult run_scene(const kerf::v1::Scene& resolved, const RunControl& control);
 // run_scene throws it.
 RunResult run_scene_or_start_over(const kerf::v1::Scene& resolved, RunControl& control);
 
-// The result as the JSON object of `kerf-sim run --json` (architecture.md's contract).
+// The result as the JSON object of `kerf-sim run --json` (the public contract).
 std::string result_json(const RunResult& result);
 
 }  // namespace kerf

@@ -27,7 +27,7 @@ namespace kerf {
 struct WorldOptions {
   PeriodicWindow window;  // length 0: not periodic
   ContactRules contact;
-  // The default follows the work-precision report (kerf-sim accuracy, README): contact onset
+  // The default follows the work-precision report (kerf-sim accuracy, docs/engine.md): contact onset
   // makes both schemes first order, and Verlet is the cheaper step.
   IntegratorKind integrator = IntegratorKind::kVelocityVerlet;
   double time_step = 0.0;        // s; 0: chosen from the stiffest pair (see time_step.h)

@@ -1,4 +1,4 @@
-// The result cache's key (architecture.md, "The result cache"): SHA-256, as 64 lowercase hex
+// The result cache's key (docs/service.md, "The cache"): SHA-256, as 64 lowercase hex
 // digits, of the model version and the canonical physics-only encoding of the resolved scene.
 // Fields that do not change the physics (output cadence, labels, priority, snapshot cadence
 // of a watch) are not in it.

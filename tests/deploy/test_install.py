@@ -50,6 +50,7 @@ def test_the_installed_programs_run_from_the_prefix(prefix, tmp_path):
     assert not (prefix / "bin" / "kerf-bench").exists()  # a developer's tool, not installed
     scene = prefix / "share" / "kerf" / "scenes" / "reference.json"
     assert scene.is_file() and (prefix / "share" / "doc" / "kerf" / "README.md").is_file()
+    assert (prefix / "share" / "doc" / "kerf" / "docs" / "model.md").is_file()
     run = subprocess.run([prefix / "bin" / "kerf-sim", "run", scene, "--set", "run.sim_time_s=1e-6", "--json"],
                          capture_output=True, text=True, cwd=tmp_path, env=clean_env(), timeout=120)
     assert run.returncode == 0, run.stderr

@@ -89,6 +89,8 @@ def variants(grit="F500"):
         ("surface law area", "choices", "surface law", {"contact.surface_law": "area"}),
         ("area law stiffness x2", "choices", "surface law",
          {"contact.surface_law": "area", "contact.stiffness_size_fraction": 0.2}),
+        ("area law stiffness x4", "choices", "surface law",
+         {"contact.surface_law": "area", "contact.stiffness_size_fraction": 0.4}),
         ("event rule per contact", "choices", "event rule (model 2's)", {"fracture.event_rule": "rising_peaks"}),
         ("event force total", "choices", "event force", {"fracture.event_force": "total"}),
     ]

@@ -1,5 +1,5 @@
 // Resuming from a checkpoint (q, v and internal_state()) gives bit-identical runs
-// (architecture.md: determinism), and a change of dt between steps keeps both integrators
+// (determinism is part of the contract), and a change of dt between steps keeps both integrators
 // accurate (Gear rescales its stored derivatives, gear5.h).
 #include <gtest/gtest.h>
 

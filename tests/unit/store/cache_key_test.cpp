@@ -1,6 +1,6 @@
 // The result-cache key: one key per physics, whatever the scene file looked like; a new key
 // for any change of physics or of the model version; the same key when only the output
-// cadence changes (architecture.md, "The result cache").
+// cadence changes (docs/service.md, "The cache").
 #include <gtest/gtest.h>
 
 #include <set>
