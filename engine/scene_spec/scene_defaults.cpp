@@ -79,7 +79,10 @@ v1::Scene resolve_defaults(v1::Scene s) {
 
   v1::Contact* c = s.mutable_contact();
   if (!c->has_normal_restitution()) c->set_normal_restitution(0.5);
-  if (!c->has_stiffness_size_fraction()) c->set_stiffness_size_fraction(0.1);
+  // Five times the paper's Y d / 10 (docs/model.md section 2.2): stiff enough that the yielding
+  // silicon is the softest element between wire and surface, and a flat SiC face at about its
+  // own modulus; the rate does not depend on it (docs/results.md).
+  if (!c->has_stiffness_size_fraction()) c->set_stiffness_size_fraction(0.5);
   if (!c->has_stiffness_rule()) c->set_stiffness_rule("series");
   if (!c->has_friction_rule()) c->set_friction_rule("minimum");
   if (!c->has_clamp_tensile_normal_force()) c->set_clamp_tensile_normal_force(true);

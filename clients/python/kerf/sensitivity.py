@@ -51,6 +51,7 @@ from kerf.event_log import (between_runs_log_stderr, censored_row, event_totals,
 from kerf.study import REFERENCE, run_one
 
 DS50_UM = {"F400": 17.3, "F500": 12.8, "F600": 9.3, "F800": 6.5}  # docs/model.md Table 1
+STIFFNESS_SIZE_FRACTION = 0.5  # contact.stiffness_size_fraction's default
 
 
 def damping_ratio(e):
@@ -64,16 +65,17 @@ def restitution(zeta):
 
 def variants(grit="F500"):
     """Every variant: (name, group, the parameter or choice it moves, {key: value}), the
-    baseline first. The defaults (docs/model.md): k = Y d 0.1, 50 steps per collision,
+    baseline first. The defaults (docs/model.md): k = Y d 0.5, 50 steps per collision,
     hysteresis 0.01, restitution 0.5, a steel strip 120 um thick, D = ds50 of the grit, lc a
     half-length, flat-plate drag, the plastic surface law, the grain's event rule on its
     elastic load."""
     d = DS50_UM[grit]
     zeta = damping_ratio(0.5)
+    f = STIFFNESS_SIZE_FRACTION
     return [
         ("baseline", "", "", {}),
-        ("stiffness x2", "numerics", "contact stiffness", {"contact.stiffness_size_fraction": 0.2}),
-        ("stiffness x4", "numerics", "contact stiffness", {"contact.stiffness_size_fraction": 0.4}),
+        ("stiffness x2", "numerics", "contact stiffness", {"contact.stiffness_size_fraction": 2 * f}),
+        ("stiffness x4", "numerics", "contact stiffness", {"contact.stiffness_size_fraction": 4 * f}),
         ("steps per collision x2", "numerics", "time step", {"numerics.steps_per_collision": 100}),
         ("hysteresis x0.5", "numerics", "event hysteresis", {"fracture.event_hysteresis": 0.005}),
         ("damping x0.5", "choices", "damping (restitution 0.71)",
@@ -88,9 +90,9 @@ def variants(grit="F500"):
         ("drag Schiller-Naumann", "choices", "drag law", {"slurry.drag_law": "schiller_naumann"}),
         ("surface law area", "choices", "surface law", {"contact.surface_law": "area"}),
         ("area law stiffness x2", "choices", "surface law",
-         {"contact.surface_law": "area", "contact.stiffness_size_fraction": 0.2}),
+         {"contact.surface_law": "area", "contact.stiffness_size_fraction": 2 * f}),
         ("area law stiffness x4", "choices", "surface law",
-         {"contact.surface_law": "area", "contact.stiffness_size_fraction": 0.4}),
+         {"contact.surface_law": "area", "contact.stiffness_size_fraction": 4 * f}),
         ("event rule per contact", "choices", "event rule (model 2's)", {"fracture.event_rule": "rising_peaks"}),
         ("event force total", "choices", "event force", {"fracture.event_force": "total"}),
     ]

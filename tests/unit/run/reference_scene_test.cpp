@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <utility>
 
 #include "contact/restitution.h"
 #include "run/scene_run.h"
@@ -35,15 +36,16 @@ double omega(const World& w, int body, double k_eff, double m_partner) {
 }
 
 TEST(ReferenceScene, TimeStepIsTheStiffestPairByHand) {
-  const WireSawScene s = build_wire_saw_scene(wire_saw_spec(reference()));
+  const kerf::v1::Scene scene = reference();
+  const WireSawScene s = build_wire_saw_scene(wire_saw_spec(scene));
   const World w(s.bodies, s.options);
   const Material& sic = builtin_material("SiC");
   const Material& si = builtin_material("Si");
   const Material& steel = builtin_material("steel");
-  const double f = 0.1;
+  const double f = scene.contact().stiffness_size_fraction();
   auto series = [](double a, double b) { return a * b / (a + b); };
   double fastest = 0.0;
-  std::string which;
+  std::pair<int, int> pair{-1, -1};  // the stiffest pair (any surface block stands for them all)
   for (int g = s.first_grain; g < s.first_grain + s.grain_count; ++g) {
     const double d = w.spec(g).stiffness_size;
     // On the silicon: the plastic law's elastic branch, E* D with D the grain's depth.
@@ -52,24 +54,30 @@ TEST(ReferenceScene, TimeStepIsTheStiffestPairByHand) {
     const double k_wire = series(sic.youngs_modulus * d * f, steel.youngs_modulus * d * f);
     const double chord_wire = 2.0 * std::min(w.circumradius(g), w.circumradius(s.wire));
     const double on_wire = omega(w, g, k_wire * chord_wire / (2.0 * w.contact_length(g)), w.contact_mass(s.wire));
-    if (on_surface > fastest) fastest = on_surface, which = "body " + std::to_string(g);
-    fastest = std::max(fastest, on_wire);
+    if (on_surface > fastest) fastest = on_surface, pair = {g, s.first_surface};
+    if (on_wire > fastest) fastest = on_wire, pair = {g, s.wire};
     // Against every other grain: the area law, SiC on SiC.
     for (int h = s.first_grain; h < s.first_grain + s.grain_count; ++h) {
       if (h == g) continue;
       const double dh = w.spec(h).stiffness_size;
       const double k = series(sic.youngs_modulus * d * f, sic.youngs_modulus * dh * f);
       const double chord = 2.0 * std::min(w.circumradius(g), w.circumradius(h));
-      fastest = std::max(fastest, omega(w, g, k * chord / (w.contact_length(g) + w.contact_length(h)), w.mass(h)));
+      const double against = omega(w, g, k * chord / (w.contact_length(g) + w.contact_length(h)), w.mass(h));
+      if (against > fastest) fastest = against, pair = {g, h};
     }
   }
   const double zeta = damping_ratio_for_power_law(0.5, 1.0, true);
   const double t_c = std::numbers::pi / (fastest * std::sqrt(1.0 - zeta * zeta));
   EXPECT_NEAR(w.time_step_choice().contact_time, t_c, 1e-9 * t_c) << w.time_step_choice().reason;
   EXPECT_NEAR(w.dt(), t_c / 50.0, 1e-9 * t_c);
-  // The smallest grain on the silicon is the stiffest pair, and the reason says so.
-  EXPECT_EQ(w.time_step_choice().reason.rfind("stiffest pair: " + which + " (", 0), 0u) << w.time_step_choice().reason;
-  EXPECT_NE(w.time_step_choice().reason.find("('surface "), std::string::npos) << w.time_step_choice().reason;
+  // The reason names the pair.
+  const std::string& reason = w.time_step_choice().reason;
+  EXPECT_NE(reason.find("body " + std::to_string(pair.first) + " ("), std::string::npos) << reason;
+  if (pair.second == s.first_surface) {
+    EXPECT_NE(reason.find("('surface "), std::string::npos) << reason;
+  } else {
+    EXPECT_NE(reason.find("body " + std::to_string(pair.second) + " ("), std::string::npos) << reason;
+  }
 }
 
 // The pinned digest of 16 us of the reference scene at 20 m/s, with the slurry and fracture on:
@@ -84,7 +92,7 @@ TEST(ReferenceScene, PinnedDigestWithSlurryAndFracture) {
   const RunResult r = run_scene(scene, RunControl{});
   ASSERT_EQ(r.stop_reason, "sim_time") << r.error;
   EXPECT_GE(r.removal_events, 3) << "the digest should cover fracture";
-  EXPECT_EQ(r.state_digest, "1d038f897d8cfc8b");
+  EXPECT_EQ(r.state_digest, "5d53844915c6bc8d");
 }
 
 }  // namespace

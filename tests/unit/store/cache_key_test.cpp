@@ -36,7 +36,7 @@ TEST(StoreCacheKey, IsTheDigestOfVersionNewlineAndCanonicalPhysics) {
   const std::string expected_text =
       std::string(kVersion) + "\n" +
       R"({"contact":{"clamp_tensile_normal_force":true,"damping_sizing":"contact_stiffness","friction_rule":"minimum",)"
-      R"("normal_restitution":0.5,"stiffness_rule":"series","stiffness_size_fraction":0.1,"surface_law":"plastic"},)"
+      R"("normal_restitution":0.5,"stiffness_rule":"series","stiffness_size_fraction":0.5,"surface_law":"plastic"},)"
       R"("fracture":{"crack_length_coefficient_um":13.75,"crack_length_exponent":0.85,"critical_force_n":0.03,)"
       R"("enabled":true,"event_force":"elastic","event_hysteresis":0.01,"event_rule":"grain","indenter_half_angle_deg":45,)"
       R"("lateral_length_meaning":"half_length","median_crack_factor":0.14285714285714285,)"
