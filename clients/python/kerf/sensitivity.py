@@ -198,7 +198,7 @@ def server_runs(a, out, jobs, base, overrides_of, window_m, rows):
         submitted = []
         for name, seed in jobs:
             o = run_overrides(base, overrides_of[name], seed, a.sim_time)
-            job = client.submit(str(REFERENCE), o, labels={"study": "sensitivity", "variant": name})
+            job = client.submit(str(REFERENCE), o, priority=a.priority, labels={"study": "sensitivity", "variant": name})
             submitted.append((name, seed, job))
         for done, (name, seed, job) in enumerate(submitted, 1):
             try:
@@ -275,6 +275,7 @@ def main(argv=None):
     parser.add_argument("--seeds", type=int, default=4)
     parser.add_argument("--sim-time", type=float, default=2e-3)
     parser.add_argument("--jobs", type=int, default=2, help="kerf-sim runs at a time (the server has its own workers)")
+    parser.add_argument("--priority", type=int, default=0, help="of the jobs on the server (higher runs first)")
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                         help="applied to every variant (the base point), e.g. wire.speed_m_per_s=20")
     parser.add_argument("--group", choices=["numerics", "choices", "all"], default="all")

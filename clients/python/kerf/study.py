@@ -118,7 +118,7 @@ def server_runs(a, out, jobs):
     from kerf.client import Client
     rows = []
     with Client(a.server) as client:
-        submitted = [(s, x, o, seed, client.submit(str(REFERENCE), run_overrides(o, seed, a.sim_time),
+        submitted = [(s, x, o, seed, client.submit(str(REFERENCE), run_overrides(o, seed, a.sim_time), priority=a.priority,
                                                    labels={"study": "liedke-kuna-2013", "point": point_key(s, x)}))
                      for s, x, o, seed in jobs]
         for s, x, o, seed, job in submitted:
@@ -270,6 +270,7 @@ def main(argv=None):
     parser.add_argument("--target-rel-error", type=float, default=0.2)
     parser.add_argument("--sim-time", type=float, default=2e-3)
     parser.add_argument("--jobs", type=int, default=2, help="kerf-sim runs at a time (the server has its own workers)")
+    parser.add_argument("--priority", type=int, default=0, help="of the jobs on the server (higher runs first)")
     parser.add_argument("--quick", action="store_true", help="two points per series, F500 only")
     a = parser.parse_args(argv)
     out = pathlib.Path(a.out)
