@@ -314,13 +314,18 @@ std::shared_ptr<JobFeed> JobManager::feed(const std::string& job_id) {
 
 std::string JobManager::artifact_path(const std::string& job_id) {
   const Job job = get(job_id);
-  if (job.state() != JobState::SUCCEEDED) {
+  // A succeeded job's record, or that of a run the stability guard stopped: it holds the run
+  // up to the stop (what a study counts of a censored run).
+  if (job.state() != JobState::SUCCEEDED && job.state() != JobState::FAILED) {
     throw ServiceError(ErrorKind::kFailedPrecondition,
                        "job '" + job_id + "' is " + JobState::Value_Name(job.state()) +
-                           ": a run record is served once the job has succeeded");
+                           ": a run record is served once the job has ended (succeeded, or stopped by the "
+                           "stability guard)");
   }
-  const std::optional<store::ResultRecord> record = stored_result(job);
-  if (!record || record->artifact_path.empty() || !std::filesystem::exists(record->artifact_path)) {
+  const std::optional<store::ResultRecord> record =
+      job.state() == JobState::SUCCEEDED ? stored_result(job) : from_store([&] { return store_.stored_result(job.hash()); });
+  const bool its_own = record && (job.state() == JobState::SUCCEEDED || record->job_id == job_id);
+  if (!its_own || record->artifact_path.empty() || !std::filesystem::exists(record->artifact_path)) {
     throw ServiceError(ErrorKind::kNotFound, "job '" + job_id + "' has no run record on this server");
   }
   return record->artifact_path;

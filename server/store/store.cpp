@@ -280,11 +280,16 @@ int Store::forget_artifact(const std::string& artifact_path) {
   return sqlite3_changes(db_);
 }
 
-std::optional<ResultRecord> Store::cached_result(const std::string& hash) {
+std::optional<ResultRecord> Store::cached_result(const std::string& hash) { return result_row(hash, true); }
+
+std::optional<ResultRecord> Store::stored_result(const std::string& hash) { return result_row(hash, false); }
+
+std::optional<ResultRecord> Store::result_row(const std::string& hash, bool succeeded_only) {
   std::lock_guard lock(mutex_);
   Statement s(db_, path_,
-              "SELECT hash, model_version, job_id, scene, result, error, artifact_path, artifact_bytes, host, "
-              "started_unix_s, finished_unix_s FROM results WHERE hash = ? AND succeeded = 1");
+              std::string("SELECT hash, model_version, job_id, scene, result, error, artifact_path, artifact_bytes, host, "
+                          "started_unix_s, finished_unix_s, succeeded FROM results WHERE hash = ?") +
+                  (succeeded_only ? " AND succeeded = 1" : ""));
   s.bind_text(hash);
   if (!s.step()) return std::nullopt;
   ResultRecord r;
@@ -293,7 +298,7 @@ std::optional<ResultRecord> Store::cached_result(const std::string& hash) {
   r.job_id = s.column_text(2);
   r.scene = parse_blob<v1::Scene>(s.column_blob(3), path_, "the scene of result " + hash);
   r.result = parse_blob<v1::RunResult>(s.column_blob(4), path_, "result " + hash);
-  r.succeeded = true;
+  r.succeeded = s.column_int(11) != 0;
   r.error = s.column_text(5);
   r.artifact_path = s.column_text(6);
   r.artifact_bytes = s.column_int(7);

@@ -79,6 +79,9 @@ class Store {
   void put_result(const ResultRecord& record);
   // The succeeded result of `hash`, if there is one.
   std::optional<ResultRecord> cached_result(const std::string& hash);
+  // The result of `hash` as stored, succeeded or failed (a run the stability guard stopped
+  // keeps its record up to the stop), if there is one. Never a cache answer.
+  std::optional<ResultRecord> stored_result(const std::string& hash);
   // The run record at `artifact_path` was deleted: the results that named it keep their numbers
   // and lose the path (artifact_path "", artifact_bytes 0). Returns how many rows said it.
   int forget_artifact(const std::string& artifact_path);
@@ -93,6 +96,8 @@ class Store {
   static std::vector<std::string> queryable_fields();
 
  private:
+  std::optional<ResultRecord> result_row(const std::string& hash, bool succeeded_only);
+
   std::mutex mutex_;
   sqlite3* db_ = nullptr;
   std::string path_;

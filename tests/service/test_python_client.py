@@ -21,6 +21,7 @@ if PYTHONPATH not in sys.path:  # ctest sets PYTHONPATH; a bare pytest run finds
     sys.path.insert(0, PYTHONPATH)
 import grpc  # noqa: E402
 import kerf  # noqa: E402
+import kerf.event_log  # noqa: E402
 
 FLUID = SCENES / "fluid_only.json"
 FRACTURE = SCENES / "fracture_only.json"
@@ -254,7 +255,7 @@ def test_a_sweep_waits_out_a_queue_other_clients_fill(make_server, monkeypatch):
         assert [(r["n"], r["failed"]) for r in table] == [(1, 0)]
 
 
-def test_every_grpc_code_is_its_own_exception(client, server):
+def test_every_grpc_code_is_its_own_exception(client, server, tmp_path):
     with pytest.raises(kerf.InvalidArgument) as bad:
         client.submit(FLUID, wire__speed_m_per_s=-3)
     assert bad.value.code == grpc.StatusCode.INVALID_ARGUMENT
@@ -289,11 +290,14 @@ def test_every_grpc_code_is_its_own_exception(client, server):
     with pytest.raises(kerf.JobCancelled):
         long.result()
 
-    # A run the stability guard stops (a time step 125 x the automatic one) ends FAILED.
-    unstable = client.submit(FLUID, overrides=SHORT, numerics__time_step_s=3e-8)  # a fifth of a collision: unstable within 2 us
+    # A run the stability guard stops (a fifth of a collision a step) ends FAILED, and its record
+    # up to the stop is served: a study counts it as censored, with what it ran.
+    unstable = client.submit(FLUID, overrides=SHORT, numerics__time_step_s=3e-8)
     with pytest.raises(kerf.JobFailed) as failed:
         unstable.result()
     assert failed.value.job.state == "FAILED" and "unstable" in failed.value.message
+    stopped = kerf.event_log.recorded_result(unstable.download(tmp_path / "stopped.h5"), unstable.error)
+    assert stopped["stop_reason"] == "unstable" and 0 < stopped["sim_time_s"] < 2e-6
 
     with kerf.Client("127.0.0.1:1", timeout=10) as nowhere, pytest.raises(kerf.Unavailable) as down:
         nowhere.jobs()

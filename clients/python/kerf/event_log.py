@@ -62,6 +62,25 @@ def event_totals(record):
             "followers": followers, "follower_spacing_in_2lc": spacing / followers if followers else math.nan}
 
 
+def recorded_result(record, error=""):
+    """A result read back from a record's /result attributes and /scene, for a run the server
+    reports only as FAILED (the stability guard stopped it): the fields the studies read, NaN
+    where the record does not keep them."""
+    import json
+
+    import h5py  # python3-h5py
+    with h5py.File(record, "r") as f:
+        attrs = dict(f["result"].attrs)
+        scene = json.loads(f["scene"].asstr()[()])
+    def number(key):
+        return float(attrs[key]) if key in attrs else math.nan
+    return {"sim_time_s": number("sim_time_s"), "removal_rate_m_per_s": number("removal_rate_m_per_s"),
+            "removal_rate_stderr_m_per_s": number("removal_rate_stderr_m_per_s"), "rz_m": number("rz_m"),
+            "rz_stationary": bool(attrs.get("rz_stationary", 0)), "removal_events": int(attrs.get("removal_events", 0)),
+            "stop_reason": str(attrs.get("stop_reason", "unstable")), "wall_s": number("wall_s"),
+            "max_overlap_fraction": math.nan, "peak_surface_force_n": math.nan, "error": error, "scene": scene}
+
+
 def censored_row(name, seed, error, window_m):
     """A run the server could not finish (the stability guard stopped it): no record, no events;
     the time it stopped at, read from the guard's message."""

@@ -47,7 +47,7 @@ import pathlib
 import sys
 
 from kerf.event_log import (between_runs_log_stderr, censored_row, event_totals,  # noqa: F401 (re-exported)
-                            pooled)
+                            pooled, recorded_result)
 from kerf.study import REFERENCE, run_one
 
 DS50_UM = {"F400": 17.3, "F500": 12.8, "F600": 9.3, "F800": 6.5}  # docs/model.md Table 1
@@ -204,7 +204,13 @@ def server_runs(a, out, jobs, base, overrides_of, window_m, rows):
             try:
                 result = job.result()
             except errors.JobFailed:
-                rows.append(censored_row(name, seed, job.error, window_m))
+                # Stopped by the guard: its record up to the stop, if the server kept it.
+                try:
+                    record = job.download(record_path(out, name, seed))
+                except errors.KerfError:
+                    rows.append(censored_row(name, seed, job.error, window_m))
+                else:
+                    rows.append(run_row(name, seed, recorded_result(record, job.error), record, window_m))
             else:
                 record = job.download(record_path(out, name, seed))
                 rows.append(run_row(name, seed, result, record, window_m))

@@ -125,7 +125,14 @@ def server_runs(a, out, jobs):
             try:
                 result = job.result()
             except errors.JobFailed:
-                rows.append({**censored(s, x, seed, job.error, o), "cached": job.cached})
+                # Stopped by the guard: its record up to the stop, if the server kept it.
+                try:
+                    record = job.download(record_path(out, s, x, seed))
+                except errors.KerfError:
+                    rows.append({**censored(s, x, seed, job.error, o), "cached": job.cached})
+                else:
+                    rows.append({**run_row(s, x, seed, event_log.recorded_result(record, job.error), record),
+                                 "cached": job.cached})
                 continue
             rows.append({**run_row(s, x, seed, result, job.download(record_path(out, s, x, seed))), "cached": job.cached})
     return rows

@@ -71,6 +71,28 @@ struct Fixture {
   JobManager manager;
 };
 
+// A run the stability guard stops fails, is never a cache answer, and keeps its record: what
+// a study counts of a censored run, up to the stop.
+TEST(JobManager, AGuardStoppedJobFailsAndKeepsItsRecord) {
+  Fixture f("guard");
+  kerf::v1::SubmitRequest request = fluid_job(2e-6);
+  request.add_overrides("numerics.time_step_s=3e-8");  // a fifth of a collision a step
+  const Job first = f.manager.submit(request);
+  const Job done = wait_until(f.manager, first.job_id(), finished);
+  ASSERT_EQ(done.state(), JobState::FAILED);
+  EXPECT_NE(done.error().find("unstable"), std::string::npos) << done.error();
+  const std::string record = f.manager.artifact_path(first.job_id());
+  ASSERT_TRUE(std::filesystem::exists(record));
+  const RecordedHistory history = read_recorded_history(record, 1.0);
+  ASSERT_FALSE(history.samples.empty());
+  EXPECT_LT(history.samples.back().t, 2e-6);  // it ends at the stop
+  const Job again = f.manager.submit(request);
+  EXPECT_FALSE(again.cached());  // a failed run is never the answer
+  wait_until(f.manager, again.job_id(), finished);
+  // Each failed job serves its own record.
+  EXPECT_NE(f.manager.artifact_path(again.job_id()), "");
+}
+
 TEST(JobManager, RunsAJobThenAnswersTheSamePhysicsFromTheCache) {
   Fixture f("cache");
   kerf::v1::SubmitRequest request = fluid_job(2e-6);
