@@ -250,7 +250,7 @@ def test_a_finished_jobs_time_series_comes_from_its_run_record(kerf, gateway, tm
     long = submit(kerf, gateway, "--set", "run.sim_time_s=0.05", "--set", "seed=41",
                   "--set", "output.snapshot_interval_s=1e-4")
     error = get_json(gateway, f"/api/jobs/{long['job_id']}/time_series", status=409)["error"]
-    assert "once the job has succeeded" in error, error
+    assert "once the job has ended" in error, error
     assert kerf(gateway, "cancel", long["job_id"]).returncode == 0
 
 
