@@ -1,4 +1,4 @@
-"""The service benchmark (issue 5, section 7): run by hand, not by ctest, on a quiet machine.
+"""The service benchmark: run by hand, not by ctest, on a quiet machine.
 
     /usr/bin/python3 tests/bench/service_bench.py build/release/bin [--out FILE]
 

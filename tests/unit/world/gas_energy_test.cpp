@@ -5,14 +5,14 @@
 // fixed walls in y; restitution 1 (no normal dashpot, and then no tangential one either) and
 // friction 0 for grains and walls (frictionless_sic()), so no force dissipates.
 //
-// Run length. The brief asked for 100 collision times, t_c from time_step_choice() (the
+// Run length. The nominal length is 100 collision times, t_c from time_step_choice() (the
 // stiffest flat-face pair, ~7e-9 s here). A vertex contact is far softer and lasts 30-50 such
 // t_c, and the grains start ~1 um apart, so in 100 t_c only a couple of contacts begin. The gas
 // is run for 2000 t_c (1e5 steps at t_c/50, 79 contacts), ~0.3 s per run in Release, ~1.8 s for
 // the file.
 //
 // What each test checks, and what was measured (Release, this scene):
-// - Total energy K + stored against its initial value, the brief's bound 1e-4. Measured max
+// - Total energy K + stored against its initial value, the engine's bound 1e-4. Measured max
 //   |E/E0 - 1| = 1.4485e-3 for both integrators: the bound does not hold, and not because of
 //   the integrator.
 //   The drift is work done by the contact law itself (AreaLawCollisions below): the normal
@@ -163,7 +163,7 @@ std::string name_of(const ::testing::TestParamInfo<IntegratorKind>& param_info) 
 
 class GasEnergyTest : public ::testing::TestWithParam<IntegratorKind> {};
 
-// The brief's bound, 1e-4 on the total energy drift, holds for the integrator but not for the
+// The engine's bound, 1e-4 on the total energy drift, holds for the integrator but not for the
 // paper's contact law: the law itself does work in quadrilateral overlaps (header, and
 // AreaLawCollisions), 1.45e-3 of E0 in this gas at any dt. So the total drift is asserted to
 // be that work plus at most 1e-4 of integration error, and the work to be what the ledger
