@@ -104,3 +104,20 @@ def test_a_full_length_lc_halves_the_first_fragment_of_the_same_run(tmp_path):
     for l in lines:
         assert l["rate_ci95_low"] < l["rate_m_per_s"] < l["rate_ci95_high"]
     assert (tmp_path / "compare.csv").read_text().count("\n") == 3
+
+def test_a_variant_shows_the_values_its_runs_ran_with(tmp_path):
+    # A study made when the default stiffness fraction was 0.1 ran "stiffness x2" at 0.2; read
+    # again after the default became 0.5, it must still say 0.2 (from its record), not 1.0.
+    import json
+
+    import h5py  # python3-h5py
+    (tmp_path / "records").mkdir()
+    with h5py.File(sensitivity.record_path(tmp_path, "stiffness x2", 1), "w") as f:
+        f["scene"] = json.dumps({"contact": {"stiffness_size_fraction": 0.2}})
+    chosen = [("baseline", "", "", {}), ("stiffness x2", "numerics", "contact stiffness",
+                                         {"contact.stiffness_size_fraction": 1.0}),
+              ("stiffness x4", "numerics", "contact stiffness", {"contact.stiffness_size_fraction": 2.0})]
+    rows = [row("baseline", [1e-12]), row("stiffness x2", [1e-12]), row("stiffness x4", [1e-12])]
+    ran = {name: overrides for name, _, _, overrides in sensitivity.as_run(tmp_path, chosen, rows)}
+    assert ran["stiffness x2"] == {"contact.stiffness_size_fraction": 0.2}
+    assert ran["stiffness x4"] == {"contact.stiffness_size_fraction": 2.0}  # no record: as asked

@@ -62,6 +62,18 @@ def event_totals(record):
             "followers": followers, "follower_spacing_in_2lc": spacing / followers if followers else math.nan}
 
 
+def scene_value(record, key):
+    """The value of a dotted scene key in a record's resolved scene (every default filled in)."""
+    import json
+
+    import h5py  # python3-h5py
+    with h5py.File(record, "r") as f:
+        value = json.loads(f["scene"].asstr()[()])
+    for part in key.split("."):
+        value = value[part]
+    return value
+
+
 def recorded_result(record, error=""):
     """A result read back from a record's /result attributes and /scene, for a run the server
     reports only as FAILED (the stability guard stopped it): the fields the studies read, NaN

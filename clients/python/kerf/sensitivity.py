@@ -46,6 +46,7 @@ import math
 import pathlib
 import sys
 
+from kerf import event_log
 from kerf.event_log import (between_runs_log_stderr, censored_row, event_totals,  # noqa: F401 (re-exported)
                             pooled, recorded_result)
 from kerf.study import REFERENCE, run_one
@@ -130,6 +131,19 @@ def table(rows, chosen):
                       "event_rate_ratio": _ratio(v["event_rate_per_s"], base["event_rate_per_s"]),
                       "area_per_event_ratio": _ratio(v["area_per_event_m2"], base["area_per_event_m2"])})
     return lines
+
+
+def as_run(out, chosen, rows):
+    """`chosen` with each variant's overrides at the values its runs' records have (a study
+    made before a default changed keeps, and shows, the values it ran with)."""
+    ran = []
+    for name, group, choice, overrides in chosen:
+        seeds = sorted(r["seed"] for r in rows if r["variant"] == name)
+        records = [record_path(out, name, s) for s in seeds if record_path(out, name, s).exists()]
+        if records:
+            overrides = {k: event_log.scene_value(records[0], k) for k in overrides}
+        ran.append((name, group, choice, overrides))
+    return ran
 
 
 def draw(lines, path, title):
@@ -322,7 +336,7 @@ def main(argv=None):
     rows.sort(key=lambda r: (names.index(r["variant"]), r["seed"]))
     write_runs(out, rows)
     rows = [r for r in rows if r["variant"] in {v[0] for v in chosen}]
-    lines = table(rows, chosen)
+    lines = table(rows, as_run(out, chosen, rows))
     with open(out / "sensitivity.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(lines[0]))
         w.writeheader()

@@ -11,7 +11,6 @@ DIR=LABEL@KEY2=VALUE[,KEY3=VALUE...] keeps only the variants whose scenes have t
 example the area surface law's variants, or those at the default steps per collision). Uses Debian's python3-matplotlib.
 """
 import argparse
-import json
 import math
 import pathlib
 import sys
@@ -19,16 +18,6 @@ import sys
 from kerf import event_log, sensitivity
 
 UM_PER_S = 1e6
-
-
-def scene_value(record, key):
-    """The value of a dotted scene key in a record's resolved scene."""
-    import h5py  # python3-h5py
-    with h5py.File(record, "r") as f:
-        value = json.loads(f["scene"].asstr()[()])
-    for part in key.split("."):
-        value = value[part]
-    return value
 
 
 def points(directory, key, where=None):
@@ -44,12 +33,12 @@ def points(directory, key, where=None):
         records = [p for p in records if p.exists()]
         if not records:
             continue
-        if where and any(str(scene_value(records[0], w_key)) != w_value
+        if where and any(str(event_log.scene_value(records[0], w_key)) != w_value
                          for w_key, w_value in (c.split("=", 1) for c in where.split(","))):
             continue
         p = event_log.pooled(mine)
         rate, se = p["rate_m_per_s"], p["log_rate_stderr"]
-        found.append((float(scene_value(records[0], key)), rate, rate * math.exp(-1.96 * se),
+        found.append((float(event_log.scene_value(records[0], key)), rate, rate * math.exp(-1.96 * se),
                       rate * math.exp(1.96 * se), p["runs"], p["censored"]))
     return sorted(found)
 
