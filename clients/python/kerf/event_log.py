@@ -25,21 +25,24 @@ from kerf.fit import t975
 CASCADE_GAP_S = 1e-6
 
 
-def event_totals(record):
+def event_totals(record, until_s=None):
     """The event log of a record after its warm-up, summed: the measured time (s), events,
     removed area (m^2) and its sum of squares by cascade (m^4), the mean peak force (N), the
     followers (events within CASCADE_GAP_S of the same grain's previous one) and the mean
-    spacing of followers in fragment lengths."""
+    spacing of followers in fragment lengths. With `until_s`, only up to that time of the run
+    (runs of different lengths measured over the same span: the rate still drifts in time)."""
     import h5py  # python3-h5py
     with h5py.File(record, "r") as f:
         result = f["result"].attrs
         warmup = float(result["warmup_s"]) if "warmup_s" in result else 0.0
         sim_time = float(result["sim_time_s"])
+        if until_s is not None:
+            sim_time = min(sim_time, until_s)
         ev = f["events"]
         rows = sorted(zip((float(t) for t in ev["t"][()]), (int(g) for g in ev["grain"][()]),
                           (float(a) for a in ev["removed_area_m2"][()]), (float(x) for x in ev["normal_force_n"][()]),
                           (float(x) for x in ev["x_m"][()]), (float(x) for x in ev["lateral_length_m"][()])))
-    rows = [r for r in rows if r[0] >= warmup]
+    rows = [r for r in rows if warmup <= r[0] <= sim_time]
     last = {}        # grain -> (time, x) of its last event
     cascade = {}     # grain -> area of its running cascade
     finished = []    # areas of the cascades that ended
@@ -56,7 +59,7 @@ def event_totals(record):
         last[g] = (t, x)
     finished += cascade.values()
     n = len(rows)
-    return {"measured_time_s": sim_time - warmup, "warmup_s": warmup, "events": n,
+    return {"measured_time_s": max(sim_time - warmup, 0.0), "warmup_s": warmup, "events": n,
             "removed_area_m2": sum(r[2] for r in rows), "cascade_area_sq_m4": sum(c * c for c in finished),
             "cascades": len(finished), "mean_event_force_n": sum(r[3] for r in rows) / n if n else math.nan,
             "followers": followers, "follower_spacing_in_2lc": spacing / followers if followers else math.nan}

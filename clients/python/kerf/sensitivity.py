@@ -245,8 +245,9 @@ def run_all(a, out, base, names, overrides_of):
     return rows
 
 
-def reanalysed(out):
-    """The rows of DIR/runs.csv with their event totals read again from DIR/records."""
+def reanalysed(out, until_s=None):
+    """The rows of DIR/runs.csv with their event totals read again from DIR/records (with
+    `until_s`, each run measured only up to that time)."""
     with open(out / "runs.csv", newline="") as f:
         kept = list(csv.DictReader(f))
     rows = []
@@ -256,7 +257,7 @@ def reanalysed(out):
             rows.append(censored_row(name, seed, k.get("error", ""), window_m))
             continue
         r = {"variant": name, "seed": seed, "sim_time_s": float(k["sim_time_s"]), "window_m": window_m}
-        r.update(event_totals(record_path(out, name, seed)))
+        r.update(event_totals(record_path(out, name, seed), until_s))
         r.update({key: kind(k[key]) for key, kind in RESULT_FIELDS.items()})
         r["error"] = k.get("error", "")
         rows.append(r)
