@@ -32,6 +32,20 @@ def _rate_bars(ax, rows, xs):
             ax.plot([x], [hi], marker="v", mfc="none", color="C0", linestyle="none")
 
 
+def _rate_limits(ax, rows):
+    """A linear rate axis from 0 to twice the largest rate: an interval of a point with one degree
+    of freedom can reach ten times its rate and would flatten every other point; the cut ones
+    are said so on the figure."""
+    rates = [r["removal_rate_m_per_s"] * UM_PER_S for r in rows if r["removal_rate_m_per_s"] > 0]
+    if not rates:
+        ax.set_ylim(bottom=0)
+        return
+    top = 2.0 * max(rates)
+    ax.set_ylim(0, top)
+    if any(r["removal_rate_ci95_high_m_per_s"] * UM_PER_S > top for r in rows):
+        ax.text(0.02, 0.97, "some intervals cut at the top", transform=ax.transAxes, fontsize=6, va="top")
+
+
 def _save(fig, out, name):
     fig.tight_layout()
     fig.savefig(out / name, dpi=100)
@@ -84,7 +98,7 @@ def pressure(table, summary, out):
         ax.legend(fontsize=7)
     ax.set_xlabel("lapping pressure [1e5 Pa]")
     ax.set_ylabel("removal rate [um/s]")
-    ax.set_ylim(bottom=0)
+    _rate_limits(ax, rows)
     ax.grid(True, alpha=0.3)
     _save(fig, out, "fig10_removal_rate_vs_pressure.png")
 
@@ -119,7 +133,7 @@ def grit(table, out):
     ax.set_xticks(xs, [r["x"] for r in rows])
     ax.set_xlabel("grit")
     ax.set_ylabel("removal rate [um/s]")
-    ax.set_ylim(bottom=0)
+    _rate_limits(ax, rows)
     ax.grid(True, alpha=0.3)
     _save(fig, out, "fig12_removal_rate_vs_grit.png")
 
@@ -147,7 +161,7 @@ def preston(table, summary, out):
     ax.set_xlabel("p0 v_wire [MW/m^2]")
     ax.set_ylabel("removal rate [um/s]")
     ax.set_xlim(left=0)
-    ax.set_ylim(bottom=0)
+    _rate_limits(ax, rows)
     ax.grid(True, alpha=0.3)
     _save(fig, out, "fig_preston.png")
 
