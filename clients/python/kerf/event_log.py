@@ -107,6 +107,11 @@ def censored_row(name, seed, error, window_m):
             "max_overlap_fraction": math.nan, "stop_reason": "unstable", "wall_s": math.nan, "error": error or ""}
 
 
+def run_rate(row):
+    """One run's own rate: its removed area after the warm-up over L and its measured time."""
+    return row["removed_area_m2"] / (row["window_m"] * row["measured_time_s"])
+
+
 def between_runs_log_stderr(rows):
     """The standard error of log(pooled rate) from the scatter of the runs' own rates, each
     weighted by its measured time (the pooled rate is their time-weighted mean); 0 for one run."""
@@ -114,7 +119,7 @@ def between_runs_log_stderr(rows):
     if len(rows) < 2:
         return 0.0
     total = sum(r["measured_time_s"] for r in rows)
-    rates = [r["removed_area_m2"] / (r["window_m"] * r["measured_time_s"]) for r in rows]
+    rates = [run_rate(r) for r in rows]
     mean = sum(r["measured_time_s"] * x for r, x in zip(rows, rates)) / total
     if mean <= 0:
         return math.inf

@@ -51,6 +51,22 @@ def through_origin(x, y):
     return k, t975(dof) * math.sqrt(s2 / sxx)
 
 
+def weighted_line(points):
+    """Weighted least squares of v = a + b u over (u, v, w) points: (b, sxx, chi2), with sxx the
+    weighted spread of u about its mean and chi2 the weighted sum of squared residuals; the
+    callers make the slope's interval from them with their own error model. NaN slope when
+    the points have no spread in u."""
+    sw = sum(w for _, _, w in points)
+    mu = sum(w * u for u, _, w in points) / sw
+    mv = sum(w * v for _, v, w in points) / sw
+    sxx = sum(w * (u - mu) ** 2 for u, _, w in points)
+    if sxx <= 0:
+        return math.nan, sxx, math.nan
+    b = sum(w * (u - mu) * (v - mv) for u, v, w in points) / sxx
+    chi2 = sum(w * (v - mv - b * (u - mu)) ** 2 for u, v, w in points)
+    return b, sxx, chi2
+
+
 @dataclasses.dataclass
 class PrestonFit:
     """kp of rr = kp p0 v_wire (m^2/N) and the half-width of its 95 % interval."""

@@ -138,8 +138,7 @@ def as_run(out, chosen, rows):
     made before a default changed keeps, and shows, the values it ran with)."""
     ran = []
     for name, group, choice, overrides in chosen:
-        seeds = sorted(r["seed"] for r in rows if r["variant"] == name)
-        records = [record_path(out, name, s) for s in seeds if record_path(out, name, s).exists()]
+        records = records_of(out, name, rows)
         if records:
             overrides = {k: event_log.scene_value(records[0], k) for k in overrides}
         ran.append((name, group, choice, overrides))
@@ -172,6 +171,12 @@ def draw(lines, path, title):
 
 def record_path(out, name, seed):
     return out / "records" / f"{name.replace(' ', '_')}_{seed}.h5"
+
+
+def records_of(out, name, rows):
+    """The records a variant's runs (of `rows`) left in DIR/records, by seed."""
+    paths = [record_path(out, name, seed) for seed in sorted(r["seed"] for r in rows if r["variant"] == name)]
+    return [p for p in paths if p.exists()]
 
 
 def write_runs(out, rows):

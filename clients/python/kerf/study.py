@@ -31,7 +31,7 @@ import subprocess
 import sys
 
 from kerf import event_log
-from kerf.fit import t975, through_origin
+from kerf.fit import t975, through_origin, weighted_line
 
 REFERENCE = pathlib.Path(__file__).resolve().parents[3] / "engine" / "scenes" / "reference.json"
 WINDOW_M = 500e-6  # the reference scene's window
@@ -223,14 +223,8 @@ def speed_exponent(table):
            math.isfinite(t["log_rate_stderr"]) and t["log_rate_stderr"] > 0]
     if len(pts) < 2:
         return math.nan, math.nan
-    w = [1.0 / s ** 2 for _, _, s in pts]
-    sw = sum(w)
-    mx = sum(wi * x for wi, (x, _, _) in zip(w, pts)) / sw
-    my = sum(wi * y for wi, (_, y, _) in zip(w, pts)) / sw
-    sxx = sum(wi * (x - mx) ** 2 for wi, (x, _, _) in zip(w, pts))
-    n = sum(wi * (x - mx) * (y - my) for wi, (x, y, _) in zip(w, pts)) / sxx
+    n, sxx, chi2 = weighted_line([(x, y, 1.0 / s ** 2) for x, y, s in pts])
     # The slope's error from the points' own errors, scaled up by the scatter when it is larger.
-    chi2 = sum(wi * (y - my - n * (x - mx)) ** 2 for wi, (x, y, _) in zip(w, pts))
     dof = len(pts) - 2
     scale = max(1.0, chi2 / dof) if dof > 0 else 1.0
     se = math.sqrt(scale / sxx)

@@ -26,7 +26,7 @@ import pathlib
 import sys
 
 from kerf import event_log, sensitivity
-from kerf.fit import t975
+from kerf.fit import t975, weighted_line
 
 UM_PER_S = 1e6
 
@@ -40,8 +40,7 @@ def variant_runs(directory, key, where=None, until_s=None):
     found = {}
     for name in dict.fromkeys(r["variant"] for r in rows):
         mine = [r for r in rows if r["variant"] == name]
-        records = [sensitivity.record_path(d, name, r["seed"]) for r in mine]
-        records = [p for p in records if p.exists()]
+        records = sensitivity.records_of(d, name, mine)
         if not records:
             continue
         if where and any(str(event_log.scene_value(records[0], w_key)) != w_value
@@ -74,28 +73,20 @@ def exponent(samples):
     samples or a single x)."""
     samples = [(math.log(x), math.log(rate), w) for x, rate, w in samples if rate > 0 and w > 0]
     n = len(samples)
-    wsum = sum(w for _, _, w in samples)
     nan = {"exponent": math.nan, "low": math.nan, "high": math.nan, "runs": n, "dof": max(n - 2, 0)}
-    if n < 2 or wsum <= 0:
+    if n < 2:
         return nan
-    mx = sum(w * u for u, _, w in samples) / wsum
-    my = sum(w * v for _, v, w in samples) / wsum
-    sxx = sum(w * (u - mx) ** 2 for u, _, w in samples)
-    if sxx <= 0:
-        return nan
-    b = sum(w * (u - mx) * (v - my) for u, v, w in samples) / sxx
-    if n < 3:
+    b, sxx, chi2 = weighted_line(samples)
+    if n < 3 or not math.isfinite(b):
         return {**nan, "exponent": b}
     # Weights known up to a scale: the residuals set it (var(b) = s^2 / sxx).
-    s2 = sum(w * (v - my - b * (u - mx)) ** 2 for u, v, w in samples) / (n - 2)
-    half = t975(n - 2) * math.sqrt(s2 / sxx)
+    half = t975(n - 2) * math.sqrt(chi2 / (n - 2) / sxx)
     return {"exponent": b, "low": b - half, "high": b + half, "runs": n, "dof": n - 2}
 
 
 def run_samples(rows):
     """(rate, weight) of every run that measured something: its own rate, its measured time."""
-    return [(r["removed_area_m2"] / (r["window_m"] * r["measured_time_s"]), r["measured_time_s"])
-            for r in rows if r["measured_time_s"] > 0]
+    return [(event_log.run_rate(r), r["measured_time_s"]) for r in rows if r["measured_time_s"] > 0]
 
 
 def draw(series, key, png, title="", fits=None):
