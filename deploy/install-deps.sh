@@ -24,6 +24,7 @@ packages=(
   chromium            # the web dashboard's browser test, headless
   chromium-driver     # ... driven over WebDriver (tests/browser/webdriver.py)
   systemd             # systemd-analyze, which checks deploy/kerf-server.service (tests/deploy)
+  lammps              # the peer benchmark tests/bench/peer_lammps.sh (its smoke run is a test)
 )
 
 missing=()

@@ -14,6 +14,7 @@ add_library(kerf_engine STATIC
   integrate/gear5.cpp
   integrate/velocity_verlet.cpp
   cases/impacts.cpp
+  cases/dense_squares.cpp
   cases/shear_cell.cpp
   cases/stress_cases.cpp
   world/broad_phase.cpp
