@@ -78,16 +78,23 @@ double contact_depth(const Overlap& o) {
   // chord runs corner to corner (a face hanging over a piece's edge) has its normal tilted by
   // depth / chord, and its extent would count the strip's length times that tilt, twice its
   // thickness.
+  // Each vertex's coordinates along the tangent and the normal, once: the search below is
+  // over every vertex and edge, and these are the same dot products it would take each time.
   const OverlapPolygon& p = o.polygon;
   const int n = static_cast<int>(p.size());
+  double along[kMaxOverlapVertices], across[kMaxOverlapVertices];
+  for (int k = 0; k < n; ++k) {
+    along[k] = dot(p[k], o.tangent);
+    across[k] = dot(p[k], o.normal);
+  }
   double thickest = 0.0;
   for (int k = 0; k < n; ++k) {
-    const double s = dot(p[k], o.tangent), u = dot(p[k], o.normal);
+    const double s = along[k], u = across[k];
     for (int e = 0; e < n; ++e) {
-      const Vec2 a = p[e], b = p[(e + 1) % n];
-      const double sa = dot(a, o.tangent), sb = dot(b, o.tangent);
+      const int f = e + 1 == n ? 0 : e + 1;
+      const double sa = along[e], sb = along[f];
       if (!((sa <= s && s <= sb) || (sb <= s && s <= sa)) || sa == sb) continue;
-      const double ua = dot(a, o.normal), ub = dot(b, o.normal);
+      const double ua = across[e], ub = across[f];
       thickest = std::max(thickest, std::abs(ua + (ub - ua) * (s - sa) / (sb - sa) - u));
     }
   }
