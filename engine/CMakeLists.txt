@@ -20,6 +20,7 @@ add_library(kerf_engine STATIC
   world/broad_phase.cpp
   world/checkpoint_codec.cpp
   world/load_control.cpp
+  world/step_threads.cpp
   world/time_step.cpp
   world/world.cpp
   world/world_contacts.cpp
@@ -44,7 +45,8 @@ add_library(kerf_engine STATIC
   measure/depth_statistics.cpp
 )
 target_include_directories(kerf_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(kerf_engine PUBLIC kerf_options)
+find_package(Threads REQUIRED)
+target_link_libraries(kerf_engine PUBLIC kerf_options Threads::Threads)
 
 # The scene message (kerf.v1.Scene): reading, defaults, validation, canonical text. Kept out
 # of kerf_engine so that the physics core depends on no serialisation library.

@@ -14,13 +14,20 @@ namespace {
 
 std::string number(double x) { return format_number(x == 0.0 ? 0.0 : x); }  // -0 -> 0
 
-void write(const pb::Message& m, bool skip_output, std::string& out) {
+// What the cache key leaves out: what is written (the output cadence) and how the step is
+// shared out (threads), neither of which changes a result.
+bool is_not_physics(const pb::FieldDescriptor* f) {
+  return f->message_type() == kerf::v1::Output::descriptor() ||
+         (f->containing_type() == kerf::v1::Numerics::descriptor() && f->name() == "threads");
+}
+
+void write(const pb::Message& m, bool physics_only, std::string& out) {
   const pb::Descriptor* d = m.GetDescriptor();
   const pb::Reflection* r = m.GetReflection();
   std::vector<const pb::FieldDescriptor*> fields;
   for (int k = 0; k < d->field_count(); ++k) {
     const pb::FieldDescriptor* f = d->field(k);
-    if (skip_output && f->message_type() == kerf::v1::Output::descriptor()) continue;
+    if (physics_only && is_not_physics(f)) continue;
     if (f->has_presence() && !r->HasField(m, f)) continue;
     fields.push_back(f);
   }
@@ -42,7 +49,7 @@ void write(const pb::Message& m, bool skip_output, std::string& out) {
       case pb::FieldDescriptor::CPPTYPE_BOOL: out += r->GetBool(m, f) ? "true" : "false"; break;
       case pb::FieldDescriptor::CPPTYPE_STRING: out += json_string(r->GetString(m, f)); break;
       case pb::FieldDescriptor::CPPTYPE_ENUM: out += json_string(r->GetEnum(m, f)->name()); break;
-      case pb::FieldDescriptor::CPPTYPE_MESSAGE: write(r->GetMessage(m, f), false, out); break;
+      case pb::FieldDescriptor::CPPTYPE_MESSAGE: write(r->GetMessage(m, f), physics_only, out); break;
     }
   }
   out.push_back('}');

@@ -12,7 +12,7 @@ namespace kerf {
 
 enum class CanonicalPart {
   kEverything,   // the whole scene (what a run records)
-  kPhysicsOnly,  // without what does not change the result (output cadence): the cache key
+  kPhysicsOnly,  // without what does not change the result (output cadence, threads): the cache key
 };
 
 std::string canonical_json(const kerf::v1::Scene& resolved, CanonicalPart part = CanonicalPart::kEverything);

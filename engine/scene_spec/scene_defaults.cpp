@@ -93,6 +93,7 @@ v1::Scene resolve_defaults(v1::Scene s) {
   if (!n->has_integrator()) n->set_integrator("velocity_verlet");
   if (!n->has_time_step_s()) n->set_time_step_s(0.0);
   if (!n->has_steps_per_collision()) n->set_steps_per_collision(50);
+  if (!n->has_threads()) n->set_threads(1);
 
   v1::Run* r = s.mutable_run();
   if (!r->has_sim_time_s()) r->set_sim_time_s(1e-4);
@@ -239,6 +240,7 @@ void validate_scene(const v1::Scene& s) {
   check_name("numerics.integrator", n.integrator(), {"velocity_verlet", "gear5"});
   check("numerics.time_step_s", n.time_step_s(), {0.0, 1e-6, false, false, "s (0: automatic)"});
   check("numerics.steps_per_collision", n.steps_per_collision(), {4.0, 1e4, false, false, ""});
+  check("numerics.threads", n.threads(), {0.0, 256.0, false, false, "(0: every core)"});
 
   const v1::Run& r = s.run();
   check("run.sim_time_s", r.sim_time_s(), {0.0, 1.0, true, false, "s"});

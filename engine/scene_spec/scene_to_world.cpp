@@ -79,6 +79,7 @@ WireSawSpec wire_saw_spec(const kerf::v1::Scene& s) {
   w.world.integrator = s.numerics().integrator() == "gear5" ? IntegratorKind::kGear5 : IntegratorKind::kVelocityVerlet;
   w.world.time_step = s.numerics().time_step_s();
   w.world.steps_per_collision = static_cast<int>(s.numerics().steps_per_collision());
+  w.world.threads = static_cast<int>(s.numerics().threads());
   return w;
 }
 

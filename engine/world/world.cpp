@@ -9,6 +9,7 @@
 
 #include "world/broad_phase.h"
 #include "world/load_control.h"
+#include "world/step_threads.h"
 #include "world/time_step.h"
 #include "util/format.h"
 
@@ -72,7 +73,12 @@ World::World(std::vector<BodySpec> bodies, WorldOptions options,
   if (!(std::isfinite(options_.time_step) && options_.time_step >= 0.0)) {
     throw std::invalid_argument("time_step = " + format_number(options_.time_step) + " s is out of range; allowed [0, inf) (0: automatic)");
   }
+  if (!(options_.threads >= 0 && options_.threads <= 1024)) {
+    throw std::invalid_argument("threads = " + std::to_string(options_.threads) +
+                                " is out of range; allowed [0, 1024] (0: every core)");
+  }
   for (int i = 0; i < n_; ++i) validate_body(specs_[i], i);
+  threads_ = std::make_unique<StepThreads>(resolve_thread_count(options_.threads));
 
   const size_t dofs = 3 * static_cast<size_t>(n_);
   q_.assign(dofs, 0.0);
@@ -207,7 +213,11 @@ void World::turn_shape(int i) {
 
 void World::update_rotated_shapes() {
   if (steps_ > 0) {
-    for (int i : rotating_) turn_shape(i);  // shapes that cannot turn stay as they are
+    // Shapes that cannot turn stay as they are; each one that can is its own (any thread).
+    constexpr size_t kBodiesPerChunk = 128;
+    threads_->for_chunks(rotating_.size(), kBodiesPerChunk, [this](size_t begin, size_t end) {
+      for (size_t k = begin; k < end; ++k) turn_shape(rotating_[k]);
+    });
     return;
   }
   for (int i = 0; i < n_; ++i) {
@@ -314,6 +324,7 @@ void World::restore(const WorldCheckpoint& c) {
   a_ = c.a;
   integrator_->restore_internal_state(c.integrator_state);
   pairs_ = c.pairs;
+  note_pair_laws();
   q_at_build_ = c.q_at_build;
   rebuilds_ = c.rebuilds;
   ledger_ = c.ledger;

@@ -24,6 +24,8 @@
 
 namespace kerf {
 
+class StepThreads;
+
 struct WorldOptions {
   PeriodicWindow window;  // length 0: not periodic
   ContactRules contact;
@@ -38,6 +40,10 @@ struct WorldOptions {
   StabilityLimits stability;
   // Time each part of the step (a few clock reads per step: for benchmarks, not for runs).
   bool profile = false;
+  // Threads of the step (0: every core of the machine). The pairs' overlaps and forces and the
+  // bodies' rotations are shared out; every sum is taken on one thread in a fixed order, so
+  // that a run is the same to the bit for any count (tested), and the count is not physics.
+  int threads = 1;
 };
 
 // Where the time of the steps went, in seconds, when WorldOptions::profile is on.
@@ -195,13 +201,45 @@ class World {
   void require_fixed(int i, const char* what) const;
   double profile_inside_forces() const;
 
+  // What the parallel part of the contact evaluation settles of one pair: compactly, every
+  // number the serial part sums in pair order (the forces on the bodies, the ledger's
+  // increments); and for a plastic-law contact, whose force waits for its grain's patch, the
+  // overlap (the others' stays on the stack: a copy per pair would cost more memory traffic
+  // than the threads save).
+  struct DeferredOverlap {
+    Vec2 ci, cj;      // the frame's offsets of i and j (centred on the smaller body)
+    Overlap overlap;
+  };
+  struct PairSums {
+    enum class Outcome : unsigned char { kBoxesApart, kRememberedApart, kFoundApart, kOverlapping };
+    Outcome outcome = Outcome::kBoxesApart;
+    bool ended = false;    // a contact that ended: `released` goes to the ledger
+    double fraction = 0.0; // overlap area over the reference area (the guard's measure)
+    double chord = 0.0;    // the contact's chord (the plastic law's patch)
+    Vec2 force_on_b;
+    double torque_on_a = 0.0, torque_on_b = 0.0;
+    // The ledger's increments, as tally_pair computes them.
+    double released = 0.0, plastic = 0.0, damping_normal = 0.0, damping_tangential = 0.0,
+           friction = 0.0, throughput = 0.0;
+  };
+
   void compute_forces();
-  // The contact force of a pair whose overlap is `o` (frame offsets ci, cj), applied and
-  // tallied; `stiffness_share` is its part of its grain's contact patch (plastic law).
-  void apply_contact(ContactPair& p, const Overlap& o, Vec2 ci, Vec2 cj, double dt, double stiffness_share);
+  // One pair's overlap and, unless the plastic law defers it, its contact force and tallies:
+  // touches only the pair, `work` and `sums`, so that pairs can be settled on any thread.
+  template <bool kPeriodic>
+  void settle_pair(ContactPair& p, DeferredOverlap* deferred, PairSums& sums, double dt);
+  ContactForce evaluate_pair(ContactPair& p, const Overlap& o, Vec2 ci, Vec2 cj, double dt,
+                             double stiffness_share);
+  // The pair's state after its force is known (energies stored, the last contact), and what
+  // it adds to the ledger, in `sums`.
+  void settle_force(ContactPair& p, const Overlap& o, Vec2 ci, const ContactForce& f, PairSums& sums,
+                    double dt) const;
+  // The serial part: a settled contact's sums added to its bodies' forces and to the ledger.
+  void add_contact_sums(const ContactPair& p, const PairSums& sums);
   int patch_owner(int i, int j) const;
   void end_contact(ContactPair& p);
-  void tally_contact_energy(ContactPair& p, const Overlap& o, const ContactForce& f, double dt);
+  // end_contact's part that touches only the pair: resets it, returns what it stored.
+  static double release_contact(ContactPair& p);
   template <bool kPeriodic>
   void compute_contact_forces();
   void apply_load_control();
@@ -209,6 +247,7 @@ class World {
   void update_rotated_shapes();
   void turn_shape(int i);  // rotated_shape_[i] and rotated_box_[i] from local_shape_[i] and phi
   bool pair_list_stale() const;
+  void note_pair_laws();  // has_plastic_pairs_ from the pair list
   void check_energy_growth();
   [[noreturn]] void fail(const std::string& quantity, const std::string& message,
                          double stable_dt) const;
@@ -248,14 +287,16 @@ class World {
   double skin_ = 0.0;
   long long rebuilds_ = 0;
 
-  // Plastic-law contacts of this evaluation, applied once their grains' patches are known, and
-  // each grain's patch chord (reset after use; patch_owners_ lists the ones set).
-  struct DeferredContact {
-    ContactPair* pair;
-    Overlap overlap;
-    Vec2 ci, cj;
-  };
-  std::vector<DeferredContact> deferred_;
+  // Each pair's settled outcome and plastic-law overlap (parallel to pairs_), the step's
+  // threads (the calling one alone for one).
+  std::vector<PairSums> sums_;
+  std::vector<DeferredOverlap> deferred_overlaps_;
+  bool has_plastic_pairs_ = false;  // of the pair list as built or restored
+  std::unique_ptr<StepThreads> threads_;
+  // Plastic-law contacts of this evaluation (indices into pairs_), applied once their grains'
+  // patches are known, and each grain's patch chord (reset after use; patch_owners_ lists the
+  // ones set).
+  std::vector<size_t> deferred_;
   std::vector<double> patch_chord_;
   std::vector<int> patch_owners_;
 

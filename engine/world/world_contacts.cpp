@@ -1,6 +1,10 @@
 // The contact part of the force evaluation: every pair in the list, in a frame centred on
 // the smaller body of the pair (overlaps of 1e-11 m next to coordinates of 1e-4 m).
 //
+// Each pair is settled on its own (its overlap and force: any thread may do it), then the
+// forces and the ledger are summed on one thread in pair order, as a serial loop would: the
+// result is the same to the bit for any number of threads.
+//
 // Contacts under the plastic surface law are evaluated after the others, once every one of a
 // grain's contacts with the surface is known: their elastic stiffness is shared out over the
 // grain's contact patch by chord (docs/model.md section 2.4), so that a face resting across two
@@ -13,6 +17,7 @@
 #include "contact/contact_law.h"
 #include "geometry/overlap.h"
 #include "util/format.h"
+#include "world/step_threads.h"
 #include "world/world.h"
 
 namespace kerf {
@@ -23,74 +28,127 @@ Aabb shifted(const Aabb& b, Vec2 d) { return {b.lo + d, b.hi + d}; }
 
 }  // namespace
 
+// Pairs per chunk of the parallel part: enough that handing out a chunk (one atomic add) is
+// lost in its work, few enough that the threads finish together.
+constexpr size_t kPairsPerChunk = 64;
+
+template <bool kPeriodic>
+void World::settle_pair(ContactPair& p, DeferredOverlap* deferred, PairSums& sums, double dt) {
+  const int i = p.i, j = p.j;
+  const int n = n_;
+  sums.ended = false;
+  const auto apart = [&](PairSums::Outcome outcome) {
+    sums.outcome = outcome;
+    if (p.active) {
+      sums.ended = true;
+      sums.released = release_contact(p);
+    }
+  };
+  double dx = q_[j] - q_[i];
+  if constexpr (kPeriodic) dx = options_.window.minimum_image(dx);
+  const Vec2 d{dx, q_[n + j] - q_[n + i]};
+  // Centre the frame on the smaller body, so that its coordinates keep every digit.
+  const bool i_smaller = circumradius_[i] <= circumradius_[j];
+  const Vec2 ci = i_smaller ? Vec2{} : -d;
+  const Vec2 cj = i_smaller ? d : Vec2{};
+  const Aabb box_i = shifted(rotated_box_[i], ci);
+  const Aabb box_j = shifted(rotated_box_[j], cj);
+  if (!overlaps(box_i, box_j)) return apart(PairSums::Outcome::kBoxesApart);
+  // A pair kept apart by its remembered face (most pairs whose boxes overlap) is settled on
+  // the shapes as they are, with the frame's offsets added on the fly: no copies.
+  if (remembered_face_separates(rotated_shape_[i].vertices(), ci, rotated_shape_[j].vertices(), cj,
+                                p.separation)) {
+    return apart(PairSums::Outcome::kRememberedApart);
+  }
+  p.separation.forget_face();
+  const PlacedPolygon a{i_smaller ? rotated_shape_[i] : rotated_shape_[i].translated(ci), ci, box_i};
+  const PlacedPolygon b{i_smaller ? rotated_shape_[j].translated(cj) : rotated_shape_[j], cj, box_j};
+  const Overlap o = compute_overlap(a, b, p.separation);
+  if (!o.overlapping()) return apart(PairSums::Outcome::kFoundApart);
+  sums.outcome = PairSums::Outcome::kOverlapping;
+  // Relative to the smaller body that moves: a grain may press deep into a small fixed piece
+  // of the surface (its neighbours carry it), but not into another grain.
+  const bool i_moves = specs_[i].kind != BodyKind::kFixed, j_moves = specs_[j].kind != BodyKind::kFixed;
+  const double reference_area = i_moves == j_moves ? std::min(area_[i], area_[j]) : (i_moves ? area_[i] : area_[j]);
+  sums.fraction = o.area / reference_area;
+  // The plastic law's stiffness is shared over the grain's patch: evaluated once it is known.
+  if (p.parameters.law == NormalLaw::kPlastic) {
+    sums.chord = contact_chord(o);
+    *deferred = {ci, cj, o};  // there is a slot: the pair list has plastic-law pairs
+    return;
+  }
+  settle_force(p, o, ci, evaluate_pair(p, o, ci, cj, dt, 1.0), sums, dt);
+}
+
+ContactForce World::evaluate_pair(ContactPair& p, const Overlap& o, Vec2 ci, Vec2 cj, double dt,
+                                  double stiffness_share) {
+  const int i = p.i, j = p.j;
+  const int n = n_;
+  const BodyMotion ma{ci, {v_[i], v_[n + i]}, v_[2 * n + i]};
+  const BodyMotion mb{cj, {v_[j], v_[n + j]}, v_[2 * n + j]};
+  return evaluate_contact(o, p.parameters, ma, mb, dt, p.history, stiffness_share);
+}
+
 template <bool kPeriodic>
 void World::compute_contact_forces() {
   const double dt = priming_ ? 0.0 : time_step_.dt;
   const double overlap_limit = options_.stability.max_overlap_fraction;
   const bool guard = options_.stability.enabled;
-  const int n = n_;
-  for (ContactPair& p : pairs_) {
+  // The parallel part: each pair's overlap, force and tallies, touching nothing but the pair.
+  sums_.resize(pairs_.size());
+  // Only scenes with plastic-law pairs (grains on the silicon) keep overlaps for later.
+  if (has_plastic_pairs_) deferred_overlaps_.resize(pairs_.size());
+  threads_->for_chunks(pairs_.size(), kPairsPerChunk, [&](size_t begin, size_t end) {
+    for (size_t k = begin; k < end; ++k) {
+      settle_pair<kPeriodic>(pairs_[k], has_plastic_pairs_ ? &deferred_overlaps_[k] : nullptr, sums_[k], dt);
+    }
+  });
+  // The serial part, in pair order: the sums into forces and the ledger, and the guard.
+  for (size_t k = 0; k < pairs_.size(); ++k) {
+    const ContactPair& p = pairs_[k];
+    const PairSums& s = sums_[k];
+    switch (s.outcome) {
+      case PairSums::Outcome::kBoxesApart: ++pair_outcomes_.boxes_apart; break;
+      case PairSums::Outcome::kRememberedApart: ++pair_outcomes_.remembered_apart; break;
+      case PairSums::Outcome::kFoundApart: ++pair_outcomes_.found_apart; break;
+      case PairSums::Outcome::kOverlapping: ++pair_outcomes_.overlapping; break;
+    }
+    if (s.outcome != PairSums::Outcome::kOverlapping) {
+      if (s.ended) ledger_.released_at_contact_end += s.released;
+      continue;
+    }
     const int i = p.i, j = p.j;
-    double dx = q_[j] - q_[i];
-    if constexpr (kPeriodic) dx = options_.window.minimum_image(dx);
-    const Vec2 d{dx, q_[n + j] - q_[n + i]};
-    // Centre the frame on the smaller body, so that its coordinates keep every digit.
-    const bool i_smaller = circumradius_[i] <= circumradius_[j];
-    const Vec2 ci = i_smaller ? Vec2{} : -d;
-    const Vec2 cj = i_smaller ? d : Vec2{};
-    const Aabb box_i = shifted(rotated_box_[i], ci);
-    const Aabb box_j = shifted(rotated_box_[j], cj);
-    if (!overlaps(box_i, box_j)) {
-      ++pair_outcomes_.boxes_apart;
-      if (p.active) end_contact(p);
-      continue;
-    }
-    // A pair kept apart by its remembered face (most pairs whose boxes overlap) is settled on
-    // the shapes as they are, with the frame's offsets added on the fly: no copies.
-    if (remembered_face_separates(rotated_shape_[i].vertices(), ci, rotated_shape_[j].vertices(), cj,
-                                  p.separation)) {
-      ++pair_outcomes_.remembered_apart;
-      if (p.active) end_contact(p);
-      continue;
-    }
-    p.separation.forget_face();
-    const PlacedPolygon a{i_smaller ? rotated_shape_[i] : rotated_shape_[i].translated(ci), ci, box_i};
-    const PlacedPolygon b{i_smaller ? rotated_shape_[j].translated(cj) : rotated_shape_[j], cj, box_j};
-    const Overlap o = compute_overlap(a, b, p.separation);
-    if (!o.overlapping()) {
-      ++pair_outcomes_.found_apart;
-      if (p.active) end_contact(p);
-      continue;
-    }
-    ++pair_outcomes_.overlapping;
-    // Relative to the smaller body that moves: a grain may press deep into a small fixed piece
-    // of the surface (its neighbours carry it), but not into another grain.
-    const bool i_moves = specs_[i].kind != BodyKind::kFixed, j_moves = specs_[j].kind != BodyKind::kFixed;
-    const double reference_area = i_moves == j_moves ? std::min(area_[i], area_[j]) : (i_moves ? area_[i] : area_[j]);
-    const double fraction = o.area / reference_area;
-    max_overlap_fraction_ = std::max(max_overlap_fraction_, fraction);
-    if (fraction > overlap_limit && guard) {
+    max_overlap_fraction_ = std::max(max_overlap_fraction_, s.fraction);
+    if (s.fraction > overlap_limit && guard) {
       fail("overlap",
            "bodies " + std::to_string(i) + " ('" + specs_[i].name + "') and " + std::to_string(j) +
-               " ('" + specs_[j].name + "') overlap by " + format_number(fraction) +
+               " ('" + specs_[j].name + "') overlap by " + format_number(s.fraction) +
                " of the smaller moving one's area (limit " + format_number(overlap_limit) + ")",
            std::min(pair_stable_dt(i, j), suggested_dt()));
     }
     if (p.parameters.law == NormalLaw::kPlastic) {
       const int owner = patch_owner(i, j);
       if (patch_chord_[owner] == 0.0) patch_owners_.push_back(owner);
-      patch_chord_[owner] += contact_chord(o);
-      deferred_.push_back({&p, o, ci, cj});
+      patch_chord_[owner] += s.chord;
+      deferred_.push_back(k);
       continue;
     }
-    apply_contact(p, o, ci, cj, dt, 1.0);
+    add_contact_sums(p, s);
   }
-  for (const DeferredContact& c : deferred_) {
-    const double chord = contact_chord(c.overlap);
-    const double patch = patch_chord_[patch_owner(c.pair->i, c.pair->j)];
-    apply_contact(*c.pair, c.overlap, c.ci, c.cj, dt, patch > 0.0 ? chord / patch : 1.0);
+  if (!deferred_.empty()) {
+    threads_->for_chunks(deferred_.size(), kPairsPerChunk, [&](size_t begin, size_t end) {
+      for (size_t m = begin; m < end; ++m) {
+        ContactPair& p = pairs_[deferred_[m]];
+        const DeferredOverlap& w = deferred_overlaps_[deferred_[m]];
+        PairSums& s = sums_[deferred_[m]];
+        const double patch = patch_chord_[patch_owner(p.i, p.j)];
+        const ContactForce f = evaluate_pair(p, w.overlap, w.ci, w.cj, dt, patch > 0.0 ? s.chord / patch : 1.0);
+        settle_force(p, w.overlap, w.ci, f, s, dt);
+      }
+    });
+    for (size_t k : deferred_) add_contact_sums(pairs_[k], sums_[k]);
+    deferred_.clear();
   }
-  deferred_.clear();
   for (int owner : patch_owners_) patch_chord_[owner] = 0.0;
   patch_owners_.clear();
 }
@@ -100,15 +158,10 @@ int World::patch_owner(int i, int j) const {
   return specs_[j].kind == BodyKind::kFixed ? i : j;
 }
 
-void World::apply_contact(ContactPair& p, const Overlap& o, Vec2 ci, Vec2 cj, double dt, double stiffness_share) {
+void World::add_contact_sums(const ContactPair& p, const PairSums& s) {
   const int i = p.i, j = p.j;
   const int n = n_;
-  const bool guard = options_.stability.enabled;
-  const bool i_moves = specs_[i].kind != BodyKind::kFixed, j_moves = specs_[j].kind != BodyKind::kFixed;
-  const BodyMotion ma{ci, {v_[i], v_[n + i]}, v_[2 * n + i]};
-  const BodyMotion mb{cj, {v_[j], v_[n + j]}, v_[2 * n + j]};
-  const ContactForce f = evaluate_contact(o, p.parameters, ma, mb, dt, p.history, stiffness_share);
-  if (guard && !std::isfinite(f.force_on_b.x + f.force_on_b.y + f.torque_on_a + f.torque_on_b)) {
+  if (options_.stability.enabled && !std::isfinite(s.force_on_b.x + s.force_on_b.y + s.torque_on_a + s.torque_on_b)) {
     fail("non-finite contact force",
          "the contact of bodies " + std::to_string(i) + " ('" + specs_[i].name + "') and " +
              std::to_string(j) + " ('" + specs_[j].name + "') gives a non-finite force",
@@ -116,32 +169,33 @@ void World::apply_contact(ContactPair& p, const Overlap& o, Vec2 ci, Vec2 cj, do
   }
   // A fixed body's force is never read (it does not move), so it is not summed: its entries
   // stay 0, and compute_forces clears only the bodies that move.
-  if (i_moves) {
-    force_[i] -= f.force_on_b.x;
-    force_[n + i] -= f.force_on_b.y;
-    force_[2 * n + i] += f.torque_on_a;
+  if (specs_[i].kind != BodyKind::kFixed) {
+    force_[i] -= s.force_on_b.x;
+    force_[n + i] -= s.force_on_b.y;
+    force_[2 * n + i] += s.torque_on_a;
   }
-  if (j_moves) {
-    force_[j] += f.force_on_b.x;
-    force_[n + j] += f.force_on_b.y;
-    force_[2 * n + j] += f.torque_on_b;
+  if (specs_[j].kind != BodyKind::kFixed) {
+    force_[j] += s.force_on_b.x;
+    force_[n + j] += s.force_on_b.y;
+    force_[2 * n + j] += s.torque_on_b;
   }
-  tally_contact_energy(p, o, f, dt);
-  p.active = true;
-  p.last_area = o.area;
-  p.last_point = o.centroid - ci;
-  p.last_normal = o.normal;
-  p.last_normal_force = f.normal_force;
-  p.last_normal_elastic = f.normal_elastic;
-  p.last_tangential_force = f.tangential_force;
-  p.last_sliding = f.sliding;
+  if (priming_) return;  // the initial state's energies are stored, not tallied
+  ledger_.plastic += s.plastic;
+  ledger_.throughput += s.plastic;
+  ledger_.damping_normal += s.damping_normal;
+  ledger_.damping_tangential += s.damping_tangential;
+  ledger_.friction += s.friction;
+  ledger_.throughput += s.throughput;
 }
 
 template void World::compute_contact_forces<true>();
 template void World::compute_contact_forces<false>();
 
-void World::tally_contact_energy(ContactPair& p, const Overlap& o, const ContactForce& f,
-                                 double dt) {
+void World::settle_force(ContactPair& p, const Overlap& o, Vec2 ci, const ContactForce& f, PairSums& sums,
+                         double dt) const {
+  sums.force_on_b = f.force_on_b;
+  sums.torque_on_a = f.torque_on_a;
+  sums.torque_on_b = f.torque_on_b;
   // Stored normal energy: the work done against the elastic force by the relative normal
   // motion at the contact point, by the trapezoid rule in time. What is left when the contact
   // ends (the area law is not exactly conservative when bodies turn or slide) is accounted as
@@ -153,42 +207,52 @@ void World::tally_contact_energy(ContactPair& p, const Overlap& o, const Contact
     const double chord = contact_chord(o);
     p.stored_normal = chord > 0.0 ? 0.5 * f.normal_elastic * o.area / chord : 0.0;
     p.last_elastic_power = power;
-    return;
-  }
-  p.stored_normal += 0.5 * (power + (p.active ? p.last_elastic_power : 0.0)) * dt;
-  p.last_elastic_power = power;
-  // What yielding took of that work is not stored: it is the plastic law's dissipation.
-  p.stored_normal -= f.plastic_work;
-  ledger_.plastic += f.plastic_work;
-  ledger_.throughput += f.plastic_work;
-
-  // Normal dashpot (and the clamp, which also removes elastic force while separating).
-  const double normal_loss = (f.normal_force - f.normal_elastic) * f.approach_speed * dt;
-  // Tangential: spring energy is a state; what the force extracts beyond it is lost, to the
-  // dashpot while sticking and to friction while sliding.
-  const double k_t = f.tangential_stiffness;
-  const double s = p.history.tangential_displacement;
-  const double spring = 0.5 * k_t * s * s;
-  double dashpot_loss = 0.0, friction_loss = 0.0;
-  if (f.sliding) {
-    friction_loss = -f.tangential_force * f.sliding_velocity * dt - (spring - p.stored_tangential);
   } else {
-    dashpot_loss = f.tangential_damping * f.sliding_velocity * f.sliding_velocity * dt;
+    p.stored_normal += 0.5 * (power + (p.active ? p.last_elastic_power : 0.0)) * dt;
+    p.last_elastic_power = power;
+    // What yielding took of that work is not stored: it is the plastic law's dissipation.
+    p.stored_normal -= f.plastic_work;
+    sums.plastic = f.plastic_work;
+
+    // Normal dashpot (and the clamp, which also removes elastic force while separating).
+    const double normal_loss = (f.normal_force - f.normal_elastic) * f.approach_speed * dt;
+    // Tangential: spring energy is a state; what the force extracts beyond it is lost, to the
+    // dashpot while sticking and to friction while sliding.
+    const double k_t = f.tangential_stiffness;
+    const double s = p.history.tangential_displacement;
+    const double spring = 0.5 * k_t * s * s;
+    double dashpot_loss = 0.0, friction_loss = 0.0;
+    if (f.sliding) {
+      friction_loss = -f.tangential_force * f.sliding_velocity * dt - (spring - p.stored_tangential);
+    } else {
+      dashpot_loss = f.tangential_damping * f.sliding_velocity * f.sliding_velocity * dt;
+    }
+    p.stored_tangential = spring;
+    sums.damping_normal = normal_loss;
+    sums.damping_tangential = dashpot_loss;
+    sums.friction = friction_loss;
+    sums.throughput = std::abs(normal_loss) + dashpot_loss + std::abs(friction_loss);
   }
-  p.stored_tangential = spring;
-  ledger_.damping_normal += normal_loss;
-  ledger_.damping_tangential += dashpot_loss;
-  ledger_.friction += friction_loss;
-  ledger_.throughput += std::abs(normal_loss) + dashpot_loss + std::abs(friction_loss);
+  p.active = true;
+  p.last_area = o.area;
+  p.last_point = o.centroid - ci;
+  p.last_normal = o.normal;
+  p.last_normal_force = f.normal_force;
+  p.last_normal_elastic = f.normal_elastic;
+  p.last_tangential_force = f.tangential_force;
+  p.last_sliding = f.sliding;
 }
 
-void World::end_contact(ContactPair& p) {
-  ledger_.released_at_contact_end += p.stored_normal + p.stored_tangential;
+double World::release_contact(ContactPair& p) {
+  const double released = p.stored_normal + p.stored_tangential;
   p.active = false;
   p.history = {};
   p.stored_normal = p.stored_tangential = 0.0;
   p.last_elastic_power = 0.0;
+  return released;
 }
+
+void World::end_contact(ContactPair& p) { ledger_.released_at_contact_end += release_contact(p); }
 
 std::vector<ContactReport> World::contacts() const {
   std::vector<ContactReport> out;

@@ -103,8 +103,14 @@ void World::rebuild_pair_list() {
     if (!kept) ledger_.released_at_contact_end += p.stored_normal + p.stored_tangential;
   }
   pairs_ = std::move(next);
+  note_pair_laws();
   q_at_build_ = q_;
   ++rebuilds_;
+}
+
+void World::note_pair_laws() {
+  has_plastic_pairs_ = std::any_of(pairs_.begin(), pairs_.end(),
+                                   [](const ContactPair& p) { return p.parameters.law == NormalLaw::kPlastic; });
 }
 
 bool World::pair_list_stale() const {

@@ -25,5 +25,25 @@ void BM_DenseSquares(benchmark::State& state) {
 }
 BENCHMARK(BM_DenseSquares)->Arg(32)->Arg(64)->Arg(128)->Arg(512)->Arg(4096)->Unit(benchmark::kMicrosecond);
 
+// The same stack on 1 and 2 threads of the step (numerics.threads), at 400 and 4000 squares:
+// the speed-up is the ratio of the two rows' body-steps per second (the results are the same
+// to the bit, tests/unit/world/step_threads_test.cpp). Real time, not the main thread's CPU.
+void BM_DenseSquaresThreads(benchmark::State& state) {
+  DenseSquaresSpec spec;
+  spec.squares = static_cast<int>(state.range(0));
+  DenseSquares packing = make_dense_squares(spec);
+  packing.options.threads = static_cast<int>(state.range(1));
+  World world(packing.bodies, packing.options);
+  for (int k = 0; k < 1000; ++k) world.step();
+  for (auto _ : state) world.step();
+  state.counters["body_steps_per_second"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * spec.squares, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_DenseSquaresThreads)
+    ->ArgsProduct({{400, 4000}, {1, 2}})
+    ->ArgNames({"squares", "threads"})
+    ->UseRealTime()
+    ->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 }  // namespace kerf

@@ -45,6 +45,7 @@ kerf_unit_test(test_world
   world/oblique_impact_test.cpp
   world/pair_outcomes_test.cpp
   world/periodic_seam_test.cpp
+  world/step_threads_test.cpp
   world/stress_test.cpp
   world/time_step_test.cpp
 )

@@ -95,5 +95,19 @@ TEST(ReferenceScene, PinnedDigestWithSlurryAndFracture) {
   EXPECT_EQ(r.state_digest, "5d53844915c6bc8d");
 }
 
+// The same run on 2 and 3 threads of the step: the same bits (numerics.threads is not physics).
+TEST(ReferenceScene, SameDigestOnTwoAndThreeThreads) {
+  kerf::v1::Scene scene = reference();
+  scene.mutable_wire()->set_speed_m_per_s(20.0);
+  scene.mutable_run()->set_sim_time_s(1.6e-5);
+  scene.mutable_output()->set_snapshot_interval_s(0.0);
+  for (int threads : {2, 3}) {
+    scene.mutable_numerics()->set_threads(threads);
+    const RunResult r = run_scene(scene, RunControl{});
+    ASSERT_EQ(r.stop_reason, "sim_time") << r.error;
+    EXPECT_EQ(r.state_digest, "5d53844915c6bc8d") << threads << " threads";
+  }
+}
+
 }  // namespace
 }  // namespace kerf
