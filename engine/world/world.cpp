@@ -94,11 +94,13 @@ World::World(std::vector<BodySpec> bodies, WorldOptions options,
   contact_length_.resize(n_);
   local_shape_.resize(n_);
   rotates_.resize(n_);
+  fixed_.resize(n_);
   smallest_free_size_ = INFINITY;
   double fastest = 0.0;
   bool any_load = false;
   for (int i = 0; i < n_; ++i) {
     const BodySpec& b = specs_[i];
+    fixed_[i] = b.kind == BodyKind::kFixed;
     const PolygonProperties p = polygon_properties(b.shape.vertices());
     local_shape_[i] = b.shape.translated(-p.centroid);
     area_[i] = p.area;

@@ -214,6 +214,8 @@ class World {
     enum class Outcome : unsigned char { kBoxesApart, kRememberedApart, kFoundApart, kOverlapping };
     Outcome outcome = Outcome::kBoxesApart;
     bool ended = false;    // a contact that ended: `released` goes to the ledger
+    bool plastic_law = false;  // applied after the grains' patches are known
+    int i = 0, j = 0;      // the pair's bodies (so that the serial part reads no ContactPair)
     double fraction = 0.0; // overlap area over the reference area (the guard's measure)
     double chord = 0.0;    // the contact's chord (the plastic law's patch)
     Vec2 force_on_b;
@@ -235,7 +237,7 @@ class World {
   void settle_force(ContactPair& p, const Overlap& o, Vec2 ci, const ContactForce& f, PairSums& sums,
                     double dt) const;
   // The serial part: a settled contact's sums added to its bodies' forces and to the ledger.
-  void add_contact_sums(const ContactPair& p, const PairSums& sums);
+  void add_contact_sums(const PairSums& sums);
   int patch_owner(int i, int j) const;
   void end_contact(ContactPair& p);
   // end_contact's part that touches only the pair: resets it, returns what it stored.
@@ -271,6 +273,7 @@ class World {
   std::vector<ConvexPolygon> rotated_shape_;  // local shapes turned by phi (no translation)
   std::vector<Aabb> rotated_box_;
   std::vector<char> rotates_;  // whether phi can change (for broad-phase boxes)
+  std::vector<char> fixed_;    // kind == kFixed, compactly (the contact sums read it per pair)
   std::vector<int> movers_;    // bodies that can move at all: the only ones the skin watches
   std::vector<int> rotating_;  // bodies whose phi can change: the only shapes re-rotated per step
   std::vector<int> driven_;    // prescribed and load-controlled bodies: the drives' work

@@ -37,6 +37,9 @@ void World::settle_pair(ContactPair& p, DeferredOverlap* deferred, PairSums& sum
   const int i = p.i, j = p.j;
   const int n = n_;
   sums.ended = false;
+  sums.plastic_law = p.parameters.law == NormalLaw::kPlastic;
+  sums.i = i;
+  sums.j = j;
   const auto apart = [&](PairSums::Outcome outcome) {
     sums.outcome = outcome;
     if (p.active) {
@@ -68,11 +71,11 @@ void World::settle_pair(ContactPair& p, DeferredOverlap* deferred, PairSums& sum
   sums.outcome = PairSums::Outcome::kOverlapping;
   // Relative to the smaller body that moves: a grain may press deep into a small fixed piece
   // of the surface (its neighbours carry it), but not into another grain.
-  const bool i_moves = specs_[i].kind != BodyKind::kFixed, j_moves = specs_[j].kind != BodyKind::kFixed;
+  const bool i_moves = !fixed_[i], j_moves = !fixed_[j];
   const double reference_area = i_moves == j_moves ? std::min(area_[i], area_[j]) : (i_moves ? area_[i] : area_[j]);
   sums.fraction = o.area / reference_area;
   // The plastic law's stiffness is shared over the grain's patch: evaluated once it is known.
-  if (p.parameters.law == NormalLaw::kPlastic) {
+  if (sums.plastic_law) {
     sums.chord = contact_chord(o);
     *deferred = {ci, cj, o};  // there is a slot: the pair list has plastic-law pairs
     return;
@@ -104,8 +107,7 @@ void World::compute_contact_forces() {
     }
   });
   // The serial part, in pair order: the sums into forces and the ledger, and the guard.
-  for (size_t k = 0; k < pairs_.size(); ++k) {
-    const ContactPair& p = pairs_[k];
+  for (size_t k = 0; k < sums_.size(); ++k) {
     const PairSums& s = sums_[k];
     switch (s.outcome) {
       case PairSums::Outcome::kBoxesApart: ++pair_outcomes_.boxes_apart; break;
@@ -117,7 +119,7 @@ void World::compute_contact_forces() {
       if (s.ended) ledger_.released_at_contact_end += s.released;
       continue;
     }
-    const int i = p.i, j = p.j;
+    const int i = s.i, j = s.j;
     max_overlap_fraction_ = std::max(max_overlap_fraction_, s.fraction);
     if (s.fraction > overlap_limit && guard) {
       fail("overlap",
@@ -126,14 +128,14 @@ void World::compute_contact_forces() {
                " of the smaller moving one's area (limit " + format_number(overlap_limit) + ")",
            std::min(pair_stable_dt(i, j), suggested_dt()));
     }
-    if (p.parameters.law == NormalLaw::kPlastic) {
+    if (s.plastic_law) {
       const int owner = patch_owner(i, j);
       if (patch_chord_[owner] == 0.0) patch_owners_.push_back(owner);
       patch_chord_[owner] += s.chord;
       deferred_.push_back(k);
       continue;
     }
-    add_contact_sums(p, s);
+    add_contact_sums(s);
   }
   if (!deferred_.empty()) {
     threads_->for_chunks(deferred_.size(), kPairsPerChunk, [&](size_t begin, size_t end) {
@@ -146,7 +148,7 @@ void World::compute_contact_forces() {
         settle_force(p, w.overlap, w.ci, f, s, dt);
       }
     });
-    for (size_t k : deferred_) add_contact_sums(pairs_[k], sums_[k]);
+    for (size_t k : deferred_) add_contact_sums(sums_[k]);
     deferred_.clear();
   }
   for (int owner : patch_owners_) patch_chord_[owner] = 0.0;
@@ -155,11 +157,11 @@ void World::compute_contact_forces() {
 
 int World::patch_owner(int i, int j) const {
   // The body that moves: the grain on the fixed surface (between two free bodies, the second).
-  return specs_[j].kind == BodyKind::kFixed ? i : j;
+  return fixed_[j] ? i : j;
 }
 
-void World::add_contact_sums(const ContactPair& p, const PairSums& s) {
-  const int i = p.i, j = p.j;
+void World::add_contact_sums(const PairSums& s) {
+  const int i = s.i, j = s.j;
   const int n = n_;
   if (options_.stability.enabled && !std::isfinite(s.force_on_b.x + s.force_on_b.y + s.torque_on_a + s.torque_on_b)) {
     fail("non-finite contact force",
@@ -169,12 +171,12 @@ void World::add_contact_sums(const ContactPair& p, const PairSums& s) {
   }
   // A fixed body's force is never read (it does not move), so it is not summed: its entries
   // stay 0, and compute_forces clears only the bodies that move.
-  if (specs_[i].kind != BodyKind::kFixed) {
+  if (!fixed_[i]) {
     force_[i] -= s.force_on_b.x;
     force_[n + i] -= s.force_on_b.y;
     force_[2 * n + i] += s.torque_on_a;
   }
-  if (specs_[j].kind != BodyKind::kFixed) {
+  if (!fixed_[j]) {
     force_[j] += s.force_on_b.x;
     force_[n + j] += s.force_on_b.y;
     force_[2 * n + j] += s.torque_on_b;
