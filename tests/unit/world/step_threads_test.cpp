@@ -54,22 +54,24 @@ TEST(StepThreadsTest, ZeroMeansEveryCore) {
   EXPECT_EQ(resolve_thread_count(3), 3);
 }
 
+// The world `make` builds, stepped `steps` times on 1, 2 and 3 threads: the same digest.
 template <class Make>
-std::vector<uint64_t> digests_on_threads(Make make, int steps) {
-  std::vector<uint64_t> out;
+void expect_same_bits_on_threads(Make make, int steps) {
+  std::vector<uint64_t> digests;
   for (int threads : {1, 2, 3}) {
     auto [bodies, options] = make();
     options.threads = threads;
     World world(bodies, options);
     for (int k = 0; k < steps; ++k) world.step();
-    out.push_back(world.state_digest());
+    digests.push_back(world.state_digest());
   }
-  return out;
+  EXPECT_EQ(digests[1], digests[0]) << "2 threads";
+  EXPECT_EQ(digests[2], digests[0]) << "3 threads";
 }
 
 // 400 grains sheared under load: contacts opening, closing and sliding, the seam, rotations.
 TEST(StepThreadsTest, ShearCellIsTheSameToTheBitOnOneTwoAndThreeThreads) {
-  const auto digests = digests_on_threads(
+  expect_same_bits_on_threads(
       [] {
         ShearCellSpec spec;
         spec.grains = 400;
@@ -77,12 +79,10 @@ TEST(StepThreadsTest, ShearCellIsTheSameToTheBitOnOneTwoAndThreeThreads) {
         return std::pair{cell.bodies, cell.options};
       },
       600);
-  EXPECT_EQ(digests[1], digests[0]);
-  EXPECT_EQ(digests[2], digests[0]);
 }
 
 TEST(StepThreadsTest, DenseStackIsTheSameToTheBitOnOneTwoAndThreeThreads) {
-  const auto digests = digests_on_threads(
+  expect_same_bits_on_threads(
       [] {
         DenseSquaresSpec spec;
         spec.squares = 400;
@@ -90,8 +90,6 @@ TEST(StepThreadsTest, DenseStackIsTheSameToTheBitOnOneTwoAndThreeThreads) {
         return std::pair{stack.bodies, stack.options};
       },
       300);
-  EXPECT_EQ(digests[1], digests[0]);
-  EXPECT_EQ(digests[2], digests[0]);
 }
 
 TEST(StepThreadsTest, NegativeThreadCountIsRefusedByName) {
