@@ -141,6 +141,15 @@ TEST(StoreCacheKey, OutputCadenceDoesNotChangeIt) {
   EXPECT_EQ(key_with({"output.snapshot_interval_s=2e-8", "output.progress_interval_s=0.1"}), base);
 }
 
+// The step's thread count changes no bit of a result (tests/unit/world/step_threads_test.cpp):
+// a run on 2 threads answers for one on 1.
+TEST(StoreCacheKey, ThreadsOfTheStepDoNotChangeIt) {
+  const std::string base = key_with({});
+  EXPECT_EQ(key_with({"numerics.threads=2"}), base);
+  EXPECT_EQ(key_with({"numerics.threads=0"}), base);
+  EXPECT_NE(key_with({"numerics.threads=2", "numerics.steps_per_collision=60"}), base);
+}
+
 TEST(StoreCacheKey, ModelVersionChangesIt) {
   const kerf::v1::Scene s = reference();
   EXPECT_NE(cache_key(s, "kerf-model-test-1"), cache_key(s, "kerf-model-test-2"));
