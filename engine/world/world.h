@@ -220,14 +220,14 @@ class World {
     double chord = 0.0;    // the contact's chord (the plastic law's patch)
     Vec2 force_on_b;
     double torque_on_a = 0.0, torque_on_b = 0.0;
-    // The ledger's increments, as tally_pair computes them.
+    // The ledger's increments, as settle_force computes them.
     double released = 0.0, plastic = 0.0, damping_normal = 0.0, damping_tangential = 0.0,
            friction = 0.0, throughput = 0.0;
   };
 
   void compute_forces();
   // One pair's overlap and, unless the plastic law defers it, its contact force and tallies:
-  // touches only the pair, `work` and `sums`, so that pairs can be settled on any thread.
+  // touches only the pair, `deferred` and `sums`, so that pairs can be settled on any thread.
   template <bool kPeriodic>
   void settle_pair(ContactPair& p, DeferredOverlap* deferred, PairSums& sums, double dt);
   ContactForce evaluate_pair(ContactPair& p, const Overlap& o, Vec2 ci, Vec2 cj, double dt,
