@@ -84,28 +84,31 @@ TEST(ReferenceScene, TimeStepIsTheStiffestPairByHand) {
 // the one sanctioned number taken from the program's own output. It changes whenever the
 // physics, the integrators, the time-step rule, the scene's construction or the digest's
 // layout change: update it deliberately, in the same commit, and say why in its message.
-TEST(ReferenceScene, PinnedDigestWithSlurryAndFracture) {
+constexpr const char* kPinnedDigest = "5d53844915c6bc8d";
+
+// The pinned run, on `threads` threads of the step.
+RunResult pinned_run(int threads) {
   kerf::v1::Scene scene = reference();
   scene.mutable_wire()->set_speed_m_per_s(20.0);
   scene.mutable_run()->set_sim_time_s(1.6e-5);
   scene.mutable_output()->set_snapshot_interval_s(0.0);
-  const RunResult r = run_scene(scene, RunControl{});
+  scene.mutable_numerics()->set_threads(threads);
+  return run_scene(scene, RunControl{});
+}
+
+TEST(ReferenceScene, PinnedDigestWithSlurryAndFracture) {
+  const RunResult r = pinned_run(1);
   ASSERT_EQ(r.stop_reason, "sim_time") << r.error;
   EXPECT_GE(r.removal_events, 3) << "the digest should cover fracture";
-  EXPECT_EQ(r.state_digest, "5d53844915c6bc8d");
+  EXPECT_EQ(r.state_digest, kPinnedDigest);
 }
 
 // The same run on 2 and 3 threads of the step: the same bits (numerics.threads is not physics).
 TEST(ReferenceScene, SameDigestOnTwoAndThreeThreads) {
-  kerf::v1::Scene scene = reference();
-  scene.mutable_wire()->set_speed_m_per_s(20.0);
-  scene.mutable_run()->set_sim_time_s(1.6e-5);
-  scene.mutable_output()->set_snapshot_interval_s(0.0);
   for (int threads : {2, 3}) {
-    scene.mutable_numerics()->set_threads(threads);
-    const RunResult r = run_scene(scene, RunControl{});
+    const RunResult r = pinned_run(threads);
     ASSERT_EQ(r.stop_reason, "sim_time") << r.error;
-    EXPECT_EQ(r.state_digest, "5d53844915c6bc8d") << threads << " threads";
+    EXPECT_EQ(r.state_digest, kPinnedDigest) << threads << " threads";
   }
 }
 
