@@ -105,6 +105,25 @@ def test_a_full_length_lc_halves_the_first_fragment_of_the_same_run(tmp_path):
         assert l["rate_ci95_low"] < l["rate_m_per_s"] < l["rate_ci95_high"]
     assert (tmp_path / "compare.csv").read_text().count("\n") == 3
 
+    # Without its records (runs.csv carried to another machine) a study reads the same totals
+    # from runs.csv, and adding seeds keeps them; only a cut at --until needs the records.
+    def same(a, b):
+        return a == b or (isinstance(a, float) and math.isnan(a) and math.isnan(b))
+    with_records = sensitivity.reanalysed(tmp_path)
+    for r in records:
+        r.rename(r.with_suffix(".moved"))
+    without = sensitivity.reanalysed(tmp_path)
+    assert len(without) == len(with_records) == 2
+    for a, b in zip(with_records, without):
+        assert a.keys() == b.keys()
+        assert all(same(a[k], b[k]) for k in a), (a, b)
+    try:
+        sensitivity.reanalysed(tmp_path, until_s=3e-5)
+    except FileNotFoundError as e:
+        assert "needs its record" in str(e)
+    else:
+        raise AssertionError("a cut at until_s without the record must fail")
+
 def test_a_variant_shows_the_values_its_runs_ran_with(tmp_path):
     # A study made when the default stiffness fraction was 0.1 ran "stiffness x2" at 0.2; read
     # again after the default became 0.5, it must still say 0.2 (from its record), not 1.0.

@@ -250,19 +250,33 @@ def run_all(a, out, base, names, overrides_of):
     return rows
 
 
+# The event totals of a run as DIR/runs.csv keeps them, with their types.
+EVENT_TOTAL_FIELDS = {"measured_time_s": float, "warmup_s": float, "events": int, "removed_area_m2": float,
+                      "cascade_area_sq_m4": float, "cascades": int, "mean_event_force_n": float,
+                      "followers": int, "follower_spacing_in_2lc": float}
+
+
 def reanalysed(out, until_s=None):
     """The rows of DIR/runs.csv with their event totals read again from DIR/records (with
-    `until_s`, each run measured only up to that time)."""
+    `until_s`, each run measured only up to that time). A run whose record is not in
+    DIR/records (a study carried to another machine keeps runs.csv, not the 7-9 MB records)
+    keeps the totals runs.csv has; cutting such a run at `until_s` needs its record."""
     with open(out / "runs.csv", newline="") as f:
         kept = list(csv.DictReader(f))
     rows = []
     for k in kept:
         name, seed, window_m = k["variant"], int(k["seed"]), float(k["window_m"])
-        if k["stop_reason"] == "unstable" and not record_path(out, name, seed).exists():
+        record = record_path(out, name, seed)
+        if k["stop_reason"] == "unstable" and not record.exists():
             rows.append(censored_row(name, seed, k.get("error", ""), window_m))
             continue
         r = {"variant": name, "seed": seed, "sim_time_s": float(k["sim_time_s"]), "window_m": window_m}
-        r.update(event_totals(record_path(out, name, seed), until_s))
+        if record.exists():
+            r.update(event_totals(record, until_s))
+        elif until_s is None:
+            r.update({key: kind(k[key]) for key, kind in EVENT_TOTAL_FIELDS.items()})
+        else:
+            raise FileNotFoundError(f"{record}: measuring {name} seed {seed} up to {until_s} s needs its record")
         r.update({key: kind(k[key]) for key, kind in RESULT_FIELDS.items()})
         r["error"] = k.get("error", "")
         rows.append(r)
