@@ -225,6 +225,21 @@ class World {
            friction = 0.0, throughput = 0.0;
   };
 
+  // What the serial part needs of one block of pairs (kPairsPerChunk consecutive ones),
+  // summed in pair order by the thread that settled them: the serial part then reads one
+  // tally per block, not every pair's sums (which the settling thread writes again the next
+  // step: a line read across cores and written back costs more than the pair). One cache line
+  // each, so that two threads never write one line.
+  struct alignas(64) BlockTally {
+    PairOutcomes outcomes;
+    double max_fraction = 0.0;
+    // Released energy of ended contacts and the increments of the settled non-plastic ones.
+    double released = 0.0, plastic = 0.0, damping_normal = 0.0, damping_tangential = 0.0,
+           friction = 0.0, throughput = 0.0;
+    int plastic_contacts = 0;  // overlapping plastic-law pairs (their forces wait)
+    bool problem = false;      // a pair the guard stops on: the serial scan finds which
+  };
+
   void compute_forces();
   // One pair's overlap and, unless the plastic law defers it, its contact force and tallies:
   // touches only the pair, `deferred` and `sums`, so that pairs can be settled on any thread.
@@ -238,6 +253,19 @@ class World {
                     double dt) const;
   // The serial part: a settled contact's sums added to its bodies' forces and to the ledger.
   void add_contact_sums(const PairSums& sums);
+  // A block's pairs tallied (after they are settled, on the same thread).
+  void tally_block(size_t begin, size_t end, BlockTally& tally) const;
+  // The guard's checks of one settled contact (each throws SimulationError).
+  bool overlap_too_deep(const PairSums& s) const;
+  bool force_not_finite(const PairSums& s) const;
+  void fail_overlap(const PairSums& s) const;
+  void fail_force(const PairSums& s) const;
+  // The pairs of blocks with a problem, in pair order: throws at the first, as a serial loop.
+  void fail_at_first_problem();
+  // Each moving body's contact force and torque: its settled non-plastic contacts summed in
+  // pair order (body_pairs_), for the bodies [begin, end).
+  void gather_contact_forces(size_t begin, size_t end);
+  void index_body_pairs();  // body_pair_start_ and body_pairs_ from the pair list
   int patch_owner(int i, int j) const;
   void end_contact(ContactPair& p);
   // end_contact's part that touches only the pair: resets it, returns what it stored.
@@ -249,7 +277,7 @@ class World {
   void update_rotated_shapes();
   void turn_shape(int i);  // rotated_shape_[i] and rotated_box_[i] from local_shape_[i] and phi
   bool pair_list_stale() const;
-  void note_pair_laws();  // has_plastic_pairs_ from the pair list
+  void note_pair_laws();  // has_plastic_pairs_ and the body-pair index from the pair list
   void check_energy_growth();
   [[noreturn]] void fail(const std::string& quantity, const std::string& message,
                          double stable_dt) const;
@@ -295,6 +323,11 @@ class World {
   std::vector<PairSums> sums_;
   std::vector<DeferredOverlap> deferred_overlaps_;
   bool has_plastic_pairs_ = false;  // of the pair list as built or restored
+  std::vector<BlockTally> block_tallies_;
+  // The pairs of each body that moves, in pair order, as 2 k + (0 if it is the pair's i,
+  // 1 if its j): body b's are body_pairs_[body_pair_start_[b] .. body_pair_start_[b + 1]).
+  std::vector<int> body_pair_start_;
+  std::vector<int> body_pairs_;
   std::unique_ptr<StepThreads> threads_;
   // Plastic-law contacts of this evaluation (indices into pairs_), applied once their grains'
   // patches are known, and each grain's patch chord (reset after use; patch_owners_ lists the

@@ -95,64 +95,165 @@ ContactForce World::evaluate_pair(ContactPair& p, const Overlap& o, Vec2 ci, Vec
 template <bool kPeriodic>
 void World::compute_contact_forces() {
   const double dt = priming_ ? 0.0 : time_step_.dt;
-  const double overlap_limit = options_.stability.max_overlap_fraction;
-  const bool guard = options_.stability.enabled;
-  // The parallel part: each pair's overlap, force and tallies, touching nothing but the pair.
+  // The parallel part: each pair's overlap, force and tallies, touching nothing but the pair,
+  // then each block's tally, on the thread that settled the block.
   sums_.resize(pairs_.size());
+  block_tallies_.resize((pairs_.size() + kPairsPerChunk - 1) / kPairsPerChunk);
   // Only scenes with plastic-law pairs (grains on the silicon) keep overlaps for later.
   if (has_plastic_pairs_) deferred_overlaps_.resize(pairs_.size());
   threads_->for_chunks(pairs_.size(), kPairsPerChunk, [&](size_t begin, size_t end) {
     for (size_t k = begin; k < end; ++k) {
       settle_pair<kPeriodic>(pairs_[k], has_plastic_pairs_ ? &deferred_overlaps_[k] : nullptr, sums_[k], dt);
     }
+    tally_block(begin, end, block_tallies_[begin / kPairsPerChunk]);
   });
-  // The serial part, in pair order: the sums into forces and the ledger, and the guard.
-  for (size_t k = 0; k < sums_.size(); ++k) {
-    const PairSums& s = sums_[k];
-    switch (s.outcome) {
-      case PairSums::Outcome::kBoxesApart: ++pair_outcomes_.boxes_apart; break;
-      case PairSums::Outcome::kRememberedApart: ++pair_outcomes_.remembered_apart; break;
-      case PairSums::Outcome::kFoundApart: ++pair_outcomes_.found_apart; break;
-      case PairSums::Outcome::kOverlapping: ++pair_outcomes_.overlapping; break;
-    }
-    if (s.outcome != PairSums::Outcome::kOverlapping) {
-      if (s.ended) ledger_.released_at_contact_end += s.released;
-      continue;
-    }
-    const int i = s.i, j = s.j;
-    max_overlap_fraction_ = std::max(max_overlap_fraction_, s.fraction);
-    if (s.fraction > overlap_limit && guard) {
-      fail("overlap",
-           "bodies " + std::to_string(i) + " ('" + specs_[i].name + "') and " + std::to_string(j) +
-               " ('" + specs_[j].name + "') overlap by " + format_number(s.fraction) +
-               " of the smaller moving one's area (limit " + format_number(overlap_limit) + ")",
-           std::min(pair_stable_dt(i, j), suggested_dt()));
-    }
-    if (s.plastic_law) {
-      const int owner = patch_owner(i, j);
+  // The serial part, in block order: the tallies into the ledger, and the guard.
+  bool problem = false;
+  bool plastic = false;
+  for (const BlockTally& t : block_tallies_) {
+    problem = problem || t.problem;
+    plastic = plastic || t.plastic_contacts > 0;
+  }
+  if (problem) fail_at_first_problem();
+  for (const BlockTally& t : block_tallies_) {
+    pair_outcomes_.boxes_apart += t.outcomes.boxes_apart;
+    pair_outcomes_.remembered_apart += t.outcomes.remembered_apart;
+    pair_outcomes_.found_apart += t.outcomes.found_apart;
+    pair_outcomes_.overlapping += t.outcomes.overlapping;
+    max_overlap_fraction_ = std::max(max_overlap_fraction_, t.max_fraction);
+    ledger_.released_at_contact_end += t.released;
+    if (priming_) continue;  // the initial state's energies are stored, not tallied
+    ledger_.plastic += t.plastic;
+    ledger_.damping_normal += t.damping_normal;
+    ledger_.damping_tangential += t.damping_tangential;
+    ledger_.friction += t.friction;
+    ledger_.throughput += t.throughput;
+  }
+  // The bodies' forces, each on the thread whose share holds it (mostly that of its pairs).
+  constexpr size_t kBodiesPerChunk = 128;
+  threads_->for_chunks(static_cast<size_t>(n_), kBodiesPerChunk,
+                       [this](size_t begin, size_t end) { gather_contact_forces(begin, end); });
+  if (!plastic) return;
+  // The plastic-law contacts, in pair order: each grain's patch, then their forces.
+  for (size_t block = 0; block < block_tallies_.size(); ++block) {
+    if (block_tallies_[block].plastic_contacts == 0) continue;
+    const size_t end = std::min(pairs_.size(), (block + 1) * kPairsPerChunk);
+    for (size_t k = block * kPairsPerChunk; k < end; ++k) {
+      const PairSums& s = sums_[k];
+      if (s.outcome != PairSums::Outcome::kOverlapping || !s.plastic_law) continue;
+      const int owner = patch_owner(s.i, s.j);
       if (patch_chord_[owner] == 0.0) patch_owners_.push_back(owner);
       patch_chord_[owner] += s.chord;
       deferred_.push_back(k);
-      continue;
     }
-    add_contact_sums(s);
   }
-  if (!deferred_.empty()) {
-    threads_->for_chunks(deferred_.size(), kPairsPerChunk, [&](size_t begin, size_t end) {
-      for (size_t m = begin; m < end; ++m) {
-        ContactPair& p = pairs_[deferred_[m]];
-        const DeferredOverlap& w = deferred_overlaps_[deferred_[m]];
-        PairSums& s = sums_[deferred_[m]];
-        const double patch = patch_chord_[patch_owner(p.i, p.j)];
-        const ContactForce f = evaluate_pair(p, w.overlap, w.ci, w.cj, dt, patch > 0.0 ? s.chord / patch : 1.0);
-        settle_force(p, w.overlap, w.ci, f, s, dt);
-      }
-    });
-    for (size_t k : deferred_) add_contact_sums(sums_[k]);
-    deferred_.clear();
-  }
+  threads_->for_chunks(deferred_.size(), kPairsPerChunk, [&](size_t begin, size_t end) {
+    for (size_t m = begin; m < end; ++m) {
+      ContactPair& p = pairs_[deferred_[m]];
+      const DeferredOverlap& w = deferred_overlaps_[deferred_[m]];
+      PairSums& s = sums_[deferred_[m]];
+      const double patch = patch_chord_[patch_owner(p.i, p.j)];
+      const ContactForce f = evaluate_pair(p, w.overlap, w.ci, w.cj, dt, patch > 0.0 ? s.chord / patch : 1.0);
+      settle_force(p, w.overlap, w.ci, f, s, dt);
+    }
+  });
+  for (size_t k : deferred_) add_contact_sums(sums_[k]);
+  deferred_.clear();
   for (int owner : patch_owners_) patch_chord_[owner] = 0.0;
   patch_owners_.clear();
+}
+
+void World::tally_block(size_t begin, size_t end, BlockTally& t) const {
+  t = {};
+  for (size_t k = begin; k < end; ++k) {
+    const PairSums& s = sums_[k];
+    switch (s.outcome) {
+      case PairSums::Outcome::kBoxesApart: ++t.outcomes.boxes_apart; break;
+      case PairSums::Outcome::kRememberedApart: ++t.outcomes.remembered_apart; break;
+      case PairSums::Outcome::kFoundApart: ++t.outcomes.found_apart; break;
+      case PairSums::Outcome::kOverlapping: ++t.outcomes.overlapping; break;
+    }
+    if (s.outcome != PairSums::Outcome::kOverlapping) {
+      if (s.ended) t.released += s.released;
+      continue;
+    }
+    t.max_fraction = std::max(t.max_fraction, s.fraction);
+    if (overlap_too_deep(s)) t.problem = true;
+    if (s.plastic_law) {
+      ++t.plastic_contacts;
+      continue;
+    }
+    if (force_not_finite(s)) t.problem = true;
+    t.plastic += s.plastic;
+    t.throughput += s.plastic;
+    t.damping_normal += s.damping_normal;
+    t.damping_tangential += s.damping_tangential;
+    t.friction += s.friction;
+    t.throughput += s.throughput;
+  }
+}
+
+void World::gather_contact_forces(size_t begin, size_t end) {
+  const size_t n = static_cast<size_t>(n_);
+  for (size_t b = begin; b < end; ++b) {
+    const int first = body_pair_start_[b], last = body_pair_start_[b + 1];
+    if (first == last) continue;  // a fixed body, or one with no pair
+    // From 0 and in pair order, as the serial loop's force_[b] -= / += did: the same bits.
+    double fx = 0.0, fy = 0.0, torque = 0.0;
+    for (int e = first; e < last; ++e) {
+      const PairSums& s = sums_[static_cast<size_t>(body_pairs_[e] >> 1)];
+      if (s.outcome != PairSums::Outcome::kOverlapping || s.plastic_law) continue;
+      if ((body_pairs_[e] & 1) == 0) {
+        fx -= s.force_on_b.x;
+        fy -= s.force_on_b.y;
+        torque += s.torque_on_a;
+      } else {
+        fx += s.force_on_b.x;
+        fy += s.force_on_b.y;
+        torque += s.torque_on_b;
+      }
+    }
+    force_[b] = fx;
+    force_[n + b] = fy;
+    force_[2 * n + b] = torque;
+  }
+}
+
+bool World::overlap_too_deep(const PairSums& s) const {
+  return options_.stability.enabled && s.fraction > options_.stability.max_overlap_fraction;
+}
+
+bool World::force_not_finite(const PairSums& s) const {
+  return options_.stability.enabled &&
+         !std::isfinite(s.force_on_b.x + s.force_on_b.y + s.torque_on_a + s.torque_on_b);
+}
+
+void World::fail_overlap(const PairSums& s) const {
+  const int i = s.i, j = s.j;
+  fail("overlap",
+       "bodies " + std::to_string(i) + " ('" + specs_[i].name + "') and " + std::to_string(j) + " ('" +
+           specs_[j].name + "') overlap by " + format_number(s.fraction) +
+           " of the smaller moving one's area (limit " + format_number(options_.stability.max_overlap_fraction) + ")",
+       std::min(pair_stable_dt(i, j), suggested_dt()));
+}
+
+void World::fail_force(const PairSums& s) const {
+  const int i = s.i, j = s.j;
+  fail("non-finite contact force",
+       "the contact of bodies " + std::to_string(i) + " ('" + specs_[i].name + "') and " + std::to_string(j) +
+           " ('" + specs_[j].name + "') gives a non-finite force",
+       pair_stable_dt(i, j));
+}
+
+void World::fail_at_first_problem() {
+  // As the serial loop met them: the deepest overlap so far is that of the pairs before.
+  for (size_t k = 0; k < sums_.size(); ++k) {
+    const PairSums& s = sums_[k];
+    if (s.outcome != PairSums::Outcome::kOverlapping) continue;
+    max_overlap_fraction_ = std::max(max_overlap_fraction_, s.fraction);
+    if (overlap_too_deep(s)) fail_overlap(s);
+    if (!s.plastic_law && force_not_finite(s)) fail_force(s);
+  }
 }
 
 int World::patch_owner(int i, int j) const {
@@ -163,12 +264,7 @@ int World::patch_owner(int i, int j) const {
 void World::add_contact_sums(const PairSums& s) {
   const int i = s.i, j = s.j;
   const int n = n_;
-  if (options_.stability.enabled && !std::isfinite(s.force_on_b.x + s.force_on_b.y + s.torque_on_a + s.torque_on_b)) {
-    fail("non-finite contact force",
-         "the contact of bodies " + std::to_string(i) + " ('" + specs_[i].name + "') and " +
-             std::to_string(j) + " ('" + specs_[j].name + "') gives a non-finite force",
-         pair_stable_dt(i, j));
-  }
+  if (force_not_finite(s)) fail_force(s);
   // A fixed body's force is never read (it does not move), so it is not summed: its entries
   // stay 0, and compute_forces clears only the bodies that move.
   if (!fixed_[i]) {

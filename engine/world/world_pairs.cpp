@@ -111,6 +111,25 @@ void World::rebuild_pair_list() {
 void World::note_pair_laws() {
   has_plastic_pairs_ = std::any_of(pairs_.begin(), pairs_.end(),
                                    [](const ContactPair& p) { return p.parameters.law == NormalLaw::kPlastic; });
+  index_body_pairs();
+}
+
+void World::index_body_pairs() {
+  // A counting sort of the pairs' moving ends by body; pairs are visited in order, so each
+  // body's list is in pair order.
+  body_pair_start_.assign(static_cast<size_t>(n_) + 1, 0);
+  for (const ContactPair& p : pairs_) {
+    if (!fixed_[p.i]) ++body_pair_start_[p.i + 1];
+    if (!fixed_[p.j]) ++body_pair_start_[p.j + 1];
+  }
+  for (int b = 0; b < n_; ++b) body_pair_start_[b + 1] += body_pair_start_[b];
+  body_pairs_.resize(static_cast<size_t>(body_pair_start_[n_]));
+  std::vector<int> fill(body_pair_start_.begin(), body_pair_start_.end() - 1);
+  for (size_t k = 0; k < pairs_.size(); ++k) {
+    const int entry = 2 * static_cast<int>(k);
+    if (!fixed_[pairs_[k].i]) body_pairs_[fill[pairs_[k].i]++] = entry;
+    if (!fixed_[pairs_[k].j]) body_pairs_[fill[pairs_[k].j]++] = entry + 1;
+  }
 }
 
 bool World::pair_list_stale() const {
