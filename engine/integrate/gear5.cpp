@@ -137,11 +137,11 @@ void Gear5Integrator::predict(double dt, std::span<double> q, std::span<double> 
   sequence_.check_distinct("predict", q, v);
   sequence_.on_predict(dt);
   rescale_to(dt);
-  for (const DofRange& r : ranges_) {
-    const size_t b = r.begin;
-    predict_step(r.end - b, dt, q.data() + b, v.data() + b, r2_.data() + b, r3_.data() + b, r4_.data() + b,
+  over_parts(ranges_, [&](size_t b, size_t end) {
+    predict_step(end - b, dt, q.data() + b, v.data() + b, r2_.data() + b, r3_.data() + b, r4_.data() + b,
                  r5_.data() + b);
-  }
+    return 0.0;
+  });
 }
 
 void Gear5Integrator::correct(double dt, std::span<const double> a, std::span<double> q,
@@ -151,13 +151,10 @@ void Gear5Integrator::correct(double dt, std::span<const double> a, std::span<do
   sequence_.check_distinct("correct", q, a);
   sequence_.check_distinct("correct", v, a);
   sequence_.on_correct(dt);
-  double max_abs_delta = 0.0;
-  for (const DofRange& r : ranges_) {
-    const size_t b = r.begin;
-    max_abs_delta = std::max(max_abs_delta, correct_step(r.end - b, dt, a.data() + b, q.data() + b, v.data() + b,
-                                                         r2_.data() + b, r3_.data() + b, r4_.data() + b,
-                                                         r5_.data() + b));
-  }
+  const double max_abs_delta = over_parts(ranges_, [&](size_t b, size_t end) {
+    return correct_step(end - b, dt, a.data() + b, q.data() + b, v.data() + b, r2_.data() + b, r3_.data() + b,
+                        r4_.data() + b, r5_.data() + b);
+  });
   // Rounding is monotonic, so these equal the largest |c0 delta| and |c1 delta / dt| exactly.
   last_error_ = {kC0 * max_abs_delta, kC1 / dt * max_abs_delta};
 }

@@ -11,6 +11,8 @@
 // `prime(a)` is called once before the first step with the accelerations at t = 0.
 #pragma once
 
+#include <algorithm>
+#include <functional>
 #include <memory>
 #include <span>
 #include <string_view>
@@ -53,6 +55,26 @@ class Integrator {
   // Verlet's last acceleration), for checkpoints that resume bit-identically.
   virtual std::vector<double> internal_state() const = 0;
   virtual void restore_internal_state(std::span<const double> state) = 0;
+
+  // Who runs predict's and correct's loops: by default the caller, over each range whole. A
+  // world with threads of the step has each thread step its own bodies' degrees of freedom
+  // (world/step_threads.h). Every loop goes element by element and its only reduction is a
+  // max, so any split gives the same bits. A runner calls `part` on pieces that cover
+  // `ranges` exactly once, each within one range, and returns the largest value it returned.
+  using Part = std::function<double(size_t begin, size_t end)>;
+  using PartRunner = std::function<double(const DofRanges& ranges, const Part& part)>;
+  void run_parts_with(PartRunner runner) { runner_ = std::move(runner); }
+
+ protected:
+  double over_parts(const DofRanges& ranges, const Part& part) const {
+    if (runner_) return runner_(ranges, part);
+    double largest = 0.0;
+    for (const DofRange& r : ranges) largest = std::max(largest, part(r.begin, r.end));
+    return largest;
+  }
+
+ private:
+  PartRunner runner_;
 };
 
 std::unique_ptr<Integrator> make_integrator(IntegratorKind kind, size_t dofs);

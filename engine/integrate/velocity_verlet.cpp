@@ -37,15 +37,16 @@ void VelocityVerletIntegrator::predict(double dt, std::span<double> q, std::span
   const double half_dt = 0.5 * dt;
   const double* const a_old = last_acceleration_.data();
   double* const v_half = half_step_velocity_.data();
-  for (const DofRange& r : ranges_) {
-    for (size_t i = r.begin; i < r.end; ++i) {
+  over_parts(ranges_, [&](size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i) {
       const double kick = half_dt * a_old[i];
       const double vh = v[i] + kick;
       v_half[i] = vh;
       q[i] += dt * vh;
       v[i] = vh + kick;  // the explicit estimate of v(t + dt), see velocity_verlet.h
     }
-  }
+    return 0.0;
+  });
 }
 
 void VelocityVerletIntegrator::correct(double dt, std::span<const double> a,
@@ -58,15 +59,16 @@ void VelocityVerletIntegrator::correct(double dt, std::span<const double> a,
   const double half_dt = 0.5 * dt;
   const double* const v_half = half_step_velocity_.data();
   double* const a_old = last_acceleration_.data();
-  double max_dv = 0.0;
-  for (const DofRange& r : ranges_) {
-    for (size_t i = r.begin; i < r.end; ++i) {
+  const double max_dv = over_parts(ranges_, [&](size_t begin, size_t end) {
+    double largest = 0.0;
+    for (size_t i = begin; i < end; ++i) {
       const double corrected = v_half[i] + half_dt * a[i];
-      max_dv = std::max(max_dv, std::abs(corrected - v[i]));
+      largest = std::max(largest, std::abs(corrected - v[i]));
       v[i] = corrected;
       a_old[i] = a[i];
     }
-  }
+    return largest;
+  });
   last_error_ = {0.0, max_dv};
 }
 

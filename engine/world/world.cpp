@@ -194,6 +194,11 @@ World::World(std::vector<BodySpec> bodies, WorldOptions options,
     moving_dofs_ = ranges_of(moving);
     integrator_->restrict_to(moving_dofs_);
   }
+  if (threads_->threads() > 1) {
+    integrator_->run_parts_with([this](const DofRanges& ranges, const Integrator::Part& part) {
+      return over_mover_parts(ranges, part);
+    });
+  }
   rebuild_pair_list();
   priming_ = true;
   compute_forces();
@@ -213,10 +218,32 @@ void World::turn_shape(int i) {
   rotated_box_[i] = rotated_shape_[i].assign_rotated(local_shape_[i], Rotation::from_angle(q_[2 * n_ + i]));
 }
 
+double World::over_mover_parts(const DofRanges& ranges, const Integrator::Part& part) {
+  // Thread k steps the x, y and phi of the movers of its share: the bodies it settles and
+  // gathers the forces of (step_threads.h), so that their lines stay in its cache. The movers
+  // of a chunk are one interval of bodies (movers_ is increasing); its dofs are that interval
+  // in each of the three blocks of q, cut by the ranges.
+  const size_t n = static_cast<size_t>(n_);
+  part_maxima_.assign((movers_.size() + kBodiesPerChunk - 1) / kBodiesPerChunk, 0.0);
+  threads_->for_chunks(movers_.size(), kBodiesPerChunk, [&](size_t begin, size_t end) {
+    const size_t first = static_cast<size_t>(movers_[begin]), last = static_cast<size_t>(movers_[end - 1]) + 1;
+    double largest = 0.0;
+    for (size_t block = 0; block < 3; ++block) {
+      for (const DofRange& r : ranges) {
+        const size_t lo = std::max(r.begin, block * n + first), hi = std::min(r.end, block * n + last);
+        if (lo < hi) largest = std::max(largest, part(lo, hi));
+      }
+    }
+    part_maxima_[begin / kBodiesPerChunk] = largest;
+  });
+  double largest = 0.0;
+  for (double m : part_maxima_) largest = std::max(largest, m);
+  return largest;
+}
+
 void World::update_rotated_shapes() {
   if (steps_ > 0) {
     // Shapes that cannot turn stay as they are; each one that can is its own (any thread).
-    constexpr size_t kBodiesPerChunk = 128;
     threads_->for_chunks(rotating_.size(), kBodiesPerChunk, [this](size_t begin, size_t end) {
       for (size_t k = begin; k < end; ++k) turn_shape(rotating_[k]);
     });
@@ -265,7 +292,9 @@ void World::step() {
   profile_.other_forces += forces - (profile_inside_forces() - inside_before);
   integrator_->correct(dt, a_, q_, v_);
   if (options_.window.periodic()) {
-    for (int i : movers_) q_[i] = options_.window.wrap(q_[i]);
+    threads_->for_chunks(movers_.size(), kBodiesPerChunk, [this](size_t begin, size_t end) {
+      for (size_t m = begin; m < end; ++m) q_[movers_[m]] = options_.window.wrap(q_[movers_[m]]);
+    });
   }
   time_ += dt;
   ++steps_;
@@ -381,9 +410,9 @@ void World::advance_to(double t_end) {
 }
 
 void World::compute_forces() {
-  // Only the bodies that move have forces (fixed ones are not summed and stay 0): clearing
-  // the surface's ~1300 slots every step was 6 % of the reference scene's step.
-  for (const DofRange& r : moving_dofs_) std::fill(force_.begin() + r.begin, force_.begin() + r.end, 0.0);
+  // Only the bodies that move have forces (fixed ones are not summed and stay 0: clearing the
+  // surface's ~1300 slots every step was 6 % of the reference scene's step). The contacts
+  // set them first (gather_contact_forces: each mover's sum from 0), the rest add.
   PhaseClock clock(options_.profile && !priming_);
   if (options_.window.periodic()) {
     compute_contact_forces<true>();
@@ -407,16 +436,24 @@ void World::compute_forces() {
     }
   }
   tally_prescribed_work();
-  // Accelerations, and the guard against non-finite values: one sum, checked once.
-  // Fixed bodies keep a = 0 (they never move; what the contacts push on them is not theirs).
-  double sum = 0.0;
-  for (const DofRange& r : moving_dofs_) {
-    for (size_t k = r.begin; k < r.end; ++k) {
+  // Accelerations, and the guard against non-finite values: one sum per part, checked once
+  // (each mover's on the thread of its share). Fixed bodies keep a = 0 (they never move; what
+  // the contacts push on them is not theirs).
+  const auto accelerations = [this](size_t begin, size_t end) {
+    double sum = 0.0;
+    for (size_t k = begin; k < end; ++k) {
       a_[k] = force_[k] * inverse_mass_[k];
       sum += a_[k];
     }
+    return std::isfinite(sum) ? 0.0 : 1.0;
+  };
+  double not_finite = 0.0;
+  if (threads_->threads() > 1) {
+    not_finite = over_mover_parts(moving_dofs_, accelerations);
+  } else {
+    for (const DofRange& r : moving_dofs_) not_finite = std::max(not_finite, accelerations(r.begin, r.end));
   }
-  if (!std::isfinite(sum) && options_.stability.enabled) {
+  if (not_finite > 0.0 && options_.stability.enabled) {
     for (size_t k = 0; k < a_.size(); ++k) {
       if (std::isfinite(a_[k]) && std::isfinite(q_[k]) && std::isfinite(v_[k])) continue;
       const int body = static_cast<int>(k % n_);

@@ -263,7 +263,7 @@ class World {
   // The pairs of blocks with a problem, in pair order: throws at the first, as a serial loop.
   void fail_at_first_problem();
   // Each moving body's contact force and torque: its settled non-plastic contacts summed in
-  // pair order (body_pairs_), for the bodies [begin, end).
+  // pair order (body_pairs_), for the movers movers_[begin, end).
   void gather_contact_forces(size_t begin, size_t end);
   void index_body_pairs();  // body_pair_start_ and body_pairs_ from the pair list
   int patch_owner(int i, int j) const;
@@ -275,8 +275,21 @@ class World {
   void apply_load_control();
   void tally_prescribed_work();
   void update_rotated_shapes();
+  // The integrator's loops (and the accelerations') split by the movers of each thread's
+  // share: Integrator::PartRunner.
+  double over_mover_parts(const DofRanges& ranges, const Integrator::Part& part);
   void turn_shape(int i);  // rotated_shape_[i] and rotated_box_[i] from local_shape_[i] and phi
-  bool pair_list_stale() const;
+  bool pair_list_stale();
+  // What pair_list_stale finds in one chunk of movers: the farthest move since the list was
+  // built, and the first mover (index into movers_) that turned while it cannot rotate, or
+  // that moves more than the skin in one step.
+  struct StaleCheck {
+    double farthest2 = 0.0;
+    size_t first_turned = kNone, first_tunnelling = kNone;
+    static constexpr size_t kNone = ~size_t{0};
+  };
+  StaleCheck check_movers(size_t begin, size_t end) const;
+  double step_motion(int i) const;
   void note_pair_laws();  // has_plastic_pairs_ and the body-pair index from the pair list
   void check_energy_growth();
   [[noreturn]] void fail(const std::string& quantity, const std::string& message,
@@ -324,6 +337,10 @@ class World {
   std::vector<DeferredOverlap> deferred_overlaps_;
   bool has_plastic_pairs_ = false;  // of the pair list as built or restored
   std::vector<BlockTally> block_tallies_;
+  std::vector<double> part_maxima_;  // over_mover_parts' per chunk
+  std::vector<StaleCheck> stale_checks_;  // pair_list_stale's per chunk
+  // Bodies per chunk of the parallel parts over bodies: a few cache lines of each array.
+  static constexpr size_t kBodiesPerChunk = 128;
   // The pairs of each body that moves, in pair order, as 2 k + (0 if it is the pair's i,
   // 1 if its j): body b's are body_pairs_[body_pair_start_[b] .. body_pair_start_[b + 1]).
   std::vector<int> body_pair_start_;

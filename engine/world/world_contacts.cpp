@@ -129,9 +129,8 @@ void World::compute_contact_forces() {
     ledger_.friction += t.friction;
     ledger_.throughput += t.throughput;
   }
-  // The bodies' forces, each on the thread whose share holds it (mostly that of its pairs).
-  constexpr size_t kBodiesPerChunk = 128;
-  threads_->for_chunks(static_cast<size_t>(n_), kBodiesPerChunk,
+  // The movers' forces, each on the thread whose share holds it (mostly that of its pairs).
+  threads_->for_chunks(movers_.size(), kBodiesPerChunk,
                        [this](size_t begin, size_t end) { gather_contact_forces(begin, end); });
   if (!plastic) return;
   // The plastic-law contacts, in pair order: each grain's patch, then their forces.
@@ -195,10 +194,11 @@ void World::tally_block(size_t begin, size_t end, BlockTally& t) const {
 
 void World::gather_contact_forces(size_t begin, size_t end) {
   const size_t n = static_cast<size_t>(n_);
-  for (size_t b = begin; b < end; ++b) {
+  for (size_t m = begin; m < end; ++m) {
+    const size_t b = static_cast<size_t>(movers_[m]);
     const int first = body_pair_start_[b], last = body_pair_start_[b + 1];
-    if (first == last) continue;  // a fixed body, or one with no pair
-    // From 0 and in pair order, as the serial loop's force_[b] -= / += did: the same bits.
+    // From 0 and in pair order, as a serial loop's force_[b] -= / += over the pairs would:
+    // the same bits. A mover with no contact gets 0.
     double fx = 0.0, fy = 0.0, torque = 0.0;
     for (int e = first; e < last; ++e) {
       const PairSums& s = sums_[static_cast<size_t>(body_pairs_[e] >> 1)];

@@ -6,6 +6,7 @@
 
 #include "world/broad_phase.h"
 #include "util/format.h"
+#include "world/step_threads.h"
 #include "world/world.h"
 
 namespace kerf {
@@ -132,26 +133,52 @@ void World::index_body_pairs() {
   }
 }
 
-bool World::pair_list_stale() const {
-  const double dt = time_step_.dt;
-  double farthest2 = 0.0;
-  for (const int i : movers_) {
-    const double vx = v_[i], vy = v_[n_ + i], w = v_[2 * n_ + i];
+double World::step_motion(int i) const {
+  const double vx = v_[i], vy = v_[n_ + i], w = v_[2 * n_ + i];
+  return (std::sqrt(vx * vx + vy * vy) + std::abs(w) * circumradius_[i]) * time_step_.dt;
+}
+
+World::StaleCheck World::check_movers(size_t begin, size_t end) const {
+  StaleCheck c;
+  for (size_t m = begin; m < end; ++m) {
+    const int i = movers_[m];
     // Tunnelling guard: a body that moves more than the skin in one step could pass a
     // contact between two list rebuilds.
-    const double step_motion = (std::sqrt(vx * vx + vy * vy) + std::abs(w) * circumradius_[i]) * dt;
-    if (step_motion > skin_ && options_.stability.enabled) {
-      fail("tunnelling",
-           "body " + std::to_string(i) + " ('" + specs_[i].name + "') moves " +
-               format_number(step_motion) + " m in one step, more than the pair-list skin of " +
-               format_number(skin_) + " m",
-           dt * skin_ / step_motion);
+    if (c.first_tunnelling == StaleCheck::kNone && step_motion(i) > skin_ && options_.stability.enabled) {
+      c.first_tunnelling = m;
     }
     double dx = q_[i] - q_at_build_[i];
     if (options_.window.periodic()) dx = options_.window.minimum_image(dx);
     const double dy = q_[n_ + i] - q_at_build_[n_ + i];
-    farthest2 = std::max(farthest2, dx * dx + dy * dy);
-    if (!rotates_[i] && q_[2 * n_ + i] != q_at_build_[2 * n_ + i]) return true;
+    c.farthest2 = std::max(c.farthest2, dx * dx + dy * dy);
+    if (!rotates_[i] && q_[2 * n_ + i] != q_at_build_[2 * n_ + i]) {
+      c.first_turned = m;
+      return c;
+    }
+  }
+  return c;
+}
+
+bool World::pair_list_stale() {
+  // Each chunk of movers on the thread of its share; then the chunks in order, so that the
+  // answer is a serial loop's: the first mover that tunnels (a failure) or turned (stale)
+  // decides, and only then the farthest move.
+  stale_checks_.resize((movers_.size() + kBodiesPerChunk - 1) / kBodiesPerChunk);
+  threads_->for_chunks(movers_.size(), kBodiesPerChunk, [this](size_t begin, size_t end) {
+    stale_checks_[begin / kBodiesPerChunk] = check_movers(begin, end);
+  });
+  double farthest2 = 0.0;
+  for (const StaleCheck& c : stale_checks_) {
+    if (c.first_tunnelling != StaleCheck::kNone && c.first_tunnelling <= c.first_turned) {
+      const int i = movers_[c.first_tunnelling];
+      const double motion = step_motion(i);
+      fail("tunnelling",
+           "body " + std::to_string(i) + " ('" + specs_[i].name + "') moves " + format_number(motion) +
+               " m in one step, more than the pair-list skin of " + format_number(skin_) + " m",
+           time_step_.dt * skin_ / motion);
+    }
+    if (c.first_turned != StaleCheck::kNone) return true;
+    farthest2 = std::max(farthest2, c.farthest2);
   }
   return farthest2 > 0.25 * skin_ * skin_;
 }
