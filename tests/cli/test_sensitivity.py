@@ -140,3 +140,13 @@ def test_a_variant_shows_the_values_its_runs_ran_with(tmp_path):
     ran = {name: overrides for name, _, _, overrides in sensitivity.as_run(tmp_path, chosen, rows)}
     assert ran["stiffness x2"] == {"contact.stiffness_size_fraction": 0.2}
     assert ran["stiffness x4"] == {"contact.stiffness_size_fraction": 2.0}  # no record: as asked
+
+
+def test_wall_time_per_simulated_ms_is_pooled_over_the_runs_that_have_one():
+    rows = [{**row("steps per collision 25", [1e-12]), "wall_s": 100.0},
+            {**row("steps per collision 25", [1e-12], sim_time=2e-3), "wall_s": 500.0},
+            {**row("steps per collision 25", [1e-12]), "wall_s": math.nan}]  # censored: no record
+    assert math.isclose(sensitivity.wall_per_sim_ms(rows), 600.0 / 3.0)
+    assert math.isnan(sensitivity.wall_per_sim_ms([row("baseline", [1e-12])]))
+    names = [v[0] for v in sensitivity.variants() if v[1] == "timestep"]
+    assert names == [f"steps per collision {n}" for n in (35, 25, 18, 12)]

@@ -6,6 +6,9 @@ base point; every variant runs the same seeds. Two groups:
   numerics  the contact stiffness fraction (x2, x4), the steps per collision (x2), the event
             hysteresis (/2): the removal rate must not change beyond its statistical error
             (docs/model.md section 10: a rate a numerical knob moves is not a prediction);
+  timestep  35, 25, 18 and 12 steps per collision against the default 50: the time step's
+            work-precision (how coarse a step keeps the rate within its error, for less run
+            time; each run's wall time is in runs.csv);
   choices   the physical choices the paper leaves open (damping as restitution, the wire's
             y-inertia, the slice depth D, lc's meaning, the drag law, the surface law, the
             event rule and force): what they still move, with intervals.
@@ -27,7 +30,7 @@ of a failed job), never left out silently.
 
     /usr/bin/python3 -m kerf.sensitivity (--kerf-sim build/release/bin/kerf-sim | --server HOST:PORT) \\
         --out DIR [--seeds 4] [--sim-time 2e-3] [--jobs 2] [--set wire.speed_m_per_s=20] \\
-        [--group numerics|choices|all] [--only NAME...]
+        [--group numerics|timestep|choices|all] [--only NAME...]
 
 With --server the runs are jobs on kerf-server (its workers run them; a run made before, by
 anyone, comes from its result cache; a stopped server goes on from its checkpoints), and each
@@ -79,6 +82,10 @@ def variants(grit="F500"):
         ("stiffness x4", "numerics", "contact stiffness", {"contact.stiffness_size_fraction": 4 * f}),
         ("steps per collision x2", "numerics", "time step", {"numerics.steps_per_collision": 100}),
         ("hysteresis x0.5", "numerics", "event hysteresis", {"fracture.event_hysteresis": 0.005}),
+        # The removal rate's work-precision in the time step: the default is the smallest
+        # count whose rate stays within its statistical error of the finest.
+        *[(f"steps per collision {n}", "timestep", "time step", {"numerics.steps_per_collision": n})
+          for n in (35, 25, 18, 12)],
         ("damping x0.5", "choices", "damping (restitution 0.71)",
          {"contact.normal_restitution": round(restitution(zeta / 2), 4)}),
         ("damping x2", "choices", "damping (restitution 0.22)",
@@ -129,8 +136,16 @@ def table(rows, chosen):
                       "set": " ".join(f"{k}={x}" for k, x in overrides.items()), **v, "ratio_to_baseline": ratio,
                       "ratio_ci95_low": ratio * math.exp(-1.96 * se), "ratio_ci95_high": ratio * math.exp(1.96 * se),
                       "event_rate_ratio": _ratio(v["event_rate_per_s"], base["event_rate_per_s"]),
-                      "area_per_event_ratio": _ratio(v["area_per_event_m2"], base["area_per_event_m2"])})
+                      "area_per_event_ratio": _ratio(v["area_per_event_m2"], base["area_per_event_m2"]),
+                      "wall_s_per_sim_ms": wall_per_sim_ms([r for r in rows if r["variant"] == name])})
     return lines
+
+
+def wall_per_sim_ms(rows):
+    """The run time a variant costs: wall seconds per simulated millisecond over its runs
+    (what a coarser time step saves; as noisy as the machine the runs shared)."""
+    timed = [r for r in rows if r.get("wall_s", 0) > 0 and r["sim_time_s"] > 0]
+    return sum(r["wall_s"] for r in timed) / (1e3 * sum(r["sim_time_s"] for r in timed)) if timed else math.nan
 
 
 def as_run(out, chosen, rows):
@@ -155,7 +170,7 @@ def draw(lines, path, title):
     fig, ax = plt.subplots(figsize=(7, 0.45 * len(lines) + 1.2))
     y = list(range(len(lines)))[::-1]
     for yi, l in zip(y, lines):
-        color = "C0" if l["group"] == "numerics" else "C1"
+        color = "C0" if l["group"] in ("numerics", "timestep") else "C1"
         ax.errorbar(l["ratio_to_baseline"], yi, fmt="o", color=color,
                     xerr=[[l["ratio_to_baseline"] - l["ratio_ci95_low"]], [l["ratio_ci95_high"] - l["ratio_to_baseline"]]])
     ax.axvline(1.0, color="0.5", lw=1)
@@ -318,7 +333,8 @@ def main(argv=None):
     parser.add_argument("--priority", type=int, default=0, help="of the jobs on the server (higher runs first)")
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                         help="applied to every variant (the base point), e.g. wire.speed_m_per_s=20")
-    parser.add_argument("--group", choices=["numerics", "choices", "all"], default="all")
+    parser.add_argument("--group", choices=["numerics", "timestep", "choices", "all"], default="all",
+                        help="timestep: 35, 25, 18 and 12 steps per collision (the time step's work-precision)")
     parser.add_argument("--only", nargs="*", help="run these variants (and the baseline) only")
     parser.add_argument("--reanalyse", action="store_true",
                         help="run nothing: rebuild the tables from DIR/runs.csv and the records in DIR/records")
