@@ -234,7 +234,7 @@ double World::over_mover_parts(const DofRanges& ranges, const Integrator::Part& 
         if (lo < hi) largest = std::max(largest, part(lo, hi));
       }
     }
-    part_maxima_[begin / kBodiesPerChunk] = largest;
+    part_maxima_[begin / kBodiesPerChunk] = largest;  // the slot of the call's first chunk
   });
   double largest = 0.0;
   for (double m : part_maxima_) largest = std::max(largest, m);

@@ -105,7 +105,11 @@ void World::compute_contact_forces() {
     for (size_t k = begin; k < end; ++k) {
       settle_pair<kPeriodic>(pairs_[k], has_plastic_pairs_ ? &deferred_overlaps_[k] : nullptr, sums_[k], dt);
     }
-    tally_block(begin, end, block_tallies_[begin / kPairsPerChunk]);
+    // By blocks of kPairsPerChunk whatever the call covers (one thread gets the whole range
+    // in one call): the blocks, and so the ledger's sums, are the same for any thread count.
+    for (size_t block = begin; block < end; block += kPairsPerChunk) {
+      tally_block(block, std::min(end, block + kPairsPerChunk), block_tallies_[block / kPairsPerChunk]);
+    }
   });
   // The serial part, in block order: the tallies into the ledger, and the guard.
   bool problem = false;

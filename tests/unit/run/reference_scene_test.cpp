@@ -86,15 +86,23 @@ TEST(ReferenceScene, TimeStepIsTheStiffestPairByHand) {
 // layout change: update it deliberately, in the same commit, and say why in its message.
 constexpr const char* kPinnedDigest = "5d53844915c6bc8d";
 
-// The pinned run, on `threads` threads of the step.
-RunResult pinned_run(int threads) {
+// 60 us of the reference scene as it is (10 m/s): long enough that grains press on the
+// silicon across many pieces, so that plastic-law contacts sit in every block of the pair
+// list (the first 16 us touch only the first block's). Taken from the program's output
+// before the threads of the step shared out the tallies, the forces and the integration.
+constexpr const char* kPinnedDigestOnTheSilicon = "e56cf57bbaa18ba2";
+
+// The reference scene at `speed` m/s for `sim_time` s, on `threads` threads of the step.
+RunResult reference_run(double speed, double sim_time, int threads) {
   kerf::v1::Scene scene = reference();
-  scene.mutable_wire()->set_speed_m_per_s(20.0);
-  scene.mutable_run()->set_sim_time_s(1.6e-5);
+  scene.mutable_wire()->set_speed_m_per_s(speed);
+  scene.mutable_run()->set_sim_time_s(sim_time);
   scene.mutable_output()->set_snapshot_interval_s(0.0);
   scene.mutable_numerics()->set_threads(threads);
   return run_scene(scene, RunControl{});
 }
+
+RunResult pinned_run(int threads) { return reference_run(20.0, 1.6e-5, threads); }
 
 TEST(ReferenceScene, PinnedDigestWithSlurryAndFracture) {
   const RunResult r = pinned_run(1);
@@ -109,6 +117,16 @@ TEST(ReferenceScene, SameDigestOnTwoAndThreeThreads) {
     const RunResult r = pinned_run(threads);
     ASSERT_EQ(r.stop_reason, "sim_time") << r.error;
     EXPECT_EQ(r.state_digest, kPinnedDigest) << threads << " threads";
+  }
+}
+
+// Once the grains are on the silicon: the pinned bits on 1 and on 2 threads.
+TEST(ReferenceScene, PinnedDigestOnTheSiliconOnOneAndTwoThreads) {
+  for (int threads : {1, 2}) {
+    const RunResult r = reference_run(10.0, 6e-5, threads);
+    ASSERT_EQ(r.stop_reason, "sim_time") << r.error;
+    EXPECT_GE(r.removal_events, 10) << "the digest should cover the grains' work on the silicon";
+    EXPECT_EQ(r.state_digest, kPinnedDigestOnTheSilicon) << threads << " threads";
   }
 }
 
