@@ -11,6 +11,35 @@ namespace {
 // then the last accelerations.
 constexpr size_t kScalars = 2;
 
+// The two loops over a run of degrees of freedom [0, n). Plain functions with __restrict
+// pointers and values, not lambdas over captured references: a double captured by reference
+// may alias every store to a double, and the loop then reloads it at each element.
+void predict_run(size_t n, double dt, double* __restrict q, double* __restrict v, double* __restrict v_half,
+                 const double* __restrict a_old) {
+  const double half_dt = 0.5 * dt;
+  for (size_t i = 0; i < n; ++i) {
+    const double kick = half_dt * a_old[i];
+    const double vh = v[i] + kick;
+    v_half[i] = vh;
+    q[i] += dt * vh;
+    v[i] = vh + kick;  // the explicit estimate of v(t + dt), see velocity_verlet.h
+  }
+}
+
+// Returns max |corrected - predicted| velocity.
+double correct_run(size_t n, double dt, const double* __restrict a, double* __restrict v,
+                   const double* __restrict v_half, double* __restrict a_old) {
+  const double half_dt = 0.5 * dt;
+  double largest = 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    const double corrected = v_half[i] + half_dt * a[i];
+    largest = std::max(largest, std::abs(corrected - v[i]));
+    v[i] = corrected;
+    a_old[i] = a[i];
+  }
+  return largest;
+}
+
 }  // namespace
 
 VelocityVerletIntegrator::VelocityVerletIntegrator(size_t dofs)
@@ -34,17 +63,8 @@ void VelocityVerletIntegrator::predict(double dt, std::span<double> q, std::span
   sequence_.check_size("predict", "v", v.size());
   sequence_.check_distinct("predict", q, v);
   sequence_.on_predict(dt);
-  const double half_dt = 0.5 * dt;
-  const double* const a_old = last_acceleration_.data();
-  double* const v_half = half_step_velocity_.data();
-  over_parts(ranges_, [&](size_t begin, size_t end) {
-    for (size_t i = begin; i < end; ++i) {
-      const double kick = half_dt * a_old[i];
-      const double vh = v[i] + kick;
-      v_half[i] = vh;
-      q[i] += dt * vh;
-      v[i] = vh + kick;  // the explicit estimate of v(t + dt), see velocity_verlet.h
-    }
+  over_parts(ranges_, [&](size_t b, size_t end) {
+    predict_run(end - b, dt, q.data() + b, v.data() + b, half_step_velocity_.data() + b, last_acceleration_.data() + b);
     return 0.0;
   });
 }
@@ -56,18 +76,9 @@ void VelocityVerletIntegrator::correct(double dt, std::span<const double> a,
   sequence_.check_distinct("correct", q, a);
   sequence_.check_distinct("correct", v, a);
   sequence_.on_correct(dt);
-  const double half_dt = 0.5 * dt;
-  const double* const v_half = half_step_velocity_.data();
-  double* const a_old = last_acceleration_.data();
-  const double max_dv = over_parts(ranges_, [&](size_t begin, size_t end) {
-    double largest = 0.0;
-    for (size_t i = begin; i < end; ++i) {
-      const double corrected = v_half[i] + half_dt * a[i];
-      largest = std::max(largest, std::abs(corrected - v[i]));
-      v[i] = corrected;
-      a_old[i] = a[i];
-    }
-    return largest;
+  const double max_dv = over_parts(ranges_, [&](size_t b, size_t end) {
+    return correct_run(end - b, dt, a.data() + b, v.data() + b, half_step_velocity_.data() + b,
+                       last_acceleration_.data() + b);
   });
   last_error_ = {0.0, max_dv};
 }

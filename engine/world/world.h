@@ -253,8 +253,10 @@ class World {
                     double dt) const;
   // The serial part: a settled contact's sums added to its bodies' forces and to the ledger.
   void add_contact_sums(const PairSums& sums);
-  // A block's pairs tallied (after they are settled, on the same thread).
-  void tally_block(size_t begin, size_t end, BlockTally& tally) const;
+  // A block's pairs tallied (after they are settled, on the same thread); with `add_forces`
+  // (one thread, blocks in order) their forces added to the bodies too.
+  void tally_block(size_t begin, size_t end, BlockTally& tally, bool add_forces);
+  void add_contact_force(const PairSums& sums);  // to both bodies, in place
   // The guard's checks of one settled contact (each throws SimulationError).
   bool overlap_too_deep(const PairSums& s) const;
   bool force_not_finite(const PairSums& s) const;

@@ -95,6 +95,12 @@ ContactForce World::evaluate_pair(ContactPair& p, const Overlap& o, Vec2 ci, Vec
 template <bool kPeriodic>
 void World::compute_contact_forces() {
   const double dt = priming_ ? 0.0 : time_step_.dt;
+  // One thread adds each pair's force to its bodies as it tallies the blocks, in pair order:
+  // the sums the gather takes, without its second pass over the pairs.
+  const bool add_forces_in_tally = threads_->threads() == 1;
+  if (add_forces_in_tally) {
+    for (const DofRange& r : moving_dofs_) std::fill(force_.begin() + r.begin, force_.begin() + r.end, 0.0);
+  }
   // The parallel part: each pair's overlap, force and tallies, touching nothing but the pair,
   // then each block's tally, on the thread that settled the block.
   sums_.resize(pairs_.size());
@@ -108,7 +114,8 @@ void World::compute_contact_forces() {
     // By blocks of kPairsPerChunk whatever the call covers (one thread gets the whole range
     // in one call): the blocks, and so the ledger's sums, are the same for any thread count.
     for (size_t block = begin; block < end; block += kPairsPerChunk) {
-      tally_block(block, std::min(end, block + kPairsPerChunk), block_tallies_[block / kPairsPerChunk]);
+      tally_block(block, std::min(end, block + kPairsPerChunk), block_tallies_[block / kPairsPerChunk],
+                  add_forces_in_tally);
     }
   });
   // The serial part, in block order: the tallies into the ledger, and the guard.
@@ -134,8 +141,10 @@ void World::compute_contact_forces() {
     ledger_.throughput += t.throughput;
   }
   // The movers' forces, each on the thread whose share holds it (mostly that of its pairs).
-  threads_->for_chunks(movers_.size(), kBodiesPerChunk,
-                       [this](size_t begin, size_t end) { gather_contact_forces(begin, end); });
+  if (!add_forces_in_tally) {
+    threads_->for_chunks(movers_.size(), kBodiesPerChunk,
+                         [this](size_t begin, size_t end) { gather_contact_forces(begin, end); });
+  }
   if (!plastic) return;
   // The plastic-law contacts, in pair order: each grain's patch, then their forces.
   for (size_t block = 0; block < block_tallies_.size(); ++block) {
@@ -166,7 +175,7 @@ void World::compute_contact_forces() {
   patch_owners_.clear();
 }
 
-void World::tally_block(size_t begin, size_t end, BlockTally& t) const {
+void World::tally_block(size_t begin, size_t end, BlockTally& t, bool add_forces) {
   t = {};
   for (size_t k = begin; k < end; ++k) {
     const PairSums& s = sums_[k];
@@ -187,6 +196,7 @@ void World::tally_block(size_t begin, size_t end, BlockTally& t) const {
       continue;
     }
     if (force_not_finite(s)) t.problem = true;
+    if (add_forces) add_contact_force(s);
     t.plastic += s.plastic;
     t.throughput += s.plastic;
     t.damping_normal += s.damping_normal;
@@ -266,11 +276,22 @@ int World::patch_owner(int i, int j) const {
 }
 
 void World::add_contact_sums(const PairSums& s) {
+  if (force_not_finite(s)) fail_force(s);
+  add_contact_force(s);
+  if (priming_) return;  // the initial state's energies are stored, not tallied
+  ledger_.plastic += s.plastic;
+  ledger_.throughput += s.plastic;
+  ledger_.damping_normal += s.damping_normal;
+  ledger_.damping_tangential += s.damping_tangential;
+  ledger_.friction += s.friction;
+  ledger_.throughput += s.throughput;
+}
+
+void World::add_contact_force(const PairSums& s) {
   const int i = s.i, j = s.j;
   const int n = n_;
-  if (force_not_finite(s)) fail_force(s);
   // A fixed body's force is never read (it does not move), so it is not summed: its entries
-  // stay 0, and compute_forces clears only the bodies that move.
+  // stay 0.
   if (!fixed_[i]) {
     force_[i] -= s.force_on_b.x;
     force_[n + i] -= s.force_on_b.y;
@@ -281,13 +302,6 @@ void World::add_contact_sums(const PairSums& s) {
     force_[n + j] += s.force_on_b.y;
     force_[2 * n + j] += s.torque_on_b;
   }
-  if (priming_) return;  // the initial state's energies are stored, not tallied
-  ledger_.plastic += s.plastic;
-  ledger_.throughput += s.plastic;
-  ledger_.damping_normal += s.damping_normal;
-  ledger_.damping_tangential += s.damping_tangential;
-  ledger_.friction += s.friction;
-  ledger_.throughput += s.throughput;
 }
 
 template void World::compute_contact_forces<true>();
