@@ -1,6 +1,8 @@
 # kerf_store: the server's SQLite database (job queue and result store) and the result-cache
-# key with its own SHA-256. SQLite stays PRIVATE: store.h only forward-declares sqlite3.
+# key (SHA-256 by OpenSSL's libcrypto). SQLite and OpenSSL stay PRIVATE: store.h only
+# forward-declares sqlite3, sha256.h names no OpenSSL type.
 find_package(SQLite3 REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 
 add_library(kerf_store STATIC
   sha256.cpp
@@ -14,4 +16,4 @@ add_library(kerf_store STATIC
 )
 target_include_directories(kerf_store PUBLIC ${PROJECT_SOURCE_DIR}/server)
 target_link_libraries(kerf_store PUBLIC kerf_service_proto kerf_scene_spec
-                      PRIVATE SQLite::SQLite3 kerf_options)
+                      PRIVATE SQLite::SQLite3 OpenSSL::Crypto kerf_options)

@@ -1,4 +1,5 @@
-// SHA-256 (FIPS 180-4), written here so that the cache key needs no crypto library.
+// SHA-256 (FIPS 180-4) of a byte string, by OpenSSL's libcrypto (already in the server
+// through gRPC): the result-cache key is the SHA-256 of the scene's canonical text.
 #pragma once
 
 #include <array>
