@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "util/fnv1a.h"
+
 namespace kerf {
 
 namespace {
@@ -17,11 +19,7 @@ namespace {
 constexpr char kMagic[8] = {'K', 'E', 'R', 'F', 'C', 'K', 'P', '1'};
 
 // FNV-1a over the file's body: a torn or foreign file is refused, not half-read.
-std::uint64_t fnv1a(const std::uint8_t* data, std::size_t size) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (std::size_t k = 0; k < size; ++k) h = (h ^ data[k]) * 1099511628211ULL;
-  return h;
-}
+std::uint64_t fnv1a(const std::uint8_t* data, std::size_t size) { return Fnv1a().bytes(data, size).digest(); }
 
 void put_u64(std::vector<std::uint8_t>& out, std::uint64_t x) {
   const std::size_t at = out.size();

@@ -11,6 +11,7 @@
 #include "world/load_control.h"
 #include "world/step_threads.h"
 #include "world/time_step.h"
+#include "util/fnv1a.h"
 #include "util/format.h"
 
 namespace kerf {
@@ -557,45 +558,24 @@ void World::fail(const std::string& quantity, const std::string& message, double
   throw SimulationError(quantity, s.str(), time_, steps_, time_step_.dt, stable_dt);
 }
 
-namespace {
-
-void hash_bytes(uint64_t& h, const void* data, size_t size) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (size_t k = 0; k < size; ++k) {
-    h ^= p[k];
-    h *= 1099511628211ull;
-  }
-}
-
-template <class T>
-void hash_value(uint64_t& h, const T& value) {
-  hash_bytes(h, &value, sizeof(value));
-}
-
-}  // namespace
-
 uint64_t World::state_digest() const {
-  uint64_t h = 1469598103934665603ull;
-  hash_value(h, time_);
-  hash_value(h, steps_);
-  hash_bytes(h, q_.data(), q_.size() * sizeof(double));
-  hash_bytes(h, v_.data(), v_.size() * sizeof(double));
+  Fnv1a h;
+  h.value(time_).value(steps_);
+  h.bytes(q_.data(), q_.size() * sizeof(double));
+  h.bytes(v_.data(), v_.size() * sizeof(double));
   // A run stopped by the guard ends between predict and correct, where the integrator has no
   // consistent internal state to give: the digest is then of q, v and the contacts only.
   try {
     const std::vector<double> internal = integrator_->internal_state();
-    hash_bytes(h, internal.data(), internal.size() * sizeof(double));
+    h.bytes(internal.data(), internal.size() * sizeof(double));
   } catch (const std::logic_error&) {
-    hash_value(h, steps_);
+    h.value(steps_);
   }
   for (const ContactPair& p : pairs_) {
     if (!p.active) continue;  // inactive entries depend on when the list was built
-    hash_value(h, p.i);
-    hash_value(h, p.j);
-    hash_value(h, p.history.tangential_displacement);
-    hash_value(h, p.stored_normal);
+    h.value(p.i).value(p.j).value(p.history.tangential_displacement).value(p.stored_normal);
   }
-  return h;
+  return h.digest();
 }
 
 }  // namespace kerf

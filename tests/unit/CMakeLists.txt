@@ -18,6 +18,9 @@ kerf_unit_test(test_geometry
   geometry/separation_memory_test.cpp
   geometry/wide_face_test_test.cpp
 )
+kerf_unit_test(test_util
+  util/fnv1a_test.cpp
+)
 kerf_unit_test(test_contact
   contact/pair_parameters_test.cpp
   contact/contact_law_test.cpp
