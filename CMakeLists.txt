@@ -56,6 +56,11 @@ endif()
 set(KERF_INSTALL_PYTHONDIR lib/python${KERF_PYTHON_VERSION}/dist-packages CACHE STRING
     "Where the kerf Python package is installed, under the prefix")
 install(DIRECTORY clients/python/kerf DESTINATION ${KERF_INSTALL_PYTHONDIR} PATTERN "__pycache__" EXCLUDE)
+# kerf-sim's plots: the package under its own prefix once installed; in this build tree, the
+# checkout's (a file beside the programs, not installed, so an installed kerf-sim never looks
+# into a source tree).
+target_compile_definitions(kerf-sim PRIVATE KERF_INSTALL_PYTHONDIR="${KERF_INSTALL_PYTHONDIR}")
+file(WRITE ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/kerf-python-path "${PROJECT_SOURCE_DIR}/clients/python\n")
 install(DIRECTORY ${CMAKE_BINARY_DIR}/python/kerf/v1 DESTINATION ${KERF_INSTALL_PYTHONDIR}/kerf)
 
 if(KERF_BUILD_TESTS OR KERF_BUILD_BENCH)

@@ -81,5 +81,6 @@ target_link_libraries(kerf_run PUBLIC kerf_scene_spec kerf_io)
 add_executable(kerf-sim cli/kerf_sim.cpp cli/contact_demo.cpp cli/accuracy.cpp cli/plot.cpp
                cli/stress.cpp cli/run.cpp)
 target_link_libraries(kerf-sim PRIVATE kerf_run)
-# Plots come from the Python package in clients/python (see cli/plot.h).
-target_compile_definitions(kerf-sim PRIVATE KERF_PYTHON_DIR="${PROJECT_SOURCE_DIR}/clients/python")
+# Plots come from the kerf Python package (cli/plot.h): an installed kerf-sim finds it under its
+# prefix (KERF_INSTALL_PYTHONDIR, set with the install rules in the top CMakeLists.txt), one in
+# a build tree through bin/kerf-python-path, which the top CMakeLists.txt writes.

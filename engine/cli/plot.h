@@ -8,8 +8,9 @@
 
 namespace kerf::cli {
 
-// Runs `python -m module args...` with clients/python on PYTHONPATH. Returns "" on success,
-// else why there is no plot.
+// Runs `python -m module args...` with the kerf package on PYTHONPATH (KERF_PYTHONPATH, else
+// the one installed with kerf-sim, else the checkout of its build tree). Returns "" on
+// success, else why there is no plot.
 std::string plot_with_python(const std::string& module, const std::vector<std::string>& args);
 
 }  // namespace kerf::cli

@@ -57,6 +57,17 @@ def test_the_installed_programs_run_from_the_prefix(prefix, tmp_path):
     assert json.loads(run.stdout)["sim_time_s"] == pytest.approx(1e-6, rel=1e-3)
 
 
+def test_the_installed_kerf_sim_plots_with_the_installed_package(prefix, tmp_path):
+    # Its plots run `python3 -m kerf.plots...` with the package under the prefix: nothing in
+    # the binary or beside it names the checkout (a build tree's bin/kerf-python-path stays there).
+    assert not (prefix / "bin" / "kerf-python-path").exists()
+    assert str(REPO).encode() not in (prefix / "bin" / "kerf-sim").read_bytes()
+    done = subprocess.run([prefix / "bin" / "kerf-sim", "accuracy", "--quick", "--out", str(tmp_path)],
+                          capture_output=True, text=True, cwd=tmp_path, env=clean_env(), timeout=600)
+    assert done.returncode == 0, done.stderr
+    assert "no plot" not in done.stderr.lower() and (tmp_path / "accuracy.png").stat().st_size > 0, done.stderr
+
+
 def test_the_installed_python_package_finds_its_messages(prefix, tmp_path):
     site = python_dir(prefix)
     assert (site / "kerf" / "v1" / "service_pb2_grpc.py").is_file()
