@@ -2,9 +2,9 @@
 //
 // State lives in flat arrays (q, v, a: the x of every body, then every y, then every phi), so
 // that the integrator and the force loop run over contiguous memory. The step loop is
-// assembled from what the scene uses: the periodic minimum image, load control and (later)
-// fluid and fracture are separate pieces, and a scene without one allocates none of its
-// state and runs none of its code.
+// assembled from what the scene uses: the periodic minimum image, load control, the slurry
+// and fracture are separate pieces, and a scene without one allocates none of its state and
+// runs none of its code.
 #pragma once
 
 #include <cstdint>
