@@ -11,6 +11,8 @@ jobs=$(nproc)
 echo "== release build (preset ci)"
 cmake --preset ci >/dev/null
 cmake --build --preset ci -j "$jobs"
+# Which code paths start-up chose on this CPU (the tests check each one that can run here).
+build/ci/bin/kerf-sim version | sed 's/^/kerf-sim version: /'
 ctest --preset ci -j "$jobs"
 
 if [[ ${KERF_SKIP_SANITIZE:-0} != 1 ]]; then

@@ -5,6 +5,8 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "geometry/wide_face_test.h"
+#include "run/model_version.h"
 
 namespace {
 
@@ -20,6 +22,7 @@ void print_usage(std::FILE* to) {
       "             [--json] [--out DIR] [--quick]\n"
       "  stress     stiff and extreme cases: each runs stably or is stopped by the guard\n"
       "             [--json]\n"
+      "  version    the model version, and the code paths this CPU runs\n"
       "  help       this text\n",
       to);
 }
@@ -37,6 +40,12 @@ int main(int argc, char** argv) {
     if (command == "contact") return kerf::cli::run_contact_demo(argc - 2, argv + 2);
     if (command == "accuracy") return kerf::cli::run_accuracy(argc - 2, argv + 2);
     if (command == "stress") return kerf::cli::run_stress(argc - 2, argv + 2);
+    if (command == "version" || command == "--version") {
+      // The paths chosen at start-up per CPU: a result does not depend on them (tested), a
+      // speed does.
+      std::printf("%s\nwide face test: %s\n", kerf::kModelVersion, kerf::wide_face_test_path());
+      return 0;
+    }
     if (command == "help" || command == "--help" || command == "-h") {
       print_usage(stdout);
       return 0;

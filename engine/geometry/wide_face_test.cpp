@@ -1,6 +1,7 @@
 #include "geometry/wide_face_test.h"
 
 #include <array>
+#include <cmath>
 #include <utility>
 
 #if defined(__x86_64__)
@@ -13,6 +14,56 @@ namespace kerf {
 namespace detail {
 WideFaceTest wide_face_tests[kWideCounts][kWideCounts] = {};
 }  // namespace detail
+
+namespace {
+
+// The largest side value of the M vertices v against face i of the N-gon p, in the lanes'
+// operations: e = next - start, k = fmsub(e.x, start.y, e.y start.x), side(v) =
+// fmsub(e.x, v.y, fmadd(e.y, v.x, k)).
+template <int N, int M>
+double largest_side_one_lane(const Vec2* p, int i, const Vec2* v) {
+  const Vec2 start = p[i], next = p[(i + 1) % N];
+  const double ex = next.x - start.x, ey = next.y - start.y;
+  const double eyx = ey * start.x;
+  const double k = std::fma(ex, start.y, -eyx);
+  double largest = -std::numeric_limits<double>::infinity();
+  for (int j = 0; j < M; ++j) largest = std::max(largest, std::fma(ex, v[j].y, -std::fma(ey, v[j].x, k)));
+  return largest;
+}
+
+template <int N, int M>
+FaceTestVerdict face_test_one_lane(const Vec2* a, const Vec2* b, double margin) {
+  bool all_inside = true;
+  for (int i = 0; i < N; ++i) {
+    const double side = largest_side_one_lane<N, M>(a, i, b);
+    if (side < -margin) return FaceTestVerdict::kApart;
+    all_inside = all_inside && side > margin;
+  }
+  for (int i = 0; i < M; ++i) {
+    const double side = largest_side_one_lane<M, N>(b, i, a);
+    if (side < -margin) return FaceTestVerdict::kApart;
+    all_inside = all_inside && side > margin;
+  }
+  return all_inside ? FaceTestVerdict::kCrossing : FaceTestVerdict::kUnsure;
+}
+
+template <int... I>
+constexpr std::array<WideFaceTest, sizeof...(I)> one_lane_table(std::integer_sequence<int, I...>) {
+  constexpr int k = detail::kWideCounts;
+  constexpr int lo = detail::kWideMinVertices;
+  return {&face_test_one_lane<lo + I / k, lo + I % k>...};
+}
+
+constexpr auto kOneLaneTests =
+    one_lane_table(std::make_integer_sequence<int, detail::kWideCounts * detail::kWideCounts>{});
+
+}  // namespace
+
+WideFaceTest one_lane_at_a_time_face_test(int n, int m) {
+  const unsigned i = static_cast<unsigned>(n - detail::kWideMinVertices);
+  const unsigned j = static_cast<unsigned>(m - detail::kWideMinVertices);
+  return i < detail::kWideCounts && j < detail::kWideCounts ? kOneLaneTests[i * detail::kWideCounts + j] : nullptr;
+}
 
 #if defined(KERF_WIDE_FACE_TEST)
 
@@ -106,5 +157,12 @@ const bool wide_face_tests_ready = [] {
 
 #undef KERF_AVX512
 #endif  // KERF_WIDE_FACE_TEST
+
+const char* wide_face_test_path() {
+#if defined(KERF_WIDE_FACE_TEST)
+  if (wide_face_tests_ready) return "AVX-512 lanes";
+#endif
+  return "scalar path only";
+}
 
 }  // namespace kerf

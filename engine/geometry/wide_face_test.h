@@ -57,6 +57,37 @@ class ScalarPathOnly {
   WideFaceTest saved_[detail::kWideCounts][detail::kWideCounts];
 };
 
+// The same test face by face with std::fma: the lanes' arithmetic to the bit (a lane past a
+// polygon's last face repeats one of its faces, which changes no verdict), on any CPU, and
+// some times slower than the scalar path, so compute_overlap never uses it unasked. It is how
+// the lanes' verdicts and compute_overlap's branch that takes a wide verdict are tested on a
+// CPU without AVX-512. Null for a count outside 3 to 8, as wide_face_test.
+WideFaceTest one_lane_at_a_time_face_test(int n, int m);
+
+// For tests: while one lives, compute_overlap takes one_lane_at_a_time_face_test where it
+// would take the lanes, on any CPU.
+class OneLaneAtATimeForTheLanes {
+ public:
+  OneLaneAtATimeForTheLanes() {
+    std::memcpy(saved_, detail::wide_face_tests, sizeof saved_);
+    for (int i = 0; i < detail::kWideCounts; ++i) {
+      for (int j = 0; j < detail::kWideCounts; ++j) {
+        detail::wide_face_tests[i][j] =
+            one_lane_at_a_time_face_test(i + detail::kWideMinVertices, j + detail::kWideMinVertices);
+      }
+    }
+  }
+  ~OneLaneAtATimeForTheLanes() { std::memcpy(detail::wide_face_tests, saved_, sizeof saved_); }
+  OneLaneAtATimeForTheLanes(const OneLaneAtATimeForTheLanes&) = delete;
+  OneLaneAtATimeForTheLanes& operator=(const OneLaneAtATimeForTheLanes&) = delete;
+
+ private:
+  WideFaceTest saved_[detail::kWideCounts][detail::kWideCounts];
+};
+
+// Which test start-up chose on this CPU, for the logs: "AVX-512 lanes" or "scalar path only".
+const char* wide_face_test_path();
+
 // The test for polygons of n and m vertices, or null: no AVX-512 here, or a count above 8.
 inline WideFaceTest wide_face_test(int n, int m) {
   const unsigned i = static_cast<unsigned>(n - detail::kWideMinVertices);

@@ -23,8 +23,11 @@ bool this_cpu_has_the_wide_test() {
 #endif
 }
 
-FaceTestVerdict verdict(const ConvexPolygon& a, const ConvexPolygon& b) {
-  const WideFaceTest test = wide_face_test(a.size(), b.size());
+// The lanes (start-up's table) or the same test one lane at a time (any CPU).
+using TestOf = WideFaceTest (*)(int n, int m);
+
+FaceTestVerdict verdict(const ConvexPolygon& a, const ConvexPolygon& b, TestOf test_of = wide_face_test) {
+  const WideFaceTest test = test_of(a.size(), b.size());
   const PlacedPolygon pa = PlacedPolygon::from(a), pb = PlacedPolygon::from(b);
   return test(a.vertices().data(), b.vertices().data(), wide_face_margin(pa.box, pb.box));
 }
@@ -49,10 +52,20 @@ TEST(WideFaceTest, IsThereForThreeToEightVerticesOnACpuWithAvx512) {
   }
 }
 
+TEST(WideFaceTest, OneLaneAtATimeIsThereForThreeToEightVerticesOnAnyCpu) {
+  for (int n = 3; n <= kMaxWide; ++n) {
+    for (int m = 3; m <= kMaxWide; ++m) EXPECT_NE(one_lane_at_a_time_face_test(n, m), nullptr) << n << " " << m;
+  }
+  for (const int other : {0, 2, kMaxWide + 1, kMaxPolygonVertices}) {
+    EXPECT_EQ(one_lane_at_a_time_face_test(other, 4), nullptr) << other;
+    EXPECT_EQ(one_lane_at_a_time_face_test(4, other), nullptr) << other;
+  }
+  EXPECT_STREQ(wide_face_test_path(), this_cpu_has_the_wide_test() ? "AVX-512 lanes" : "scalar path only");
+}
+
 // Random pairs of 3- to 8-gons, near each other or pressed together: each verdict is the scalar
 // test's, and kUnsure comes only from pairs within rounding of touching.
-TEST(WideFaceTest, VerdictsAreTheScalarTestsAndUnsureOnlyWithinRounding) {
-  if (!this_cpu_has_the_wide_test()) GTEST_SKIP() << "no AVX-512 here";
+void expect_verdicts_of_the_scalar_tests(TestOf test_of) {
   std::mt19937_64 rng(31);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   int apart = 0, crossing = 0, unsure = 0;
@@ -68,7 +81,7 @@ TEST(WideFaceTest, VerdictsAreTheScalarTestsAndUnsureOnlyWithinRounding) {
       ++near_contact;
     }
     const bool scalar_apart = separated_on_any_face_axis(a.vertices(), b.vertices());
-    switch (verdict(a, b)) {
+    switch (verdict(a, b, test_of)) {
       case FaceTestVerdict::kApart:
         ++apart;
         EXPECT_TRUE(scalar_apart) << "trial " << trial;
@@ -95,7 +108,7 @@ TEST(WideFaceTest, VerdictsAreTheScalarTestsAndUnsureOnlyWithinRounding) {
         break;
       }
     }
-    if (HasFailure()) FAIL() << "trial " << trial;
+    if (::testing::Test::HasFailure()) FAIL() << "trial " << trial;
   }
   EXPECT_GT(apart, 3000);
   EXPECT_GT(crossing, 3000);
@@ -105,10 +118,39 @@ TEST(WideFaceTest, VerdictsAreTheScalarTestsAndUnsureOnlyWithinRounding) {
   EXPECT_LE(unsure, near_contact + 2);
 }
 
+TEST(WideFaceTest, VerdictsAreTheScalarTestsAndUnsureOnlyWithinRounding) {
+  if (!this_cpu_has_the_wide_test()) GTEST_SKIP() << "no AVX-512 here (the one-lane test below runs)";
+  expect_verdicts_of_the_scalar_tests(wide_face_test);
+}
+
+TEST(WideFaceTest, OneLaneAtATimeVerdictsAreTheScalarTestsAndUnsureOnlyWithinRounding) {
+  expect_verdicts_of_the_scalar_tests(one_lane_at_a_time_face_test);
+}
+
+// The lanes compute what the one-lane test does: the same verdict on every pair, near contact
+// included (where the fused operations' rounding decides).
+TEST(WideFaceTest, LanesGiveTheOneLaneVerdicts) {
+  if (!this_cpu_has_the_wide_test()) GTEST_SKIP() << "no AVX-512 here";
+  std::mt19937_64 rng(33);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 20000; ++trial) {
+    ConvexPolygon a = testing::random_convex_polygon(rng, {0, 0}, 1.0, kMaxWide);
+    ConvexPolygon b = testing::random_convex_polygon(rng, {2.0 * u(rng), 2.0 * u(rng)}, 1.0, kMaxWide);
+    if (trial % 4 == 0) {
+      const testing::PolygonPair pressed = testing::corners_pressed(rng, 2e-16 * u(rng));
+      if (pressed.a.size() > kMaxWide || pressed.b.size() > kMaxWide) continue;
+      a = pressed.a, b = pressed.b;
+    }
+    ASSERT_EQ(verdict(a, b), verdict(a, b, one_lane_at_a_time_face_test)) << "trial " << trial;
+  }
+}
+
 // Along a face, from a gap to an overlap, through every ulp near contact: the verdict never
 // contradicts the geometry, and is sure again a little way off.
-TEST(WideFaceTest, NearContactIsLeftToTheScalarPath) {
-  if (!this_cpu_has_the_wide_test()) GTEST_SKIP() << "no AVX-512 here";
+void expect_near_contact_left_to_the_scalar_path(TestOf test_of) {
+  const auto verdict = [test_of](const ConvexPolygon& a, const ConvexPolygon& b) {
+    return kerf::verdict(a, b, test_of);
+  };
   const ConvexPolygon square = testing::square({0, 0}, 2);
   const ConvexPolygon hexagon = regular_polygon(6, 1.0, {0, 0});  // a vertex at (1, 0)
   for (const double gap : {1e-6, 1e-12}) {
@@ -128,10 +170,22 @@ TEST(WideFaceTest, NearContactIsLeftToTheScalarPath) {
   EXPECT_EQ(verdict(small_square, small_hexagon.translated({-1e-9 * s, 0})), FaceTestVerdict::kCrossing);
 }
 
+TEST(WideFaceTest, NearContactIsLeftToTheScalarPath) {
+  if (!this_cpu_has_the_wide_test()) GTEST_SKIP() << "no AVX-512 here (the one-lane test below runs)";
+  expect_near_contact_left_to_the_scalar_path(wide_face_test);
+}
+
+TEST(WideFaceTest, OneLaneAtATimeLeavesNearContactToTheScalarPath) {
+  expect_near_contact_left_to_the_scalar_path(one_lane_at_a_time_face_test);
+}
+
 // compute_overlap gives the same, to the bit, with the wide test and without it: on random
 // pairs of every size, pairs of very different size, corners pressed to an ulp, the degenerate
 // cases, and polygons past eight vertices (which only the scalar path takes).
-TEST(WideFaceTest, ComputeOverlapIsTheSameWithAndWithoutIt) {
+// `wide`: the table compute_overlap finds while the pairs are settled (start-up's, or the
+// one-lane test's). Returns how many pairs the wide verdict settled without the clip.
+template <class Wide>
+int expect_compute_overlap_the_same_with_and_without() {
   std::mt19937_64 rng(32);
   std::vector<testing::PolygonPair> pairs;
   for (int k = 0; k < 3000; ++k) pairs.push_back(testing::random_nearby_pair(rng));
@@ -149,7 +203,11 @@ TEST(WideFaceTest, ComputeOverlapIsTheSameWithAndWithoutIt) {
   int settled_wide = 0;
   for (size_t k = 0; k < pairs.size(); ++k) {
     const PlacedPolygon a = PlacedPolygon::from(pairs[k].a), b = PlacedPolygon::from(pairs[k].b);
-    const Overlap with = compute_overlap(a, b);
+    Overlap with;
+    {
+      [[maybe_unused]] const Wide wide;
+      with = compute_overlap(a, b);
+    }
     Overlap without;
     {
       const ScalarPathOnly scalar;
@@ -157,11 +215,30 @@ TEST(WideFaceTest, ComputeOverlapIsTheSameWithAndWithoutIt) {
     }
     expect_same_overlap(with, without);
     settled_wide += with.stage != without.stage;
-    if (HasFailure()) FAIL() << "pair " << k;
+    if (::testing::Test::HasFailure()) {
+      ADD_FAILURE() << "pair " << k;
+      break;
+    }
   }
+  return settled_wide;
+}
+
+struct StartUpTable {};  // the table as start-up left it
+
+TEST(WideFaceTest, ComputeOverlapIsTheSameWithAndWithoutIt) {
+  const int settled_wide = expect_compute_overlap_the_same_with_and_without<StartUpTable>();
   if (this_cpu_has_the_wide_test()) {
     EXPECT_GT(settled_wide, 100);  // the clip skipped, for pairs the centre line misses
+  } else {
+    EXPECT_EQ(settled_wide, 0);  // no wide test here: the scalar path alone, both times
   }
+}
+
+// compute_overlap's branch that takes a wide verdict, on any CPU: with the one-lane test in the
+// lanes' place, the same answers to the bit as the scalar path alone.
+TEST(WideFaceTest, ComputeOverlapIsTheSameWithTheOneLaneTestInTheLanesPlace) {
+  const int settled_wide = expect_compute_overlap_the_same_with_and_without<OneLaneAtATimeForTheLanes>();
+  EXPECT_GT(settled_wide, 100);
 }
 
 }  // namespace
