@@ -166,6 +166,25 @@ def test_resume_from_a_record_is_bit_identical(kerf_sim, tmp_path):
     # The physics of a resumed run is the record's: changing it is refused.
     refused = kerf_sim("run", "--resume", str(part), "--set", "wire.speed_m_per_s=30", check=False)
     assert refused.returncode == 2 and "only run.* and output.*" in refused.stderr
+    # It starts at the checkpoint, not at t = 0: asked to end before it, it takes no step and
+    # reports the checkpoint's time and steps (a run from the start would stop at 1 us).
+    part_result = run_json_of_record(part)
+    early = json.loads(kerf_sim("run", "--resume", str(part), "--set", "run.sim_time_s=1e-6", "--json").stdout)
+    assert early["steps"] == part_result["steps"] > 0
+    assert early["sim_time_s"] == part_result["sim_time_s"] >= 4e-6
+
+
+def run_json_of_record(record):
+    """The result a run record holds (h5py, python3-h5py)."""
+    import h5py
+    with h5py.File(record, "r") as f:
+        return {k: (v.item() if hasattr(v, "item") else v) for k, v in f["result"].attrs.items()}
+
+
+def checkpoint_time(record):
+    import h5py
+    with h5py.File(record, "r") as f:
+        return float(f["checkpoint"].attrs["t"])
 
 
 def test_a_killed_run_goes_on_from_its_last_periodic_checkpoint(tmp_path):
@@ -189,3 +208,56 @@ def test_a_killed_run_goes_on_from_its_last_periodic_checkpoint(tmp_path):
     straight = subprocess.run([binary, "run", str(SCENES / "fluid_only.json"), *sets, "--json"],
                               capture_output=True, text=True, check=True)
     assert json.loads(resumed.stdout)["state_digest"] == json.loads(straight.stdout)["state_digest"]
+    # The periodic checkpoint was mid-run, and the resume went on from it: asked to end at once,
+    # it ends at the checkpoint's time with its steps, not at t = 0.
+    # (A run from t = 0 asked for 1e-12 s would end after one step, near 1e-11 s.)
+    early = json.loads(subprocess.run([binary, "run", "--resume", str(part), "--set", "run.sim_time_s=1e-12",
+                                       "--json"], capture_output=True, text=True, check=True).stdout)
+    assert 1e-6 < early["sim_time_s"] < 1.5e-4 and early["steps"] > 1000, early
+
+
+# The stop criteria besides run.sim_time_s (docs/engine.md, kerf-sim run): each ends the run
+# by its own measure, long before the simulated time it was given.
+def test_a_run_stops_at_its_wall_time_limit(kerf_sim):
+    r = run_json(kerf_sim, "fluid_only.json", "run.sim_time_s=1", "run.wall_time_limit_s=1.5")
+    assert r["stop_reason"] == "wall_time_limit"
+    assert 1.5 <= r["wall_s"] < 3.0, r["wall_s"]  # checked every 256 steps
+    assert 0 < r["sim_time_s"] < 1
+
+
+def test_a_run_stops_at_its_target_relative_error(kerf_sim):
+    r = run_json(kerf_sim, "fracture_only.json", "wire.speed_m_per_s=20", "run.sim_time_s=1e-2",
+                 "run.target_rel_error=0.7", "output.progress_interval_s=0.1", "run.wall_time_limit_s=300")
+    assert r["stop_reason"] == "target_rel_error", r["stop_reason"]
+    assert 0 < r["removal_rate_relative_error"] <= 0.7
+    assert r["removal_rate_stderr_m_per_s"] <= 0.7 * r["removal_rate_m_per_s"]
+    assert r["sim_time_s"] < 1e-3
+
+
+def test_ctrl_c_ends_a_run_cleanly_with_a_record_that_resumes(tmp_path):
+    """A real SIGINT: kerf-sim stops at once, exits 0 with stop_reason "interrupted", and the
+    record it writes goes on from where it stopped."""
+    import os
+    import signal
+    import subprocess
+    import time
+    binary = os.environ["KERF_SIM"]
+    record = tmp_path / "stopped.h5"
+    run = subprocess.Popen([binary, "run", str(SCENES / "fluid_only.json"), "--set", "run.sim_time_s=1",
+                            "--out", str(record), "--json"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    time.sleep(1.5)
+    assert run.poll() is None, "the run ended before Ctrl-C"
+    run.send_signal(signal.SIGINT)
+    out, err = run.communicate(timeout=60)
+    assert run.returncode == 0, err
+    stopped = json.loads(out)
+    assert stopped["stop_reason"] == "interrupted" and 0 < stopped["sim_time_s"] < 1
+    assert checkpoint_time(record) == stopped["sim_time_s"]
+    more = stopped["sim_time_s"] + 2e-7
+    resumed = subprocess.run([binary, "run", "--resume", str(record), "--set", f"run.sim_time_s={more}", "--json"],
+                             capture_output=True, text=True, timeout=600)
+    assert resumed.returncode == 0, resumed.stderr
+    r = json.loads(resumed.stdout)
+    assert r["stop_reason"] == "sim_time" and r["sim_time_s"] >= more
+    assert r["steps"] > stopped["steps"]
+    assert r["wall_s"] < stopped["wall_s"]  # only the last 0.2 us, not the run again
