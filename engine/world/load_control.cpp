@@ -11,11 +11,17 @@ LoadControl::LoadControl(const std::vector<BodySpec>& bodies, int n) {
   }
 }
 
-void LoadControl::add_forces(std::span<const double> /*q*/, std::span<const double> v,
-                             std::span<double> force, double dt, EnergyLedger& ledger) const {
+void LoadControl::add_forces(std::span<double> force) const {
+  for (const Load& l : loads_) force[l.dof] += l.force;
+}
+
+void LoadControl::begin_step(std::span<const double> q) {
+  for (Load& l : loads_) l.q_before = q[l.dof];
+}
+
+void LoadControl::tally_work(std::span<const double> q, EnergyLedger& ledger) const {
   for (const Load& l : loads_) {
-    force[l.dof] += l.force;
-    const double work = l.force * v[l.dof] * dt;
+    const double work = l.force * (q[l.dof] - l.q_before);
     ledger.work_loads += work;
     ledger.throughput += std::abs(work);
     ledger.work_in_magnitude += std::abs(work);

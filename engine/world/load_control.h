@@ -14,13 +14,18 @@ namespace kerf {
 class LoadControl {
  public:
   LoadControl(const std::vector<BodySpec>& bodies, int n);
-  void add_forces(std::span<const double> q, std::span<const double> v, std::span<double> force,
-                  double dt, EnergyLedger& ledger) const;
+  void add_forces(std::span<double> force) const;
+  // The work of a step: the load times the path its dof made, exactly (a constant force's
+  // work is F dq, whatever the integrator), from the positions before the step (note them
+  // with begin_step) to those after it.
+  void begin_step(std::span<const double> q);
+  void tally_work(std::span<const double> q, EnergyLedger& ledger) const;
 
  private:
   struct Load {
     size_t dof;    // index into q, v, force
     double force;  // N, along +axis
+    double q_before = 0.0;  // the dof's position at the start of the step
   };
   std::vector<Load> loads_;
 };

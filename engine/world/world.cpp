@@ -280,6 +280,7 @@ class PhaseClock {
 void World::step() {
   const double dt = time_step_.dt;
   PhaseClock clock(options_.profile);
+  if (modules_->load_control) modules_->load_control->begin_step(q_);
   integrator_->predict(dt, q_, v_);
   update_rotated_shapes();
   clock.mark(profile_.integrate);
@@ -292,6 +293,8 @@ void World::step() {
   clock.mark(forces);
   profile_.other_forces += forces - (profile_inside_forces() - inside_before);
   integrator_->correct(dt, a_, q_, v_);
+  // Before the wrap: the load's path is the unwrapped one.
+  if (modules_->load_control) modules_->load_control->tally_work(q_, ledger_);
   if (options_.window.periodic()) {
     threads_->for_chunks(movers_.size(), kBodiesPerChunk, [this](size_t begin, size_t end) {
       for (size_t m = begin; m < end; ++m) q_[movers_[m]] = options_.window.wrap(q_[movers_[m]]);
@@ -421,7 +424,7 @@ void World::compute_forces() {
     compute_contact_forces<false>();
   }
   clock.mark(profile_.contacts);
-  if (modules_->load_control) modules_->load_control->add_forces(q_, v_, force_, time_step_.dt, ledger_);
+  if (modules_->load_control) modules_->load_control->add_forces(force_);
   if (!modules_->physics.empty()) {
     const ModuleContext context{n_, q_, v_, &specs_, &rotated_box_, time_};
     for (size_t k = 0; k < modules_->physics.size(); ++k) {

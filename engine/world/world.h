@@ -274,7 +274,6 @@ class World {
   static double release_contact(ContactPair& p);
   template <bool kPeriodic>
   void compute_contact_forces();
-  void apply_load_control();
   void tally_prescribed_work();
   void update_rotated_shapes();
   // The integrator's loops (and the accelerations') split by the movers of each thread's

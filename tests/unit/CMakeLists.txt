@@ -40,6 +40,7 @@ kerf_unit_test(test_world
   world/corner_impact_test.cpp
   world/dense_squares_test.cpp
   world/determinism_test.cpp
+  world/ledger_terms_test.cpp
   world/flat_impact_test.cpp
   world/impact_closed_form_test.cpp
   world/grain_events_test.cpp
