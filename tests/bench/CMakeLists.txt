@@ -14,3 +14,15 @@ target_link_libraries(kerf-dense-squares-data PRIVATE kerf_engine)
 add_test(NAME bench.peer_lammps_smoke
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/peer_lammps.sh --smoke --build ${CMAKE_BINARY_DIR})
 set_tests_properties(bench.peer_lammps_smoke PROPERTIES TIMEOUT 120)
+
+# Smoke runs of the two benchmark programs: every Google Benchmark once, briefly, and the
+# service benchmark at its tiny size. They show that each runs and prints its counters; no
+# timing is asserted (speed is measured by hand, on a quiet machine).
+add_test(NAME bench.kerf_bench_smoke
+         COMMAND bash -c "set -o pipefail; \"$0\" --benchmark_min_time=0.001 | tee /dev/stderr | grep body_steps_per_second > /dev/null"
+                 $<TARGET_FILE:kerf-bench>)
+set_tests_properties(bench.kerf_bench_smoke PROPERTIES TIMEOUT 300)
+add_test(NAME bench.service_bench_smoke
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/service_bench.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} --smoke)
+set_tests_properties(bench.service_bench_smoke PROPERTIES TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION "\"per_watcher_kib\"")

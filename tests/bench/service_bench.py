@@ -1,6 +1,6 @@
 """The service benchmark: run by hand, not by ctest, on a quiet machine.
 
-    /usr/bin/python3 tests/bench/service_bench.py build/release/bin [--out FILE]
+    /usr/bin/python3 tests/bench/service_bench.py build/release/bin [--out FILE] [--smoke]
 
 It starts a real kerf-server on loopback (one worker) and measures, from a Python client:
   1. submit-to-answer latency of a cache hit (1000 submits of a scene already in the store),
@@ -12,6 +12,8 @@ It starts a real kerf-server on loopback (one worker) and measures, from a Pytho
   4. a remote worker's overhead: a second server that runs nothing itself (--workers 0) and one
      kerf-worker on the same machine, the same scene alternately by kerf-sim and through the
      worker, 5 times each, medians (the record's upload and the lease poll included).
+--smoke runs each part once at a tiny size (20 cache hits, 1 run each way, 5 watchers for a
+second), for CI: it shows that the benchmark runs and prints its counters, and times nothing.
 Uses Debian's /usr/bin/python3 (grpcio, protobuf).
 """
 import argparse
@@ -62,24 +64,30 @@ def wait_done(stub, job_id):
     return stub.GetResult(service_pb2.GetResultRequest(job_id=job_id)).result
 
 
-def cache_hit_latency(stub):
+# How much of each part: the measurement by hand, or CI's smoke run.
+SIZES = {"full": {"hits": 1000, "repeats": 5, "watchers": 100, "watch_s": 2.0, "stalled_s": 4.0},
+         "smoke": {"hits": 20, "repeats": 1, "watchers": 5, "watch_s": 0.2, "stalled_s": 0.2}}
+
+
+def cache_hit_latency(stub, size):
     request = service_pb2.SubmitRequest(scene=scene("fluid_only.json"), overrides=["run.sim_time_s=2e-7"])
     wait_done(stub, stub.Submit(request).job_id)
-    for _ in range(50):  # warm the channel
+    for _ in range(min(50, size["hits"])):  # warm the channel
         stub.Submit(request)
     times = []
-    for _ in range(1000):
+    for _ in range(size["hits"]):
         t = time.perf_counter()
         job = stub.Submit(request)
         times.append((time.perf_counter() - t) * 1e3)
         assert job.cached
     times.sort()
-    return {"p50_ms": times[499], "p99_ms": times[989], "max_ms": times[-1]}
+    n = len(times)
+    return {"p50_ms": times[n // 2], "p99_ms": times[min(n - 1, (99 * n) // 100)], "max_ms": times[-1]}
 
 
-def overhead(stub, bin_dir, work, sets):
+def overhead(stub, bin_dir, work, sets, size):
     sim, served, end_to_end = [], [], []
-    for k in range(5):
+    for k in range(size["repeats"]):
         out = subprocess.run([os.path.join(bin_dir, "kerf-sim"), "run", os.path.join(SCENES, "fluid_only.json"),
                               "--json", "--out", os.path.join(work, f"sim{k}.h5")] +
                              sum((["--set", s] for s in sets), []), capture_output=True, text=True, check=True)
@@ -95,7 +103,7 @@ def overhead(stub, bin_dir, work, sets):
             "engine_overhead": m_served / m_sim - 1.0, "end_to_end_overhead": m_e2e / m_sim - 1.0}
 
 
-def remote_overhead(bin_dir, work, sets):
+def remote_overhead(bin_dir, work, sets, size):
     remote_work = os.path.join(work, "remote")
     os.makedirs(remote_work)
     server, address = start_server(bin_dir, remote_work, workers=0)
@@ -104,7 +112,7 @@ def remote_overhead(bin_dir, work, sets):
     try:
         worker.stdout.readline()
         stub = service_pb2_grpc.JobServiceStub(grpc.insecure_channel(address))
-        report = overhead(stub, bin_dir, remote_work, sets)
+        report = overhead(stub, bin_dir, remote_work, sets, size)
         return {"kerf_sim_wall_s": report["kerf_sim_wall_s"], "worker_engine_wall_s": report["server_engine_wall_s"],
                 "worker_submit_to_result_s": report["server_submit_to_result_s"],
                 "engine_overhead": report["engine_overhead"], "end_to_end_overhead": report["end_to_end_overhead"]}
@@ -115,25 +123,27 @@ def remote_overhead(bin_dir, work, sets):
         server.wait(timeout=30)
 
 
-def watcher_memory(stub, pid):
+def watcher_memory(stub, pid, size):
     request = service_pb2.SubmitRequest(scene=scene("fluid_only.json"), overrides=["run.sim_time_s=2e-4",
                                         "output.progress_interval_s=0.1"], skip_cache=True, snapshot_interval_s=2e-8)
     before = rss_kib(pid)
     job = stub.Submit(request)  # about 5 s of wall time, a snapshot every 20 ns of it
     time.sleep(1.0)
     alone = rss_kib(pid)
-    calls = [stub.Watch(service_pb2.WatchRequest(job_id=job.job_id)) for _ in range(100)]
+    watchers = size["watchers"]
+    calls = [stub.Watch(service_pb2.WatchRequest(job_id=job.job_id)) for _ in range(watchers)]
     for call in calls:
         next(call)  # the stream is open; from now on nobody reads it
-    time.sleep(2.0)
+    time.sleep(size["watch_s"])
     with_watchers = rss_kib(pid)
-    time.sleep(4.0)  # the job goes on publishing progress and snapshots nobody reads
+    time.sleep(size["stalled_s"])  # the job goes on publishing progress and snapshots nobody reads
     later = rss_kib(pid)
     stub.Cancel(service_pb2.CancelRequest(job_id=job.job_id))
     for call in calls:
         call.cancel()
-    return {"rss_idle_kib": before, "rss_one_job_kib": alone, "rss_100_stalled_watchers_kib": with_watchers,
-            "rss_4_s_later_kib": later, "per_watcher_kib": (with_watchers - alone) / 100.0,
+    return {"rss_idle_kib": before, "rss_one_job_kib": alone, "stalled_watchers": watchers,
+            "rss_stalled_watchers_kib": with_watchers, "stalled_s": size["stalled_s"],
+            "rss_stalled_later_kib": later, "per_watcher_kib": (with_watchers - alone) / watchers,
             "growth_while_stalled_kib": later - with_watchers}
 
 
@@ -141,15 +151,18 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("bin_dir")
     parser.add_argument("--out")
+    parser.add_argument("--smoke", action="store_true", help="each part once at a tiny size (CI)")
     args = parser.parse_args()
+    size = SIZES["smoke" if args.smoke else "full"]
+    sets = ["run.sim_time_s=1e-6" if args.smoke else "run.sim_time_s=1e-4"]
     with tempfile.TemporaryDirectory() as work:
         proc, address = start_server(args.bin_dir, work)
         try:
             stub = service_pb2_grpc.JobServiceStub(grpc.insecure_channel(address))
-            report = {"cache_hit": cache_hit_latency(stub),
-                      "overhead": overhead(stub, args.bin_dir, work, ["run.sim_time_s=1e-4"]),
-                      "memory": watcher_memory(stub, proc.pid),
-                      "remote_worker": remote_overhead(args.bin_dir, work, ["run.sim_time_s=1e-4"])}
+            report = {"cache_hit": cache_hit_latency(stub, size),
+                      "overhead": overhead(stub, args.bin_dir, work, sets, size),
+                      "memory": watcher_memory(stub, proc.pid, size),
+                      "remote_worker": remote_overhead(args.bin_dir, work, sets, size)}
         finally:
             proc.terminate()
             proc.wait(timeout=30)
