@@ -4,7 +4,7 @@ add_library(kerf_engine STATIC
   geometry/convex_clip.cpp
   geometry/sutherland_hodgman.cpp
   geometry/separating_axis.cpp
-  geometry/wide_face_test.cpp
+  geometry/face_lanes.cpp
   geometry/overlap.cpp
   contact/material.cpp
   contact/pair_parameters.cpp

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "cli/commands.h"
-#include "geometry/wide_face_test.h"
+#include "geometry/face_lanes.h"
 #include "run/model_version.h"
 
 namespace {

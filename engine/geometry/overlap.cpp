@@ -5,7 +5,7 @@
 #include "geometry/convex_clip.h"
 #include "geometry/separating_axis.h"
 #include "geometry/sutherland_hodgman.h"
-#include "geometry/wide_face_test.h"
+#include "geometry/face_lanes.h"
 
 namespace kerf {
 
@@ -121,7 +121,7 @@ Overlap apart_by(OverlapStage stage) {
       face_test != nullptr ? face_test(va.data(), vb.data(), wide_face_margin(a.box, b.box)) : FaceTestVerdict::kUnsure;
   if (verdict == FaceTestVerdict::kApart) return apart_by(OverlapStage::kSeparatingAxis);
   // A pair that crosses every face cannot be apart along the centre line either (see
-  // wide_face_test.h): straight to the clip.
+  // face_lanes.h): straight to the clip.
   if (verdict == FaceTestVerdict::kCrossing) return clipped_overlap(a, b);
   return centre_line_then_clip(a, b);
 }

@@ -4,7 +4,7 @@
 // overlaps are ~1e-11 m deep on grains of ~1e-5 m, and coordinates of ~1e-4 m would lose
 // that to rounding before any formula here ran.
 //
-// Pipeline: bounding boxes -> every face of both polygons at once (wide_face_test.h, on a CPU
+// Pipeline: bounding boxes -> every face of both polygons at once (face_lanes.h, on a CPU
 // with AVX-512 and for up to 8 vertices), or else and within its band of rounding the
 // separating axis through the centres -> clip (the smaller polygon by the larger) -> area and
 // centroid of the overlap -> contact normal. The result is never NaN: a pair without a usable

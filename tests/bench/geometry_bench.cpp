@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "geometry/overlap.h"
-#include "geometry/wide_face_test.h"
+#include "geometry/face_lanes.h"
 
 namespace kerf {
 namespace {

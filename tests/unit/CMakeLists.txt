@@ -16,7 +16,7 @@ kerf_unit_test(test_geometry
   geometry/overlap_property_test.cpp
   geometry/convex_clip_test.cpp
   geometry/separation_memory_test.cpp
-  geometry/wide_face_test_test.cpp
+  geometry/face_lanes_test.cpp
 )
 kerf_unit_test(test_util
   util/fnv1a_test.cpp

@@ -1,4 +1,4 @@
-#include "geometry/wide_face_test.h"
+#include "geometry/face_lanes.h"
 
 #include <array>
 #include <cmath>

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "geometry/separating_axis.h"
-#include "geometry/wide_face_test.h"
+#include "geometry/face_lanes.h"
 #include "polygon_fixtures.h"
 
 namespace kerf {
@@ -41,7 +41,7 @@ void expect_same_overlap(const Overlap& with, const Overlap& without) {
   }
 }
 
-TEST(WideFaceTest, IsThereForThreeToEightVerticesOnACpuWithAvx512) {
+TEST(FaceLanes, IsThereForThreeToEightVerticesOnACpuWithAvx512) {
   if (!this_cpu_has_the_wide_test()) GTEST_SKIP() << "no AVX-512 here: the scalar path runs alone";
   for (int n = 3; n <= kMaxWide; ++n) {
     for (int m = 3; m <= kMaxWide; ++m) EXPECT_NE(wide_face_test(n, m), nullptr) << n << " " << m;
@@ -52,7 +52,7 @@ TEST(WideFaceTest, IsThereForThreeToEightVerticesOnACpuWithAvx512) {
   }
 }
 
-TEST(WideFaceTest, OneLaneAtATimeIsThereForThreeToEightVerticesOnAnyCpu) {
+TEST(FaceLanes, OneLaneAtATimeIsThereForThreeToEightVerticesOnAnyCpu) {
   for (int n = 3; n <= kMaxWide; ++n) {
     for (int m = 3; m <= kMaxWide; ++m) EXPECT_NE(one_lane_at_a_time_face_test(n, m), nullptr) << n << " " << m;
   }
@@ -118,18 +118,18 @@ void expect_verdicts_of_the_scalar_tests(TestOf test_of) {
   EXPECT_LE(unsure, near_contact + 2);
 }
 
-TEST(WideFaceTest, VerdictsAreTheScalarTestsAndUnsureOnlyWithinRounding) {
+TEST(FaceLanes, VerdictsAreTheScalarTestsAndUnsureOnlyWithinRounding) {
   if (!this_cpu_has_the_wide_test()) GTEST_SKIP() << "no AVX-512 here (the one-lane test below runs)";
   expect_verdicts_of_the_scalar_tests(wide_face_test);
 }
 
-TEST(WideFaceTest, OneLaneAtATimeVerdictsAreTheScalarTestsAndUnsureOnlyWithinRounding) {
+TEST(FaceLanes, OneLaneAtATimeVerdictsAreTheScalarTestsAndUnsureOnlyWithinRounding) {
   expect_verdicts_of_the_scalar_tests(one_lane_at_a_time_face_test);
 }
 
 // The lanes compute what the one-lane test does: the same verdict on every pair, near contact
 // included (where the fused operations' rounding decides).
-TEST(WideFaceTest, LanesGiveTheOneLaneVerdicts) {
+TEST(FaceLanes, LanesGiveTheOneLaneVerdicts) {
   if (!this_cpu_has_the_wide_test()) GTEST_SKIP() << "no AVX-512 here";
   std::mt19937_64 rng(33);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -170,12 +170,12 @@ void expect_near_contact_left_to_the_scalar_path(TestOf test_of) {
   EXPECT_EQ(verdict(small_square, small_hexagon.translated({-1e-9 * s, 0})), FaceTestVerdict::kCrossing);
 }
 
-TEST(WideFaceTest, NearContactIsLeftToTheScalarPath) {
+TEST(FaceLanes, NearContactIsLeftToTheScalarPath) {
   if (!this_cpu_has_the_wide_test()) GTEST_SKIP() << "no AVX-512 here (the one-lane test below runs)";
   expect_near_contact_left_to_the_scalar_path(wide_face_test);
 }
 
-TEST(WideFaceTest, OneLaneAtATimeLeavesNearContactToTheScalarPath) {
+TEST(FaceLanes, OneLaneAtATimeLeavesNearContactToTheScalarPath) {
   expect_near_contact_left_to_the_scalar_path(one_lane_at_a_time_face_test);
 }
 
@@ -225,7 +225,7 @@ int expect_compute_overlap_the_same_with_and_without() {
 
 struct StartUpTable {};  // the table as start-up left it
 
-TEST(WideFaceTest, ComputeOverlapIsTheSameWithAndWithoutIt) {
+TEST(FaceLanes, ComputeOverlapIsTheSameWithAndWithoutIt) {
   const int settled_wide = expect_compute_overlap_the_same_with_and_without<StartUpTable>();
   if (this_cpu_has_the_wide_test()) {
     EXPECT_GT(settled_wide, 100);  // the clip skipped, for pairs the centre line misses
@@ -236,7 +236,7 @@ TEST(WideFaceTest, ComputeOverlapIsTheSameWithAndWithoutIt) {
 
 // compute_overlap's branch that takes a wide verdict, on any CPU: with the one-lane test in the
 // lanes' place, the same answers to the bit as the scalar path alone.
-TEST(WideFaceTest, ComputeOverlapIsTheSameWithTheOneLaneTestInTheLanesPlace) {
+TEST(FaceLanes, ComputeOverlapIsTheSameWithTheOneLaneTestInTheLanesPlace) {
   const int settled_wide = expect_compute_overlap_the_same_with_and_without<OneLaneAtATimeForTheLanes>();
   EXPECT_GT(settled_wide, 100);
 }
