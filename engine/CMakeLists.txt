@@ -13,10 +13,6 @@ add_library(kerf_engine STATIC
   integrate/integrator.cpp
   integrate/gear5.cpp
   integrate/velocity_verlet.cpp
-  cases/impacts.cpp
-  cases/dense_squares.cpp
-  cases/shear_cell.cpp
-  cases/stress_cases.cpp
   world/broad_phase.cpp
   world/checkpoint_codec.cpp
   world/load_control.cpp
@@ -47,6 +43,17 @@ add_library(kerf_engine STATIC
 target_include_directories(kerf_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(kerf_engine PUBLIC kerf_options Threads::Threads)
+
+# Validation and benchmark cases (impacts, the shear cell, the dense stack, the stress table):
+# scenes built in code for kerf-sim's accuracy and stress reports, the tests and the
+# benchmarks. Not part of the engine a run or the server links.
+add_library(kerf_cases STATIC
+  cases/impacts.cpp
+  cases/dense_squares.cpp
+  cases/shear_cell.cpp
+  cases/stress_cases.cpp
+)
+target_link_libraries(kerf_cases PUBLIC kerf_engine)
 
 # The scene message (kerf.v1.Scene): reading, defaults, validation, canonical text. Kept out
 # of kerf_engine so that the physics core depends on no serialisation library.
@@ -80,7 +87,7 @@ target_link_libraries(kerf_run PUBLIC kerf_scene_spec kerf_io)
 
 add_executable(kerf-sim cli/kerf_sim.cpp cli/contact_demo.cpp cli/accuracy.cpp cli/plot.cpp
                cli/stress.cpp cli/run.cpp)
-target_link_libraries(kerf-sim PRIVATE kerf_run)
+target_link_libraries(kerf-sim PRIVATE kerf_run kerf_cases)
 # Plots come from the kerf Python package (cli/plot.h): an installed kerf-sim finds it under its
 # prefix (KERF_INSTALL_PYTHONDIR, set with the install rules in the top CMakeLists.txt), one in
 # a build tree through bin/kerf-python-path, which the top CMakeLists.txt writes.

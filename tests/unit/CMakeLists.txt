@@ -3,7 +3,7 @@ include(GoogleTest)
 # One test program per engine concern; ctest sees every test case by name.
 function(kerf_unit_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE kerf_engine GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE kerf_engine kerf_cases GTest::gtest GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
 endfunction()
 
