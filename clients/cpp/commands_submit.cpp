@@ -36,7 +36,7 @@ int run_submit(const Command& command) {
   set_unary_deadline(context);
   kerf::v1::Job job;
   if (const grpc::Status status = connection.stub->Submit(&context, request, &job); !status.ok()) {
-    return report_error(kVerb, status);
+    return report_refused(kVerb, status, context);
   }
 
   if (!options.watch) {

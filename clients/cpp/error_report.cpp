@@ -36,6 +36,14 @@ int report_error(std::string_view verb, const grpc::Status& status,
   return map(status.error_code());
 }
 
+int report_refused(std::string_view verb, const grpc::Status& status, const grpc::ClientContext& context) {
+  std::fprintf(stderr, "%s\n", error_line(verb, status).c_str());
+  std::string refusal;
+  const auto& trailers = context.GetServerTrailingMetadata();
+  if (const auto it = trailers.find("kerf-refusal"); it != trailers.end()) refusal.assign(it->second.data(), it->second.size());
+  return exit_code_for_refusal(status.error_code(), refusal);
+}
+
 int report_error(std::string_view verb, std::string_view message, ExitCode code) {
   std::fprintf(stderr, "%s\n", error_line(verb, message).c_str());
   return code;

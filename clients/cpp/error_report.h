@@ -4,6 +4,7 @@
 // log shows what failed and a test can match it.
 #pragma once
 
+#include <grpcpp/client_context.h>
 #include <grpcpp/support/status.h>
 
 #include <string>
@@ -21,6 +22,9 @@ std::string error_line(std::string_view verb, std::string_view message);
 // Prints the line on stderr and returns map(code).
 int report_error(std::string_view verb, const grpc::Status& status,
                  ExitCode (*map)(grpc::StatusCode) = exit_code_for);
+// Prints the line on stderr and returns exit_code_for_refusal(code, the call's kerf-refusal
+// trailer): for a Submit, whose refusals tell a full queue from a limit.
+int report_refused(std::string_view verb, const grpc::Status& status, const grpc::ClientContext& context);
 // Prints the line on stderr and returns `code`.
 int report_error(std::string_view verb, std::string_view message, ExitCode code);
 

@@ -14,6 +14,11 @@ ExitCode exit_code_for(grpc::StatusCode code) {
   }
 }
 
+ExitCode exit_code_for_refusal(grpc::StatusCode code, std::string_view refusal) {
+  if (code != grpc::StatusCode::RESOURCE_EXHAUSTED) return exit_code_for(code);
+  return refusal == "queue-full" ? kExitExhausted : kExitOverLimit;
+}
+
 ExitCode exit_code_for_finished_job_call(grpc::StatusCode code) {
   if (code == grpc::StatusCode::FAILED_PRECONDITION) return kExitNotFinished;
   return exit_code_for(code);

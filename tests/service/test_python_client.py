@@ -396,7 +396,7 @@ def test_python_m_kerf_speaks_like_the_cpp_cli(server, request, tmp_path):
     cases = [(py("submit", str(FLUID), "--set", "wire.speed_m_per_s=-3"), 2, "INVALID_ARGUMENT"),
              (py("result", "job-doesnotexist"), 3, "NOT_FOUND"),
              (run_module("kerf", "--server", "127.0.0.1:1", "list"), 4, "UNAVAILABLE"),
-             (py("submit", str(FLUID), "--set", "grains.count=3000", "--set", "window.length_um=5000"), 5,
+             (py("submit", str(FLUID), "--set", "grains.count=3000", "--set", "window.length_um=5000"), 8,
               "RESOURCE_EXHAUSTED"),
              (py("query", "--range", "seed=a:b"), 2, "--range")]
     for result, code, phrase in cases:

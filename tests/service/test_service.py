@@ -182,10 +182,10 @@ def test_bad_input_gets_its_code_and_message_and_the_server_keeps_serving(kerf, 
     cases.append((kerf(server, "submit", str(typo)), 2, ["speeed_m_per_s"]))
     cases.append((kerf(server, "result", "job-doesnotexist"), 3, ["NOT_FOUND", "job-doesnotexist"]))
     over = kerf(server, "submit", FLUID, "--set", "grains.count=3000", "--set", "window.length_um=5000")
-    cases.append((over, 5, ["RESOURCE_EXHAUSTED", "grains.count = 3000"]))
+    cases.append((over, 8, ["RESOURCE_EXHAUSTED", "grains.count = 3000"]))  # a limit: never passes
     huge = tmp_path / "huge.json"
     huge.write_text(json.dumps({"grains": {"grit": "F" * (2 << 20)}}))
-    cases.append((kerf(server, "submit", str(huge)), 5, ["RESOURCE_EXHAUSTED"]))
+    cases.append((kerf(server, "submit", str(huge)), 8, ["RESOURCE_EXHAUSTED"]))
     # The queue holds one job: with the worker busy and one waiting, the next is refused.
     blocker = submit(kerf, server, *LONG, "--set", "seed=51")
     wait_for_state(kerf, server, blocker["job_id"], {"RUNNING"})

@@ -3,8 +3,10 @@
 Same options, JSON shapes, one-line errors (`kerf: VERB: CODE: message` on stderr) and exit
 codes as clients/cpp (README there): 0 ok (for a job: it SUCCEEDED), 1 the job FAILED or was
 CANCELLED, 2 usage or INVALID_ARGUMENT, 3 NOT_FOUND, 4 unreachable (UNAVAILABLE, a deadline),
-5 RESOURCE_EXHAUSTED, 6 not finished (result or download of a queued or running job), 7 any
-other error. The server is --server, else $KERF_SERVER, else 127.0.0.1:50051.
+5 RESOURCE_EXHAUSTED with the queue full (the same request passes later), 6 not finished
+(result or download of a queued or running job), 7 any other error, 8 RESOURCE_EXHAUSTED over
+a limit of the server (it never passes as it is). The server is --server, else $KERF_SERVER,
+else 127.0.0.1:50051.
 """
 import argparse
 import csv
@@ -16,7 +18,7 @@ import time
 from kerf import errors
 
 EXIT_OK, EXIT_JOB_FAILED, EXIT_USAGE, EXIT_NOT_FOUND, EXIT_UNREACHABLE, EXIT_EXHAUSTED = 0, 1, 2, 3, 4, 5
-EXIT_NOT_FINISHED, EXIT_OTHER = 6, 7
+EXIT_NOT_FINISHED, EXIT_OTHER, EXIT_OVER_LIMIT = 6, 7, 8
 _BY_CODE = {"INVALID_ARGUMENT": EXIT_USAGE, "NOT_FOUND": EXIT_NOT_FOUND, "UNAVAILABLE": EXIT_UNREACHABLE,
             "DEADLINE_EXCEEDED": EXIT_UNREACHABLE, "RESOURCE_EXHAUSTED": EXIT_EXHAUSTED}
 # The query columns of the C++ CLI (clients/cpp/result_columns.cpp), in its order.
@@ -36,6 +38,8 @@ def exit_code(verb, error):
     name = error.code.name if error.code is not None else ""
     if isinstance(error, errors.JobNotFinished) or (name == "FAILED_PRECONDITION" and verb in FINISHED_JOB_VERBS):
         return EXIT_NOT_FINISHED
+    if name == "RESOURCE_EXHAUSTED" and getattr(error, "refusal", None) != "queue-full":
+        return EXIT_OVER_LIMIT  # over a limit (the trailer says so, or gRPC's message size): never passes
     return _BY_CODE.get(name, EXIT_OTHER)
 
 

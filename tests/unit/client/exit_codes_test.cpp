@@ -26,6 +26,16 @@ TEST(ExitCodes, FromStatusCodes) {
   }
 }
 
+// A full queue passes later (5); a request over a limit never does (8): the trailer says which,
+// and without one (gRPC's own message size limit) it is a limit.
+TEST(ExitCodes, ARefusalTellsAFullQueueFromALimit) {
+  EXPECT_EQ(exit_code_for_refusal(StatusCode::RESOURCE_EXHAUSTED, "queue-full"), 5);
+  EXPECT_EQ(exit_code_for_refusal(StatusCode::RESOURCE_EXHAUSTED, "over-limit"), 8);
+  EXPECT_EQ(exit_code_for_refusal(StatusCode::RESOURCE_EXHAUSTED, ""), 8);
+  EXPECT_EQ(exit_code_for_refusal(StatusCode::INVALID_ARGUMENT, "queue-full"), 2);
+  EXPECT_EQ(exit_code_for_refusal(StatusCode::UNAVAILABLE, ""), 4);
+}
+
 TEST(ExitCodes, CallsNeedingAFinishedJobReadFailedPreconditionAsNotFinished) {
   EXPECT_EQ(exit_code_for_finished_job_call(StatusCode::FAILED_PRECONDITION), 6);
   EXPECT_EQ(exit_code_for_finished_job_call(StatusCode::NOT_FOUND), 3);
