@@ -42,4 +42,26 @@ struct EnergyLedger {
   }
 };
 
+// What contacts add to the ledger's losses: one pair's in one step, or a block of pairs'
+// summed (world_contacts.cpp). `throughput` is their share of the ledger's throughput.
+struct ContactLosses {
+  double plastic = 0.0, damping_normal = 0.0, damping_tangential = 0.0, friction = 0.0;
+  double throughput = 0.0;  // |normal dashpot| + tangential dashpot + |friction| + plastic
+
+  void add(const ContactLosses& o) {
+    plastic += o.plastic;
+    damping_normal += o.damping_normal;
+    damping_tangential += o.damping_tangential;
+    friction += o.friction;
+    throughput += o.throughput;
+  }
+  void add_to(EnergyLedger& ledger) const {
+    ledger.plastic += plastic;
+    ledger.damping_normal += damping_normal;
+    ledger.damping_tangential += damping_tangential;
+    ledger.friction += friction;
+    ledger.throughput += throughput;
+  }
+};
+
 }  // namespace kerf

@@ -221,8 +221,8 @@ class World {
     Vec2 force_on_b;
     double torque_on_a = 0.0, torque_on_b = 0.0;
     // The ledger's increments, as settle_force computes them.
-    double released = 0.0, plastic = 0.0, damping_normal = 0.0, damping_tangential = 0.0,
-           friction = 0.0, throughput = 0.0;
+    double released = 0.0;
+    ContactLosses losses;
   };
 
   // What the serial part needs of one block of pairs (kPairsPerChunk consecutive ones),
@@ -234,8 +234,8 @@ class World {
     PairOutcomes outcomes;
     double max_fraction = 0.0;
     // Released energy of ended contacts and the increments of the settled non-plastic ones.
-    double released = 0.0, plastic = 0.0, damping_normal = 0.0, damping_tangential = 0.0,
-           friction = 0.0, throughput = 0.0;
+    double released = 0.0;
+    ContactLosses losses;
     int plastic_contacts = 0;  // overlapping plastic-law pairs (their forces wait)
     bool problem = false;      // a pair the guard stops on: the serial scan finds which
   };

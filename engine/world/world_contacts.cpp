@@ -133,12 +133,7 @@ void World::compute_contact_forces() {
     pair_outcomes_.overlapping += t.outcomes.overlapping;
     max_overlap_fraction_ = std::max(max_overlap_fraction_, t.max_fraction);
     ledger_.released_at_contact_end += t.released;
-    if (priming_) continue;  // the initial state's energies are stored, not tallied
-    ledger_.plastic += t.plastic;
-    ledger_.damping_normal += t.damping_normal;
-    ledger_.damping_tangential += t.damping_tangential;
-    ledger_.friction += t.friction;
-    ledger_.throughput += t.throughput;
+    if (!priming_) t.losses.add_to(ledger_);  // the initial state's energies are stored, not tallied
   }
   // The movers' forces, each on the thread whose share holds it (mostly that of its pairs).
   if (!add_forces_in_tally) {
@@ -197,12 +192,7 @@ void World::tally_block(size_t begin, size_t end, BlockTally& t, bool add_forces
     }
     if (force_not_finite(s)) t.problem = true;
     if (add_forces) add_contact_force(s);
-    t.plastic += s.plastic;
-    t.throughput += s.plastic;
-    t.damping_normal += s.damping_normal;
-    t.damping_tangential += s.damping_tangential;
-    t.friction += s.friction;
-    t.throughput += s.throughput;
+    t.losses.add(s.losses);
   }
 }
 
@@ -278,13 +268,7 @@ int World::patch_owner(int i, int j) const {
 void World::add_contact_sums(const PairSums& s) {
   if (force_not_finite(s)) fail_force(s);
   add_contact_force(s);
-  if (priming_) return;  // the initial state's energies are stored, not tallied
-  ledger_.plastic += s.plastic;
-  ledger_.throughput += s.plastic;
-  ledger_.damping_normal += s.damping_normal;
-  ledger_.damping_tangential += s.damping_tangential;
-  ledger_.friction += s.friction;
-  ledger_.throughput += s.throughput;
+  if (!priming_) s.losses.add_to(ledger_);  // the initial state's energies are stored, not tallied
 }
 
 void World::add_contact_force(const PairSums& s) {
@@ -323,12 +307,12 @@ void World::settle_force(ContactPair& p, const Overlap& o, Vec2 ci, const Contac
     const double chord = contact_chord(o);
     p.stored_normal = chord > 0.0 ? 0.5 * f.normal_elastic * o.area / chord : 0.0;
     p.last_elastic_power = power;
+    sums.losses = {};
   } else {
     p.stored_normal += 0.5 * (power + (p.active ? p.last_elastic_power : 0.0)) * dt;
     p.last_elastic_power = power;
     // What yielding took of that work is not stored: it is the plastic law's dissipation.
     p.stored_normal -= f.plastic_work;
-    sums.plastic = f.plastic_work;
 
     // Normal dashpot (and the clamp, which also removes elastic force while separating).
     const double normal_loss = (f.normal_force - f.normal_elastic) * f.approach_speed * dt;
@@ -344,10 +328,8 @@ void World::settle_force(ContactPair& p, const Overlap& o, Vec2 ci, const Contac
       dashpot_loss = f.tangential_damping * f.sliding_velocity * f.sliding_velocity * dt;
     }
     p.stored_tangential = spring;
-    sums.damping_normal = normal_loss;
-    sums.damping_tangential = dashpot_loss;
-    sums.friction = friction_loss;
-    sums.throughput = std::abs(normal_loss) + dashpot_loss + std::abs(friction_loss);
+    sums.losses = {f.plastic_work, normal_loss, dashpot_loss, friction_loss,
+                   std::abs(normal_loss) + dashpot_loss + std::abs(friction_loss) + f.plastic_work};
   }
   p.active = true;
   p.last_area = o.area;
