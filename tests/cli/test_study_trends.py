@@ -2,10 +2,8 @@
 The fracture-only scene (8 grains, 200 um) for 0.1 ms, three seeds per point, summed, its
 rates measured from the start (this scene's wire lands late within so short a run):
 removal grows with the lapping pressure (0.5e5 -> 2e5 -> 4e5 Pa) and with the wire speed
-(5 -> 20 m/s), and nothing is removed when no contact force can reach the threshold.
-(Between 20 and 40 m/s the difference is inside the noise at this size: not asserted. At
-8e5 Pa, four times the paper's highest pressure, the guard stops two of three seeds: grains
-squeezed into each other by a fifth of their area.)"""
+(5 -> 20 m/s), and nothing is removed when no contact force can reach the threshold. Above
+20 m/s the difference is inside the noise at this size, so it is not asserted."""
 import concurrent.futures
 import json
 import os

@@ -5,27 +5,21 @@
 // fixed walls in y; restitution 1 (no normal dashpot, and then no tangential one either) and
 // friction 0 for grains and walls (frictionless_sic()), so no force dissipates.
 //
-// Run length. The nominal length is 100 collision times, t_c from time_step_choice() (the
-// stiffest flat-face pair, ~7e-9 s here). A vertex contact is far softer and lasts 30-50 such
-// t_c, and the grains start ~1 um apart, so in 100 t_c only a couple of contacts begin. The gas
-// is run for 2000 t_c (1e5 steps at t_c/50, 79 contacts), ~0.3 s per run in Release, ~1.8 s for
-// the file.
+// Run length: 2000 collision times (t_c from time_step_choice(), the stiffest flat-face pair),
+// 1e5 steps at t_c/50. A vertex contact is far softer and lasts 30-50 t_c, and the grains start
+// ~1 um apart, so 100 t_c would hold only a couple of contacts; 2000 hold about 80.
 //
-// What each test checks, and what was measured (Release, this scene):
-// - Total energy K + stored against its initial value, the engine's bound 1e-4. Measured max
-//   |E/E0 - 1| = 1.4485e-3 for both integrators: the bound does not hold, and not because of
-//   the integrator.
-//   The drift is work done by the contact law itself (AreaLawCollisions below): the normal
-//   force k_n A0/(a_i+a_j) along the chord normal is not conservative when each polygon has a
-//   vertex inside the other (the overlap is a quadrilateral). Of the 79 contacts, 4 changed the
-//   energy by more than 1e-5 E0, both ways (+7.1e-4, -2.9e-4, +9.4e-4, +8.9e-5 E0 released, all
-//   grain-grain). The drift does not depend on dt.
-// - The integrator's part of the drift: E(t) at t_c/50 against the same run at t_c/100 (the
-//   law's work is the same in both; the trajectories stay close). Measured max 2.1e-6 for
-//   Verlet, 1.4e-6 for Gear: well under 1e-4. Gear's energy error is the smaller one.
+// What each test checks:
+// - Total energy K + stored against its initial value: it is not conserved to the engine's
+//   bound 1e-4, and not because of the integrator. The contact law does work itself
+//   (AreaLawCollisions below): the normal force k_n A0/(a_i+a_j) along the chord normal is not
+//   conservative when each polygon has a vertex inside the other (the overlap is a
+//   quadrilateral), and that work does not depend on dt.
+// - The integrator's part of the drift, E(t) at t_c/50 against the same run at t_c/100 (the
+//   law's work is the same in both; the trajectories stay close): under 1e-4.
 // - The ledger's balance (relative_residual), which books the law's work as released at the
-//   end of each contact: measured max 3.1e-6 (Verlet), 1.8e-6 (Gear).
-// - Momentum along x: measured max change 4.3e-16 (Verlet), 3.7e-16 (Gear) of sum m |v_x|.
+//   end of each contact.
+// - Momentum along x, to rounding.
 #include <gtest/gtest.h>
 
 #include <algorithm>
