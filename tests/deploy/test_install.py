@@ -58,14 +58,20 @@ def test_the_installed_programs_run_from_the_prefix(prefix, tmp_path):
 
 
 def test_the_installed_kerf_sim_plots_with_the_installed_package(prefix, tmp_path):
-    # Its plots run `python3 -m kerf.plots...` with the package under the prefix: nothing in
-    # the binary or beside it names the checkout (a build tree's bin/kerf-python-path stays there).
+    # Its plots run `python3 -m kerf.plots...` with the package under the prefix on PYTHONPATH,
+    # not the checkout's (a build tree's bin/kerf-python-path is not installed). The interpreter
+    # it is given (KERF_PYTHON) notes the PYTHONPATH it was started with.
     assert not (prefix / "bin" / "kerf-python-path").exists()
-    assert str(REPO).encode() not in (prefix / "bin" / "kerf-sim").read_bytes()
+    seen = tmp_path / "pythonpath.txt"
+    python = tmp_path / "python3"
+    python.write_text(f'#!/bin/sh\nprintf "%s" "$PYTHONPATH" > {seen}\nexec {PYTHON} "$@"\n')
+    python.chmod(0o755)
     done = subprocess.run([prefix / "bin" / "kerf-sim", "accuracy", "--quick", "--out", str(tmp_path)],
-                          capture_output=True, text=True, cwd=tmp_path, env=clean_env(), timeout=600)
+                          capture_output=True, text=True, cwd=tmp_path, env=clean_env(KERF_PYTHON=str(python)),
+                          timeout=600)
     assert done.returncode == 0, done.stderr
     assert "no plot" not in done.stderr.lower() and (tmp_path / "accuracy.png").stat().st_size > 0, done.stderr
+    assert pathlib.Path(seen.read_text()).resolve() == python_dir(prefix).resolve()
 
 
 def test_the_installed_python_package_finds_its_messages(prefix, tmp_path):
