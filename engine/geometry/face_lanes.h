@@ -41,20 +41,26 @@ inline constexpr int kWideCounts = kWideMaxVertices - kWideMinVertices + 1;
 extern WideFaceTest wide_face_tests[kWideCounts][kWideCounts];
 }  // namespace detail
 
-// For tests and benchmarks: while one lives, no wide test is found, as on a CPU without AVX-512,
-// and compute_overlap takes the scalar path alone.
-class ScalarPathOnly {
+namespace detail {
+// For tests and benchmarks: the table of wide tests, saved while one lives and put back after;
+// ScalarPathOnly and OneLaneAtATimeForTheLanes fill it in between.
+class SavedWideFaceTests {
  public:
-  ScalarPathOnly() {
-    std::memcpy(saved_, detail::wide_face_tests, sizeof saved_);
-    std::memset(detail::wide_face_tests, 0, sizeof saved_);
-  }
-  ~ScalarPathOnly() { std::memcpy(detail::wide_face_tests, saved_, sizeof saved_); }
-  ScalarPathOnly(const ScalarPathOnly&) = delete;
-  ScalarPathOnly& operator=(const ScalarPathOnly&) = delete;
+  SavedWideFaceTests() { std::memcpy(saved_, wide_face_tests, sizeof saved_); }
+  ~SavedWideFaceTests() { std::memcpy(wide_face_tests, saved_, sizeof saved_); }
+  SavedWideFaceTests(const SavedWideFaceTests&) = delete;
+  SavedWideFaceTests& operator=(const SavedWideFaceTests&) = delete;
 
  private:
-  WideFaceTest saved_[detail::kWideCounts][detail::kWideCounts];
+  WideFaceTest saved_[kWideCounts][kWideCounts];
+};
+}  // namespace detail
+
+// For tests and benchmarks: while one lives, no wide test is found, as on a CPU without AVX-512,
+// and compute_overlap takes the scalar path alone.
+class ScalarPathOnly : detail::SavedWideFaceTests {
+ public:
+  ScalarPathOnly() { std::memset(detail::wide_face_tests, 0, sizeof detail::wide_face_tests); }
 };
 
 // The same test face by face with std::fma: the lanes' arithmetic to the bit (a lane past a
@@ -66,10 +72,9 @@ WideFaceTest one_lane_at_a_time_face_test(int n, int m);
 
 // For tests: while one lives, compute_overlap takes one_lane_at_a_time_face_test where it
 // would take the lanes, on any CPU.
-class OneLaneAtATimeForTheLanes {
+class OneLaneAtATimeForTheLanes : detail::SavedWideFaceTests {
  public:
   OneLaneAtATimeForTheLanes() {
-    std::memcpy(saved_, detail::wide_face_tests, sizeof saved_);
     for (int i = 0; i < detail::kWideCounts; ++i) {
       for (int j = 0; j < detail::kWideCounts; ++j) {
         detail::wide_face_tests[i][j] =
@@ -77,12 +82,6 @@ class OneLaneAtATimeForTheLanes {
       }
     }
   }
-  ~OneLaneAtATimeForTheLanes() { std::memcpy(detail::wide_face_tests, saved_, sizeof saved_); }
-  OneLaneAtATimeForTheLanes(const OneLaneAtATimeForTheLanes&) = delete;
-  OneLaneAtATimeForTheLanes& operator=(const OneLaneAtATimeForTheLanes&) = delete;
-
- private:
-  WideFaceTest saved_[detail::kWideCounts][detail::kWideCounts];
 };
 
 // Which test start-up chose on this CPU, for the logs: "AVX-512 lanes" or "scalar path only".

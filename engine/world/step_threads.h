@@ -2,7 +2,7 @@
 // wait between steps. for_chunks() gives each thread the same contiguous share of a range's
 // chunks at every call (and, once done, lets it help with what is left of the others'), so
 // that a thread meets the same bodies and pairs step after step, in its own cache: a cache
-// line that moves from one core to another costs about 185 ns on the 2-vCPU EPYC bench
+// line that moves from one core to another costs about 185 ns on the 2-vCPU EPYC development
 // machine (docs/performance.md), as much as settling a pair, and chunks handed to whichever
 // thread was free moved half of them every step. The step gives it only work whose result
 // does not depend on which thread did it (one pair's overlap and force, one block's tally, one
@@ -30,13 +30,15 @@ class StepThreads {
 
   int threads() const { return static_cast<int>(helpers_.size()) + 1; }
 
-  // Calls body(begin, end) on consecutive chunks that cover [0, count) exactly once (thread k
-  // of n first takes chunks [k c / n, (k + 1) c / n) of the c), and returns when every chunk is done. An exception thrown by a chunk is rethrown here (the
-  // first chunk's, in chunk order, when several throw).
+  // Calls body(begin, end) once per chunk [k chunk, min((k + 1) chunk, count)), covering
+  // [0, count) exactly once, on any number of threads (so that a body may keep one result per
+  // chunk); thread t of n first takes chunks [t c / n, (t + 1) c / n) of the c. Returns when
+  // every chunk is done. An exception thrown by a chunk is rethrown here (the first chunk's, in
+  // chunk order, when several throw).
   template <class Body>
   void for_chunks(size_t count, size_t chunk, Body&& body) {
     if (helpers_.empty() || count <= chunk) {
-      if (count > 0) body(size_t{0}, count);
+      for (size_t begin = 0; begin < count; begin += chunk) body(begin, begin + chunk < count ? begin + chunk : count);
       return;
     }
     run(count, chunk, [](void* context, size_t begin, size_t end) { (*static_cast<Body*>(context))(begin, end); },

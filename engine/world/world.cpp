@@ -195,11 +195,9 @@ World::World(std::vector<BodySpec> bodies, WorldOptions options,
     moving_dofs_ = ranges_of(moving);
     integrator_->restrict_to(moving_dofs_);
   }
-  if (threads_->threads() > 1) {
-    integrator_->run_parts_with([this](const DofRanges& ranges, const Integrator::Part& part) {
-      return over_mover_parts(ranges, part);
-    });
-  }
+  integrator_->run_parts_with([this](const DofRanges& ranges, const Integrator::Part& part) {
+    return over_mover_parts(ranges, part);
+  });
   rebuild_pair_list();
   priming_ = true;
   compute_forces();
@@ -223,7 +221,12 @@ double World::over_mover_parts(const DofRanges& ranges, const Integrator::Part& 
   // Thread k steps the x, y and phi of the movers of its share: the bodies it settles and
   // gathers the forces of (step_threads.h), so that their lines stay in its cache. The movers
   // of a chunk are one interval of bodies (movers_ is increasing); its dofs are that interval
-  // in each of the three blocks of q, cut by the ranges.
+  // in each of the three blocks of q, cut by the ranges. One thread takes each range whole.
+  if (threads_->threads() == 1) {
+    double largest = 0.0;
+    for (const DofRange& r : ranges) largest = std::max(largest, part(r.begin, r.end));
+    return largest;
+  }
   const size_t n = static_cast<size_t>(n_);
   part_maxima_.assign((movers_.size() + kBodiesPerChunk - 1) / kBodiesPerChunk, 0.0);
   threads_->for_chunks(movers_.size(), kBodiesPerChunk, [&](size_t begin, size_t end) {
@@ -235,7 +238,7 @@ double World::over_mover_parts(const DofRanges& ranges, const Integrator::Part& 
         if (lo < hi) largest = std::max(largest, part(lo, hi));
       }
     }
-    part_maxima_[begin / kBodiesPerChunk] = largest;  // the slot of the call's first chunk
+    part_maxima_[begin / kBodiesPerChunk] = largest;
   });
   double largest = 0.0;
   for (double m : part_maxima_) largest = std::max(largest, m);
@@ -451,13 +454,7 @@ void World::compute_forces() {
     }
     return std::isfinite(sum) ? 0.0 : 1.0;
   };
-  double not_finite = 0.0;
-  if (threads_->threads() > 1) {
-    not_finite = over_mover_parts(moving_dofs_, accelerations);
-  } else {
-    for (const DofRange& r : moving_dofs_) not_finite = std::max(not_finite, accelerations(r.begin, r.end));
-  }
-  if (not_finite > 0.0 && options_.stability.enabled) {
+  if (over_mover_parts(moving_dofs_, accelerations) > 0.0 && options_.stability.enabled) {
     for (size_t k = 0; k < a_.size(); ++k) {
       if (std::isfinite(a_[k]) && std::isfinite(q_[k]) && std::isfinite(v_[k])) continue;
       const int body = static_cast<int>(k % n_);

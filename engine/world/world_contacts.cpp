@@ -111,12 +111,8 @@ void World::compute_contact_forces() {
     for (size_t k = begin; k < end; ++k) {
       settle_pair<kPeriodic>(pairs_[k], has_plastic_pairs_ ? &deferred_overlaps_[k] : nullptr, sums_[k], dt);
     }
-    // By blocks of kPairsPerChunk whatever the call covers (one thread gets the whole range
-    // in one call): the blocks, and so the ledger's sums, are the same for any thread count.
-    for (size_t block = begin; block < end; block += kPairsPerChunk) {
-      tally_block(block, std::min(end, block + kPairsPerChunk), block_tallies_[block / kPairsPerChunk],
-                  add_forces_in_tally);
-    }
+    // One block a chunk, for any thread count: the ledger's sums are the same for all.
+    tally_block(begin, end, block_tallies_[begin / kPairsPerChunk], add_forces_in_tally);
   });
   // The serial part, in block order: the tallies into the ledger, and the guard.
   bool problem = false;

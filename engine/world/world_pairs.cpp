@@ -165,9 +165,7 @@ bool World::pair_list_stale() {
   // decides, and only then the farthest move.
   stale_checks_.resize((movers_.size() + kBodiesPerChunk - 1) / kBodiesPerChunk);
   threads_->for_chunks(movers_.size(), kBodiesPerChunk, [this](size_t begin, size_t end) {
-    for (size_t chunk = begin; chunk < end; chunk += kBodiesPerChunk) {  // a call may cover several
-      stale_checks_[chunk / kBodiesPerChunk] = check_movers(chunk, std::min(end, chunk + kBodiesPerChunk));
-    }
+    stale_checks_[begin / kBodiesPerChunk] = check_movers(begin, end);
   });
   double farthest2 = 0.0;
   for (const StaleCheck& c : stale_checks_) {
