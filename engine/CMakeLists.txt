@@ -1,4 +1,15 @@
 # The engine: a library with no dependency on the service (no gRPC, no SQLite), and kerf-sim.
+
+# kerf's one table of Student's t quantiles, shared with kerf.fit and the dashboard, compiled in.
+set(kerf_student_t_json ${PROJECT_SOURCE_DIR}/clients/python/kerf/student_t_975.json)
+set(kerf_student_t_table ${CMAKE_CURRENT_BINARY_DIR}/generated/kerf/student_t_975_table.h)
+add_custom_command(
+  OUTPUT ${kerf_student_t_table}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${kerf_student_t_json} -DOUTPUT=${kerf_student_t_table}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/measure/embed_student_t.cmake
+  DEPENDS ${kerf_student_t_json} ${CMAKE_CURRENT_SOURCE_DIR}/measure/embed_student_t.cmake
+  COMMENT "Compiling in the Student t table")
+
 add_library(kerf_engine STATIC
   geometry/polygon.cpp
   geometry/convex_clip.cpp
@@ -37,10 +48,13 @@ add_library(kerf_engine STATIC
   physics/fluid/slurry_module.cpp
   scene/wire_saw_scene.cpp
   measure/removal_rate.cpp
+  measure/student_t.cpp
+  ${kerf_student_t_table}
   measure/roughness.cpp
   measure/depth_statistics.cpp
 )
-target_include_directories(kerf_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(kerf_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                           PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 find_package(Threads REQUIRED)
 target_link_libraries(kerf_engine PUBLIC kerf_options Threads::Threads)
 

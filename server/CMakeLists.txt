@@ -23,7 +23,7 @@ target_link_libraries(kerf_service PUBLIC kerf_store kerf_run kerf_service_proto
 
 # The HTTP gateway (--http) and the web dashboard it serves: clients/web's files, built into
 # the server by embed_web_assets.cmake so that it serves them wherever it is installed.
-set(KERF_WEB_FILES index.html dashboard.mjs dashboard.css)
+set(KERF_WEB_FILES index.html dashboard.mjs dashboard.css student_t_975.json)
 set(KERF_WEB_ROOT ${PROJECT_SOURCE_DIR}/clients/web)
 list(TRANSFORM KERF_WEB_FILES PREPEND ${KERF_WEB_ROOT}/ OUTPUT_VARIABLE kerf_web_paths)
 list(JOIN KERF_WEB_FILES "," kerf_web_list)

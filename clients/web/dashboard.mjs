@@ -231,14 +231,28 @@ export function resultPoints(rows, xKey, yKey) {
     .filter((p) => Number.isFinite(p.x) && Number.isFinite(p.y));
 }
 
-// Student t 97.5 % quantiles, the table of kerf.fit (clients/python/kerf/fit.py): between
-// entries the next lower degree of freedom, beyond 30 the normal 1.96.
-const T975 = [[1, 12.706], [2, 4.303], [3, 3.182], [4, 2.776], [5, 2.571], [6, 2.447], [7, 2.365], [8, 2.306],
-  [9, 2.262], [10, 2.228], [15, 2.131], [20, 2.086], [30, 2.042]];
+// Student t 97.5 % quantiles from kerf's one table (student_t_975.json, served beside this
+// module; the engine and kerf.fit read the same file), looked up as kerf.fit.t975 does: the
+// table's value at a tabulated dof, between entries and beyond the last linear in 1/dof
+// towards the normal quantile at 1/dof = 0. Under Node (the unit tests) the file is read
+// from disk, where fetch cannot go.
+const T975_URL = new URL("./student_t_975.json", import.meta.url);
+const T975 = T975_URL.protocol === "file:"
+  ? JSON.parse((await import("node:fs")).readFileSync(T975_URL, "utf8"))
+  : await (await fetch(T975_URL)).json();
+const INVERSE_DOF = T975.dof.map((d) => 1 / d);
 export function t975(dof) {
   if (!(dof >= 1)) return NaN;
-  if (dof > 30) return 1.96;
-  return T975.filter(([d]) => d <= dof).at(-1)[1];
+  const x = 1 / dof;
+  for (let i = 0; i < INVERSE_DOF.length; i++) {
+    const xi = INVERSE_DOF[i];
+    if (xi === x) return T975.t[i];
+    if (xi < x) {
+      const x0 = INVERSE_DOF[i - 1];
+      return T975.t[i] + (x - xi) / (x0 - xi) * (T975.t[i - 1] - T975.t[i]);
+    }
+  }
+  return T975.normal + x / INVERSE_DOF.at(-1) * (T975.t.at(-1) - T975.normal);
 }
 
 // Unweighted least squares of y = k x, kerf.fit.through_origin: the slope and the half-width

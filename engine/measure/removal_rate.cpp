@@ -6,18 +6,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "measure/student_t.h"
 #include "util/format.h"
 
 namespace kerf {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// t_{0.975, dof} for dof = 1..30.
-constexpr std::array<double, 30> kStudentT975 = {
-    12.7062, 4.3027, 3.1824, 2.7764, 2.5706, 2.4469, 2.3646, 2.3060, 2.2622, 2.2281,
-    2.2010,  2.1788, 2.1604, 2.1448, 2.1314, 2.1199, 2.1098, 2.1009, 2.0930, 2.0860,
-    2.0796,  2.0739, 2.0687, 2.0639, 2.0595, 2.0555, 2.0518, 2.0484, 2.0452, 2.0423};
 
 double relative(double se, double rate) {
   return rate == 0.0 ? std::numeric_limits<double>::infinity() : se / std::abs(rate);
@@ -76,23 +71,6 @@ LeastSquaresSums BatchAccumulator::sums() const {
   s.sty = suv_.value() - su * (sv / n);
   s.syy = std::max(0.0, svv_.value() - sv * (sv / n));
   return s;
-}
-
-double student_t_975(int dof) {
-  if (dof < 1) {
-    throw std::invalid_argument("student_t_975: degrees of freedom = " + std::to_string(dof) +
-                                " must be 1 or more");
-  }
-  if (dof <= static_cast<int>(kStudentT975.size())) return kStudentT975[dof - 1];
-  const double z = 1.959963984540054;
-  const double z2 = z * z;
-  const double z3 = z2 * z, z5 = z3 * z2, z7 = z5 * z2, z9 = z7 * z2;
-  const double g1 = (z3 + z) / 4.0;
-  const double g2 = (5.0 * z5 + 16.0 * z3 + 3.0 * z) / 96.0;
-  const double g3 = (3.0 * z7 + 19.0 * z5 + 17.0 * z3 - 15.0 * z) / 384.0;
-  const double g4 = (79.0 * z9 + 776.0 * z7 + 1482.0 * z5 - 1920.0 * z3 - 945.0 * z) / 92160.0;
-  const double v = dof;
-  return z + g1 / v + g2 / (v * v) + g3 / (v * v * v) + g4 / (v * v * v * v);
 }
 
 RemovalRateEstimator::RemovalRateEstimator(int max_batches) : max_batches_(max_batches) {

@@ -124,11 +124,6 @@ struct RemovalRateEstimate {
   bool has_error() const { return !std::isnan(standard_error_m_per_s); }
 };
 
-// The 0.975 quantile of Student's t with `dof` >= 1 degrees of freedom (a 95 % two-sided
-// interval): a table to 30, the Cornish-Fisher expansion (Abramowitz & Stegun 26.7.5, four
-// terms, error < 1e-5 there) above. Throws std::invalid_argument for dof < 1.
-double student_t_975(int dof);
-
 class RemovalRateEstimator {
  public:
   static constexpr int kDefaultMaxBatches = 64;

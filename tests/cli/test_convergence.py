@@ -24,11 +24,11 @@ def test_an_exact_power_law_gives_its_exponent_with_no_width():
 def test_scatter_without_a_trend_gives_an_interval_around_zero_of_the_right_width():
     # Two runs at each of x = 1 and x = 4, rates 1.1 and 0.9 at both: slope 0. The residuals
     # are +-log(1.1/0.9)/2 = +-0.10034; s^2 = 4 * 0.10034^2 / 2, sxx = 4 (log 2)^2, and the
-    # half-width is t(2) s / sqrt(sxx) = 4.303 * 0.14190 / 1.38629 = 0.4405.
+    # half-width is t(2) s / sqrt(sxx) = 4.3027 * 0.14190 / 1.38629 = 0.4405.
     samples = [(1.0, 1.1, 1.0), (1.0, 0.9, 1.0), (4.0, 1.1, 1.0), (4.0, 0.9, 1.0)]
     fit = convergence.exponent(samples)
     assert abs(fit["exponent"]) < 1e-12
-    assert math.isclose(fit["high"], 4.303 * math.sqrt(2 * (math.log(1.1 / 0.9) / 2) ** 2) / (2 * math.log(2)),
+    assert math.isclose(fit["high"], 4.302653 * math.sqrt(2 * (math.log(1.1 / 0.9) / 2) ** 2) / (2 * math.log(2)),
                         rel_tol=1e-3)
     assert fit["low"] < 0 < fit["high"]
 

@@ -282,7 +282,8 @@ def test_the_dashboard_is_served_as_its_sources(gateway):
     code, headers, page = get(gateway, "/")
     assert code == 200 and headers["Content-Type"] == "text/html; charset=utf-8"
     assert page == (WEB / "index.html").read_bytes()
-    for name, kind in (("dashboard.mjs", "text/javascript"), ("dashboard.css", "text/css")):
+    for name, kind in (("dashboard.mjs", "text/javascript"), ("dashboard.css", "text/css"),
+                       ("student_t_975.json", "application/json")):
         code, headers, body = get(gateway, "/" + name)
         assert code == 200 and headers["Content-Type"].startswith(kind)
         assert body == (WEB / name).read_bytes(), name  # the build embeds the files unchanged

@@ -160,8 +160,8 @@ def test_a_sweep_with_replicas_its_preston_fit_and_a_rerun_from_the_cache(client
         assert row["n"] == 2 and row["failed"] == 0 and row["cached"] == 0
         a, b = (r.result["removal_rate_m_per_s"] for r in runs)
         assert row["removal_rate_m_per_s"] == pytest.approx((a + b) / 2)
-        # Two replicas: the half-width is t(1) = 12.706 times the standard error |a - b| / 2.
-        assert row["removal_rate_ci95_m_per_s"] == pytest.approx(12.706 * abs(a - b) / 2)
+        # Two replicas: the half-width is t(1) = tan(0.475 pi) = 12.7062 times the standard error |a - b| / 2.
+        assert row["removal_rate_ci95_m_per_s"] == pytest.approx(math.tan(0.475 * math.pi) * abs(a - b) / 2, rel=1e-6)
         assert row["removal_events_mean"] > 0  # this scene removes material at these pressures
 
     fit = kerf.fit.preston(table)

@@ -188,15 +188,18 @@ test("the fit through the origin is kerf.fit.through_origin's, with its Student-
   const fit = throughOrigin([1, 2, 3], [2.1, 3.9, 6.1]);
   assert.ok(Math.abs(fit.k - 28.2 / 14) < 1e-15, `${fit.k}`);
   const residuals = [2.1 - fit.k, 3.9 - 2 * fit.k, 6.1 - 3 * fit.k];
-  const half = 4.303 * Math.sqrt(residuals.reduce((s, r) => s + r * r, 0) / 2 / 14);
+  const half = 4.302653 * Math.sqrt(residuals.reduce((s, r) => s + r * r, 0) / 2 / 14);
   assert.ok(Math.abs(fit.half - half) < 1e-15, `${fit.half} ${half}`);
   assert.ok(Number.isNaN(throughOrigin([2], [4]).half));
   assert.equal(throughOrigin([2], [4]).k, 2);
   assert.equal(throughOrigin([0, 0], [1, 2]), null);
-  assert.equal(t975(1), 12.706);
-  assert.equal(t975(12), 2.228);  // between entries: the next lower
-  assert.equal(t975(30), 2.042);
-  assert.equal(t975(31), 1.96);
+  // kerf's table (student_t_975.json): tan(0.475 pi) at 1, exact entries to 30, between
+  // entries linear in 1/dof (t(32) = 2.036933), the normal quantile far out.
+  assert.ok(Math.abs(t975(1) - Math.tan(0.475 * Math.PI)) < 1e-6);
+  assert.equal(t975(12), 2.178813);
+  assert.equal(t975(30), 2.042272);
+  assert.ok(Math.abs(t975(32) - 2.036933) < 2e-5, `${t975(32)}`);
+  assert.ok(Math.abs(t975(1e9) - 1.959964) < 1e-6);
   assert.ok(Number.isNaN(t975(0)));
 });
 

@@ -1,26 +1,40 @@
 """The statistics of a study: means over replicas with Student-t intervals, and the Preston fit.
 
 Replica counts are small (2-5 seeds a point), so intervals use Student's t, not the normal
-quantile; the table below is the one place kerf keeps it (kerf.study and kerf.sweep use it).
+quantile, from kerf's one table of it, student_t_975.json (kerf.study and kerf.sweep use it).
 Standard library only: a table of a few hundred runs needs no numpy.
 """
 import dataclasses
+import json
 import math
+import pathlib
 import statistics
 
-# Student t 97.5 % quantiles by degrees of freedom; between entries the next lower one is
-# taken (a slightly wider interval, never a narrower one); beyond 30 the normal 1.96.
-_T975 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306,
-         9: 2.262, 10: 2.228, 15: 2.131, 20: 2.086, 30: 2.042}
+
+def _student_t_table():
+    """kerf's one table of Student t quantiles (student_t_975.json beside this file; the engine
+    and the dashboard read the same file): ([1/dof...], [t...], the normal quantile)."""
+    table = json.loads(pathlib.Path(__file__).with_name("student_t_975.json").read_text())
+    return [1.0 / d for d in table["dof"]], table["t"], table["normal"]
+
+
+_INVERSE_DOF, _T975, _NORMAL975 = _student_t_table()
 
 
 def t975(dof):
-    """Student t 97.5 % quantile (two-sided 95 %) for dof degrees of freedom; NaN below 1."""
-    if dof <= 0:
+    """Student t 97.5 % quantile (two-sided 95 %) for dof degrees of freedom; NaN below 1.
+    At a tabulated dof the table's value; between entries and beyond the last, linear in 1/dof
+    towards the normal quantile at 1/dof = 0 (as the engine's student_t_975 does)."""
+    if not dof >= 1:
         return math.nan
-    if dof >= 30:
-        return _T975[30] if dof == 30 else 1.96
-    return _T975[max(k for k in _T975 if k <= dof)]
+    x = 1.0 / dof
+    for i, xi in enumerate(_INVERSE_DOF):
+        if xi == x:
+            return _T975[i]
+        if xi < x:
+            x0, x1 = _INVERSE_DOF[i - 1], xi
+            return _T975[i] + (x - x1) / (x0 - x1) * (_T975[i - 1] - _T975[i])
+    return _NORMAL975 + x / _INVERSE_DOF[-1] * (_T975[-1] - _NORMAL975)
 
 
 def mean_ci95(values):

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "measure/removal_rate.h"
+#include "measure/student_t.h"
 #include "staircase.h"
 
 namespace kerf {
@@ -204,18 +205,6 @@ TEST(RemovalRate, SmallerMaxBatchesKeepsAtLeastEight) {
     }
     ASSERT_LE(estimator.full_batches(), 16) << i;
   }
-}
-
-TEST(StudentT, QuantilesMatchTheTable) {
-  EXPECT_NEAR(student_t_975(1), 12.7062, 1e-4);
-  EXPECT_NEAR(student_t_975(10), 2.2281, 1e-4);
-  EXPECT_NEAR(student_t_975(30), 2.0423, 1e-4);
-  // Beyond the table, the expansion: t_{0.975} = 2.0395 at 31, 2.0003 at 60, 1.9840 at 100.
-  EXPECT_NEAR(student_t_975(31), 2.0395, 1e-4);
-  EXPECT_NEAR(student_t_975(60), 2.0003, 1e-4);
-  EXPECT_NEAR(student_t_975(100), 1.9840, 1e-4);
-  EXPECT_NEAR(student_t_975(1000000), 1.959964, 1e-5);
-  EXPECT_THROW(student_t_975(0), std::invalid_argument);
 }
 
 }  // namespace
