@@ -31,6 +31,10 @@ if(KERF_SANITIZE)
   target_link_options(kerf_options INTERFACE -fsanitize=address,undefined)
 endif()
 
+# Every JSON kerf writes but the canonical scene text (whose spelling is the cache key's
+# contract, scene_spec/canonical_json.h): results, the stress report, the gateway, the CLI.
+find_package(nlohmann_json 3.11 CONFIG REQUIRED)
+
 add_subdirectory(proto)
 add_subdirectory(engine)
 add_subdirectory(server)

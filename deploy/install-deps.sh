@@ -19,6 +19,7 @@ packages=(
   protobuf-compiler-grpc  # grpc_cpp_plugin and grpc_python_plugin, run by the build
   libsqlite3-dev      # the job queue and result store (server/store)
   libssl-dev          # the result-cache key's SHA-256 (OpenSSL libcrypto, server/store)
+  nlohmann-json3-dev  # every JSON kerf writes (results, the gateway, the CLI), but the canonical scene text
   python3-grpcio      # the Python client
   python3-protobuf    # the Python client's messages
   nodejs              # the web dashboard's unit tests (node --test)

@@ -97,11 +97,11 @@ add_library(kerf_run STATIC
   run/checkpoint_file.cpp
   run/result_json.cpp
 )
-target_link_libraries(kerf_run PUBLIC kerf_scene_spec kerf_io)
+target_link_libraries(kerf_run PUBLIC kerf_scene_spec kerf_io PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(kerf-sim cli/kerf_sim.cpp cli/contact_demo.cpp cli/accuracy.cpp cli/plot.cpp
                cli/stress.cpp cli/run.cpp)
-target_link_libraries(kerf-sim PRIVATE kerf_run kerf_cases)
+target_link_libraries(kerf-sim PRIVATE kerf_run kerf_cases nlohmann_json::nlohmann_json)
 # Plots come from the kerf Python package (cli/plot.h): an installed kerf-sim finds it under its
 # prefix (KERF_INSTALL_PYTHONDIR, set with the install rules in the top CMakeLists.txt), one in
 # a build tree through bin/kerf-python-path, which the top CMakeLists.txt writes.

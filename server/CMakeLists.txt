@@ -38,7 +38,7 @@ add_custom_command(
 add_library(kerf_http STATIC http/http_request.cpp http/http_server.cpp http/gateway.cpp http/time_series_json.cpp
   ${kerf_web_cpp})
 target_include_directories(kerf_http PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(kerf_http PUBLIC kerf_service PRIVATE kerf_options)
+target_link_libraries(kerf_http PUBLIC kerf_service PRIVATE kerf_options nlohmann_json::nlohmann_json)
 
 add_executable(kerf-server main.cpp server_options.cpp)
 target_link_libraries(kerf-server PRIVATE kerf_service kerf_http gRPC::grpc++_reflection kerf_options)

@@ -14,7 +14,6 @@ add_library(kerf_client STATIC
   error_report.cpp
   exit_codes.cpp
   job_outcome.cpp
-  json_writer.cpp
   number_format.cpp
   option_values.cpp
   options.cpp
@@ -29,7 +28,7 @@ add_library(kerf_client STATIC
   watch_stream.cpp
 )
 target_include_directories(kerf_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(kerf_client PUBLIC kerf_service_proto PRIVATE kerf_options)
+target_link_libraries(kerf_client PUBLIC kerf_service_proto nlohmann_json::nlohmann_json PRIVATE kerf_options)
 
 add_executable(kerf main.cpp)
 target_link_libraries(kerf PRIVATE kerf_client kerf_options)

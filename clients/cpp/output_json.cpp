@@ -1,5 +1,6 @@
 #include "output_json.h"
 
+#include <cmath>
 #include <map>
 
 #include <google/protobuf/util/json_util.h>
@@ -10,152 +11,124 @@ namespace kerf::client {
 
 namespace {
 
-void write_error(JsonWriter& w, const std::string& error) {
-  if (error.empty()) {
-    w.null();
-  } else {
-    w.string(error);
-  }
+using Json = nlohmann::ordered_json;
+
+// JSON has no NaN or infinity: a number that is not finite is null.
+Json number(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
+
+Json error_or_null(const std::string& error) { return error.empty() ? Json(nullptr) : Json(error); }
+
+Json progress_json(const kerf::v1::Progress& p) {
+  return {{"sim_time_s", number(p.sim_time_s())},
+          {"target_sim_time_s", number(p.target_sim_time_s())},
+          {"steps", p.steps()},
+          {"removal_events", p.removal_events()},
+          {"removal_rate_m_per_s", number(p.removal_rate_m_per_s())},
+          {"removal_rate_stderr_m_per_s", number(p.removal_rate_stderr_m_per_s())},
+          {"energy_relative_residual", number(p.energy_relative_residual())},
+          {"integrator_max_position_correction", number(p.integrator_max_position_correction())},
+          {"wall_s", number(p.wall_s())}};
 }
 
-void write_progress(JsonWriter& w, const kerf::v1::Progress& p) {
-  w.begin_object();
-  w.key("sim_time_s").number(p.sim_time_s());
-  w.key("target_sim_time_s").number(p.target_sim_time_s());
-  w.key("steps").integer(p.steps());
-  w.key("removal_events").integer(p.removal_events());
-  w.key("removal_rate_m_per_s").number(p.removal_rate_m_per_s());
-  w.key("removal_rate_stderr_m_per_s").number(p.removal_rate_stderr_m_per_s());
-  w.key("energy_relative_residual").number(p.energy_relative_residual());
-  w.key("integrator_max_position_correction").number(p.integrator_max_position_correction());
-  w.key("wall_s").number(p.wall_s());
-  w.end_object();
-}
-
-void write_cell(JsonWriter& w, const Cell& cell) {
+Json cell_json(const Cell& cell) {
   switch (cell.kind) {
-    case Cell::kText: w.string(cell.text); break;
-    case Cell::kReal: w.number(cell.real); break;
-    case Cell::kInteger: w.integer(cell.integer); break;
-    case Cell::kMissing: w.null(); break;
+    case Cell::kText: return cell.text;
+    case Cell::kReal: return number(cell.real);
+    case Cell::kInteger: return cell.integer;
+    case Cell::kMissing: return nullptr;
   }
+  return nullptr;
 }
 
-void write_scene(JsonWriter& w, const kerf::v1::Scene& scene) {
+// JSON text from elsewhere (protobuf's printer, RunResult.json) as a value; null when it is
+// empty or not JSON.
+Json parsed(const std::string& text) {
+  Json value = Json::parse(text, nullptr, /*allow_exceptions=*/false);
+  return value.is_discarded() ? Json(nullptr) : value;
+}
+
+Json scene_json(const kerf::v1::Scene& scene) {
   google::protobuf::util::JsonPrintOptions options;
   options.preserve_proto_field_names = true;  // the names of scene files and --set
   std::string json;
-  if (google::protobuf::util::MessageToJsonString(scene, &json, options).ok()) {
-    w.raw(json);
-  } else {
-    w.null();
-  }
+  if (!google::protobuf::util::MessageToJsonString(scene, &json, options).ok()) return nullptr;
+  return parsed(json);
 }
 
 }  // namespace
 
-std::string submitted_json(const kerf::v1::Job& job) {
-  JsonWriter w;
-  w.begin_object();
-  w.key("job_id").string(job.job_id());
-  w.key("hash").string(job.hash());
-  w.key("cached").boolean(job.cached());
-  w.key("attached").boolean(job.attached());
-  w.end_object();
-  return w.str();
+std::string json_text(const nlohmann::ordered_json& value) {
+  return value.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
 
-void write_run_result(JsonWriter& w, const kerf::v1::RunResult& r) {
-  if (r.json().find_first_not_of(" \t\r\n") != std::string::npos) {
-    w.raw(r.json());
-    return;
-  }
-  w.begin_object();
-  w.key("removal_rate_m_per_s").number(r.removal_rate_m_per_s());
-  w.key("removal_rate_stderr_m_per_s").number(r.removal_rate_stderr_m_per_s());
-  w.key("rz_m").number(r.rz_m());
-  w.key("preston_m2_per_n").number(r.preston_m2_per_n());
-  w.key("sim_time_s").number(r.sim_time_s());
-  w.key("steps").integer(r.steps());
-  w.key("wall_s").number(r.wall_s());
-  w.key("removal_events").integer(r.removal_events());
-  w.key("state_digest").string(r.state_digest());
-  w.key("stop_reason").string(r.stop_reason());
-  w.key("energy_relative_residual").number(r.energy_relative_residual());
-  w.key("median_crack_depth_mean_m").number(r.median_crack_depth_mean_m());
-  w.key("median_crack_depth_max_m").number(r.median_crack_depth_max_m());
-  w.end_object();
+std::string submitted_json(const kerf::v1::Job& job) {
+  return json_text(
+      {{"job_id", job.job_id()}, {"hash", job.hash()}, {"cached", job.cached()}, {"attached", job.attached()}});
+}
+
+nlohmann::ordered_json run_result_json(const kerf::v1::RunResult& r) {
+  if (Json stored = parsed(r.json()); stored.is_object()) return stored;
+  return {{"removal_rate_m_per_s", number(r.removal_rate_m_per_s())},
+          {"removal_rate_stderr_m_per_s", number(r.removal_rate_stderr_m_per_s())},
+          {"rz_m", number(r.rz_m())},
+          {"preston_m2_per_n", number(r.preston_m2_per_n())},
+          {"sim_time_s", number(r.sim_time_s())},
+          {"steps", r.steps()},
+          {"wall_s", number(r.wall_s())},
+          {"removal_events", r.removal_events()},
+          {"state_digest", r.state_digest()},
+          {"stop_reason", r.stop_reason()},
+          {"energy_relative_residual", number(r.energy_relative_residual())},
+          {"median_crack_depth_mean_m", number(r.median_crack_depth_mean_m())},
+          {"median_crack_depth_max_m", number(r.median_crack_depth_max_m())}};
 }
 
 std::string outcome_json(const JobOutcome& outcome) {
   const kerf::v1::Job& job = outcome.job;
-  JsonWriter w;
-  w.begin_object();
-  w.key("job_id").string(job.job_id());
-  w.key("hash").string(job.hash());
-  w.key("cached").boolean(job.cached());
-  w.key("state").string(kerf::v1::JobState::Value_Name(job.state()));
-  w.key("error");
-  write_error(w, job.error());
-  w.key("result");
-  if (outcome.result && job.state() == kerf::v1::JobState::SUCCEEDED) {
-    write_run_result(w, *outcome.result);
-  } else {
-    w.null();
-  }
-  w.end_object();
-  return w.str();
+  Json j = {{"job_id", job.job_id()},
+            {"hash", job.hash()},
+            {"cached", job.cached()},
+            {"state", kerf::v1::JobState::Value_Name(job.state())},
+            {"error", error_or_null(job.error())}};
+  j["result"] = outcome.result && job.state() == kerf::v1::JobState::SUCCEEDED ? run_result_json(*outcome.result)
+                                                                                : Json(nullptr);
+  return json_text(j);
 }
 
 std::string jobs_json(const kerf::v1::ListResponse& response) {
-  JsonWriter w;
-  w.begin_array();
+  Json jobs = Json::array();
   for (const kerf::v1::Job& job : response.jobs()) {
-    w.begin_object();
-    w.key("job_id").string(job.job_id());
-    w.key("hash").string(job.hash());
-    w.key("model_version").string(job.model_version());
-    w.key("state").string(kerf::v1::JobState::Value_Name(job.state()));
-    w.key("cached").boolean(job.cached());
-    w.key("priority").integer(job.priority());
-    w.key("labels").begin_object();
     // A protobuf map has no order; sorted keys make the output comparable.
-    std::map<std::string, std::string> labels(job.labels().begin(), job.labels().end());
-    for (const auto& [key, value] : labels) w.key(key).string(value);
-    w.end_object();
-    w.key("snapshot_interval_s").number(job.snapshot_interval_s());
-    w.key("submitted_unix_s").number(job.submitted_unix_s());
-    w.key("started_unix_s").number(job.started_unix_s());
-    w.key("finished_unix_s").number(job.finished_unix_s());
-    w.key("error");
-    write_error(w, job.error());
-    w.key("attempts").integer(job.attempts());
-    w.key("worker").string(job.worker());
-    w.key("progress");
-    write_progress(w, job.progress());
-    w.end_object();
+    const std::map<std::string, std::string> labels(job.labels().begin(), job.labels().end());
+    jobs.push_back({{"job_id", job.job_id()},
+                    {"hash", job.hash()},
+                    {"model_version", job.model_version()},
+                    {"state", kerf::v1::JobState::Value_Name(job.state())},
+                    {"cached", job.cached()},
+                    {"priority", job.priority()},
+                    {"labels", Json(labels)},
+                    {"snapshot_interval_s", number(job.snapshot_interval_s())},
+                    {"submitted_unix_s", number(job.submitted_unix_s())},
+                    {"started_unix_s", number(job.started_unix_s())},
+                    {"finished_unix_s", number(job.finished_unix_s())},
+                    {"error", error_or_null(job.error())},
+                    {"attempts", job.attempts()},
+                    {"worker", job.worker()},
+                    {"progress", progress_json(job.progress())}});
   }
-  w.end_array();
-  return w.str();
+  return json_text(jobs);
 }
 
 std::string query_json(const kerf::v1::QueryResultsResponse& response) {
-  JsonWriter w;
-  w.begin_array();
+  Json rows = Json::array();
   for (const kerf::v1::ResultRow& row : response.rows()) {
-    w.begin_object();
-    for (const ResultColumn& column : result_columns()) {
-      w.key(column.field);
-      write_cell(w, column.value(row));
-    }
-    w.key("scene");
-    write_scene(w, row.scene());
-    w.key("result");
-    write_run_result(w, row.result());
-    w.end_object();
+    Json j = Json::object();
+    for (const ResultColumn& column : result_columns()) j[column.field] = cell_json(column.value(row));
+    j["scene"] = scene_json(row.scene());
+    j["result"] = run_result_json(row.result());
+    rows.push_back(std::move(j));
   }
-  w.end_array();
-  return w.str();
+  return json_text(rows);
 }
 
 }  // namespace kerf::client

@@ -7,23 +7,9 @@
 
 #include "cases/stress_cases.h"
 #include "cli/commands.h"
-#include "util/format.h"
+#include "util/json_text.h"
 
 namespace kerf::cli {
-
-namespace {
-
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out.push_back('\\');
-    out.push_back(c);
-  }
-  out.push_back('"');
-  return out;
-}
-
-}  // namespace
 
 int run_stress(int argc, char** argv) {
   bool json = false;
@@ -36,23 +22,23 @@ int run_stress(int argc, char** argv) {
     }
   }
   bool all_as_expected = true;
-  if (json) std::printf("[");
-  else std::printf("%-22s %-9s %-8s %10s %12s %12s  %s\n", "case", "expected", "outcome", "steps",
-                   "residual", "max overlap", "what / guard message");
-  int k = 0;
+  nlohmann::ordered_json report = nlohmann::ordered_json::array();
+  if (!json) {
+    std::printf("%-22s %-9s %-8s %10s %12s %12s  %s\n", "case", "expected", "outcome", "steps", "residual",
+                "max overlap", "what / guard message");
+  }
   for (const StressCase& c : make_stress_cases()) {
     const StressOutcome o = run_stress_case(c);
     const bool as_expected = o.stopped == c.expect_stop;
     all_as_expected = all_as_expected && as_expected;
     if (json) {
-      std::printf("%s\n {\"case\": %s, \"what\": %s, \"expected\": \"%s\", \"outcome\": \"%s\", \"as_expected\": %s, "
-                  "\"steps\": %lld, \"dt_s\": %s, \"relative_residual\": %s, \"max_overlap_fraction\": %s, "
-                  "\"quantity\": %s, \"message\": %s, \"stable_dt_s\": %s, \"wall_s\": %s}",
-                  k++ ? "," : "", json_string(c.name).c_str(), json_string(c.what).c_str(),
-                  c.expect_stop ? "stop" : "stable", o.stopped ? "stopped" : "stable", as_expected ? "true" : "false",
-                  o.steps, format_number(o.dt).c_str(), format_number(o.relative_residual).c_str(),
-                  format_number(o.max_overlap_fraction).c_str(), json_string(o.quantity).c_str(),
-                  json_string(o.message).c_str(), format_number(o.stable_dt).c_str(), format_number(o.wall_s).c_str());
+      report.push_back({{"case", c.name}, {"what", c.what}, {"expected", c.expect_stop ? "stop" : "stable"},
+                        {"outcome", o.stopped ? "stopped" : "stable"}, {"as_expected", as_expected},
+                        {"steps", o.steps}, {"dt_s", json_number(o.dt)},
+                        {"relative_residual", json_number(o.relative_residual)},
+                        {"max_overlap_fraction", json_number(o.max_overlap_fraction)}, {"quantity", o.quantity},
+                        {"message", o.message}, {"stable_dt_s", json_number(o.stable_dt)},
+                        {"wall_s", json_number(o.wall_s)}});
     } else {
       std::printf("%-22s %-9s %-8s %10lld %12.3g %12.3g  %s\n", c.name.c_str(), c.expect_stop ? "stop" : "stable",
                   o.stopped ? "stopped" : "stable", o.steps, o.relative_residual, o.max_overlap_fraction,
@@ -60,7 +46,7 @@ int run_stress(int argc, char** argv) {
       if (!as_expected) std::printf("%-22s ^ NOT AS EXPECTED\n", "");
     }
   }
-  if (json) std::printf("\n]\n");
+  if (json) std::printf("%s\n", json_text(report).c_str());
   return all_as_expected ? 0 : 1;
 }
 

@@ -10,6 +10,7 @@
 #include "service/conversions.h"
 #include "http/time_series_json.h"
 #include "service/service_error.h"
+#include "util/json_text.h"
 
 namespace kerf::server::http {
 
@@ -273,9 +274,9 @@ void Gateway::recorded_snapshot(const Request& request, Connection& connection, 
                            std::to_string(at.count) + " to -1 from the end)");
   }
   const double window_m = manager_.get(job_id).scene().window().length_um() * 1e-6;
-  send_json(connection, request, 200,
-            "{\"index\":" + std::to_string(at.index) + ",\"count\":" + std::to_string(at.count) +
-                ",\"snapshot\":" + to_json(to_message(*at.snapshot, window_m)) + "}");
+  nlohmann::ordered_json answer = {{"index", at.index}, {"count", at.count}};
+  answer["snapshot"] = nlohmann::ordered_json::parse(to_json(to_message(*at.snapshot, window_m)));
+  send_json(connection, request, 200, json_text(answer));
 }
 
 void Gateway::recorded_time_series(const Request& request, Connection& connection, const std::string& job_id) {

@@ -11,7 +11,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "util/json_string.h"
+#include "util/json_text.h"
 
 namespace kerf::server::http {
 
@@ -87,7 +87,9 @@ bool Connection::write(std::string_view bytes) {
   return !broken_;
 }
 
-std::string error_json(std::string_view message) { return "{\"error\": " + json_string(message) + "}\n"; }
+std::string error_json(std::string_view message) {
+  return json_text({{"error", std::string(message)}}) + "\n";
+}
 
 std::string_view reason_phrase(int status) {
   switch (status) {

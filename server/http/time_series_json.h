@@ -5,8 +5,8 @@
 //    "removal_rate_m_per_s": [...], "removal_rate_stderr_m_per_s": [...], "kinetic_j": [...],
 //    "energy_residual": [...], "wire_y_m": [...], "events": [...]}
 //
-// Numbers are the shortest text that reads back as the same double (a client gets the
-// record's bits); integers are JSON numbers, not protobuf's strings (steps stay below 2^53);
+// Numbers are the shortest text that reads back as the same double, a double keeping its
+// point ("0.0"), so a client gets the record's bits; integers are JSON numbers, not protobuf's strings (steps stay below 2^53);
 // a value that is not finite is null, which JSON has instead.
 #pragma once
 

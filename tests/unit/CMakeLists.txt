@@ -137,7 +137,6 @@ target_link_libraries(test_http PRIVATE kerf_http)
 kerf_unit_test(test_client
   client/options_test.cpp
   client/option_values_test.cpp
-  client/json_writer_test.cpp
   client/output_csv_test.cpp
   client/output_json_test.cpp
   client/exit_codes_test.cpp

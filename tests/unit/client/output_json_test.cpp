@@ -2,6 +2,9 @@
 // list array and the query array.
 #include <gtest/gtest.h>
 
+#include <limits>
+#include <string>
+
 #include "output_json.h"
 #include "output_text.h"
 
@@ -26,7 +29,7 @@ TEST(SubmittedJson, IdHashCached) {
   EXPECT_EQ(submitted_json(j), R"({"job_id":"j-7","hash":"abc123","cached":false,"attached":true})");
 }
 
-TEST(OutcomeJson, SucceededEmbedsTheRunResultJsonVerbatim) {
+TEST(OutcomeJson, SucceededEmbedsTheRunResultJsonsObject) {
   JobOutcome outcome;
   outcome.job = job(kerf::v1::JobState::SUCCEEDED);
   outcome.job.set_cached(true);
@@ -35,7 +38,17 @@ TEST(OutcomeJson, SucceededEmbedsTheRunResultJsonVerbatim) {
   outcome.result = result;
   EXPECT_EQ(outcome_json(outcome),
             R"({"job_id":"j-7","hash":"abc123","cached":true,"state":"SUCCEEDED","error":null,)"
-            R"("result":{"removal_rate_m_per_s": 9.2e-05, "scene": {"seed": 1}}})");
+            R"("result":{"removal_rate_m_per_s":9.2e-05,"scene":{"seed":1}}})");
+}
+
+TEST(OutcomeJson, StringsAreEscapedAndNonUtf8BytesReplaced) {
+  JobOutcome outcome;
+  outcome.job = job(kerf::v1::JobState::FAILED);
+  outcome.job.set_error(std::string("q\"b\\ \b\f\r\t \x01\x1f\0 \xc2\xb1 \xff", 18));
+  // UTF-8 passes through; the byte 0xff, which is not UTF-8, becomes U+FFFD.
+  EXPECT_NE(outcome_json(outcome).find("\"error\":\"q\\\"b\\\\ \\b\\f\\r\\t \\u0001\\u001f\\u0000 \xc2\xb1 \xef\xbf\xbd\""),
+            std::string::npos)
+      << outcome_json(outcome);
 }
 
 TEST(OutcomeJson, FailedHasItsErrorAndNoResult) {
@@ -51,15 +64,20 @@ TEST(OutcomeJson, FailedHasItsErrorAndNoResult) {
             std::string::npos);
 }
 
-TEST(OutcomeJson, TypedFieldsWhenTheServerSentNoJson) {
+TEST(OutcomeJson, TypedFieldsWhenTheServerSentNoJsonNumbersExactNonFiniteNull) {
   JobOutcome outcome;
   outcome.job = job(kerf::v1::JobState::SUCCEEDED);
   kerf::v1::RunResult result;
   result.set_removal_rate_m_per_s(0.1 + 0.2);
   result.set_steps(15600000);
   result.set_state_digest("d1");
+  result.set_rz_m(std::numeric_limits<double>::quiet_NaN());
+  result.set_preston_m2_per_n(std::numeric_limits<double>::infinity());
+  result.set_wall_s(std::numeric_limits<double>::denorm_min());
   outcome.result = result;
   const std::string json = outcome_json(outcome);
+  EXPECT_NE(json.find(R"("rz_m":null,"preston_m2_per_n":null,)"), std::string::npos) << json;
+  EXPECT_NE(json.find(R"("wall_s":5e-324,)"), std::string::npos) << json;
   EXPECT_NE(json.find(R"("result":{"removal_rate_m_per_s":0.30000000000000004,)"),
             std::string::npos)
       << json;
@@ -97,13 +115,13 @@ TEST(QueryJson, ColumnsSceneWithProtoNamesAndResult) {
   EXPECT_EQ(json.rfind(R"([{"hash":"h1","model_version":"","job_id":"","grains.grit":null,)", 0),
             0u)
       << json;
-  EXPECT_NE(json.find(R"("wire.speed_m_per_s":10,)"), std::string::npos) << json;
+  EXPECT_NE(json.find(R"("wire.speed_m_per_s":10.0,)"), std::string::npos) << json;
   EXPECT_NE(json.find(R"("removal_rate_m_per_s":9.2e-05,)"), std::string::npos) << json;
   // preserve_proto_field_names: speed_m_per_s, not speedMPerS.
   EXPECT_NE(json.find(R"("scene":{"wire":{"speed_m_per_s":10},"run":{"sim_time_s":0.0001}})"),
             std::string::npos)
       << json;
-  EXPECT_NE(json.find(R"("result":{"removal_rate_m_per_s": 9.2e-05}}])"), std::string::npos)
+  EXPECT_NE(json.find(R"("result":{"removal_rate_m_per_s":9.2e-05}}])"), std::string::npos)
       << json;
 }
 

@@ -40,8 +40,8 @@ TEST(TimeSeriesJson, ColumnsCarryTheRecordsBitsAndNonFiniteAsNull) {
   EXPECT_EQ(std::strtod(t.substr(comma + 1).c_str(), nullptr), b.t) << t;
   EXPECT_EQ(column(json, "steps"), "9007199254740991,0");
   EXPECT_EQ(std::strtod(column(json, "removal_rate_m_per_s").c_str(), nullptr), a.removal_rate_m_per_s);
-  EXPECT_EQ(column(json, "energy_residual"), "null,0");
-  EXPECT_EQ(column(json, "removal_rate_stderr_m_per_s"), "0,null");
+  EXPECT_EQ(column(json, "energy_residual"), "null,0.0");  // a double keeps its point
+  EXPECT_EQ(column(json, "removal_rate_stderr_m_per_s"), "0.0,null");
   EXPECT_EQ(column(json, "events"), "0,42");
   for (const char* name : {"surface_position_m", "kinetic_j", "wire_y_m"}) {
     EXPECT_NE(column(json, name), "<missing>") << name;
