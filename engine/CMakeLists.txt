@@ -101,7 +101,7 @@ target_link_libraries(kerf_run PUBLIC kerf_scene_spec kerf_io PRIVATE nlohmann_j
 
 add_executable(kerf-sim cli/kerf_sim.cpp cli/contact_demo.cpp cli/accuracy.cpp cli/plot.cpp
                cli/stress.cpp cli/run.cpp)
-target_link_libraries(kerf-sim PRIVATE kerf_run kerf_cases nlohmann_json::nlohmann_json)
+target_link_libraries(kerf-sim PRIVATE kerf_run kerf_cases nlohmann_json::nlohmann_json CLI11::CLI11)
 # Plots come from the kerf Python package (cli/plot.h): an installed kerf-sim finds it under its
 # prefix (KERF_INSTALL_PYTHONDIR, set with the install rules in the top CMakeLists.txt), one in
 # a build tree through bin/kerf-python-path, which the top CMakeLists.txt writes.

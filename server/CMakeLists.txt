@@ -41,10 +41,10 @@ target_include_directories(kerf_http PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kerf_http PUBLIC kerf_service PRIVATE kerf_options nlohmann_json::nlohmann_json)
 
 add_executable(kerf-server main.cpp server_options.cpp)
-target_link_libraries(kerf-server PRIVATE kerf_service kerf_http gRPC::grpc++_reflection kerf_options)
+target_link_libraries(kerf-server PRIVATE kerf_service kerf_http gRPC::grpc++_reflection kerf_options CLI11::CLI11)
 
 # kerf-worker: runs a server's queued jobs on another machine (worker.proto), with the engine's
 # run loop and the service's message conversions.
 add_executable(kerf-worker worker/main.cpp worker/worker_options.cpp worker/leased_run.cpp)
 target_include_directories(kerf-worker PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/worker)
-target_link_libraries(kerf-worker PRIVATE kerf_service kerf_options)
+target_link_libraries(kerf-worker PRIVATE kerf_service kerf_options CLI11::CLI11)

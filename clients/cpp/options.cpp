@@ -1,6 +1,9 @@
 #include "options.h"
 
+#include <CLI/CLI.hpp>
+
 #include <functional>
+#include <iterator>
 #include <limits>
 
 namespace kerf::client {
@@ -10,6 +13,12 @@ namespace {
 constexpr std::int64_t kInt32Max = std::numeric_limits<std::int32_t>::max();
 constexpr std::int64_t kInt32Min = std::numeric_limits<std::int32_t>::min();
 
+std::string single_quoted(std::string_view s) {
+  std::string out = "'";
+  out.append(s).append("'");
+  return out;
+}
+
 // One option of a verb. A flag's `apply` gets an empty value.
 struct OptionSpec {
   std::string_view name;
@@ -17,15 +26,76 @@ struct OptionSpec {
   std::function<void(std::string_view)> apply;
 };
 
-std::string quoted(std::string_view s) {
-  std::string out = "'";
-  out.append(s).append("'");
-  return out;
+// What a value option given without its value needs, for the error.
+std::string what_it_needs(std::string_view option) {
+  if (option == "--server") return "HOST:PORT";
+  if (option == "--out") return "a file name";
+  if (option == "--grit") return "a grit name (F500)";
+  return "a value";
+}
+
+// The option a CLI11 ArgumentMismatch is about: its message begins with the option's name
+// ("--out: 1 required TEXT missing"; a flag's without its dashes: "watch was given a
+// disallowed flag override").
+std::string option_of(const CLI::ArgumentMismatch& e) {
+  const std::string what = e.what();
+  const std::string name = what.substr(0, what.find_first_of(": "));
+  return name.starts_with("-") ? name : "--" + name;
+}
+
+// The first of CLI11's leftovers (arguments no option or positional took), as kerf's error:
+// an unknown option, or `what_else` for a word.
+void refuse_leftovers(const std::vector<std::string>& leftovers, const std::string& what_else) {
+  for (const std::string& first : leftovers) {
+    if (first == "--") continue;  // the end of the options, which CLI11 leaves over as well
+    if (first.size() > 1 && first[0] == '-') {
+      throw UsageError("unknown option " + single_quoted(first.substr(0, first.find('='))));
+    }
+    throw UsageError(what_else + " " + single_quoted(first));
+  }
+}
+
+// CLI11 reads the words (one dialect: `--x v` and `--x=v`, `--` ends the options, "-" alone
+// is a positional); kerf's own parsers (option_values.h) read the values, so that a refused
+// value is named the house's way. Help is kerf's own text (usage.h), so CLI11's is off.
+struct VerbLine {
+  CLI::App* app = nullptr;
+  bool help = false;
+  std::vector<std::string> positionals;
+  std::vector<OptionSpec> specs;
+  // One per spec: its values in the order given, or how often a flag was given.
+  std::vector<std::vector<std::string>> values;
+  std::vector<int> counts;
+};
+
+void declare(VerbLine& line) {
+  line.app->set_help_flag();
+  line.app->allow_extras();
+  line.app->fallthrough();  // --server after the verb is the top level's
+  line.app->add_flag("-h,--help", line.help);
+  line.app->add_option("arguments", line.positionals);
+  line.values.resize(line.specs.size());
+  line.counts.resize(line.specs.size());
+  for (std::size_t k = 0; k < line.specs.size(); ++k) {
+    const std::string name(line.specs[k].name);
+    if (line.specs[k].takes_value) {
+      line.app->add_option(name, line.values[k])->take_all()->allow_extra_args(false);
+    } else {
+      line.app->add_flag(name, line.counts[k])->disable_flag_override();
+    }
+  }
+}
+
+void apply(const VerbLine& line) {
+  for (std::size_t k = 0; k < line.specs.size(); ++k) {
+    for (const std::string& value : line.values[k]) line.specs[k].apply(value);
+    if (line.counts[k] > 0) line.specs[k].apply({});
+  }
 }
 
 void add_label(std::map<std::string, std::string>& labels, std::string_view text) {
   auto [key, value] = parse_key_value("--label", text);
-  if (labels.count(key) != 0) throw UsageError("--label " + quoted(key) + " is given twice");
+  if (labels.count(key) != 0) throw UsageError("--label " + single_quoted(key) + " is given twice");
   labels.emplace(std::move(key), std::move(value));
 }
 
@@ -36,73 +106,25 @@ void set_format(Command& command, OutputFormat format) {
   command.format = format;
 }
 
-// Reads the verb's options and returns its positional arguments. `--` ends the options;
-// "-" alone is a positional (standard input). -h/--help set command.help.
-std::vector<std::string> parse_verb_arguments(const std::vector<std::string>& args, size_t first,
-                                              const std::vector<OptionSpec>& specs,
-                                              Command& command) {
-  std::vector<std::string> positionals;
-  bool options_ended = false;
-  for (size_t i = first; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    if (options_ended || arg.size() < 2 || arg[0] != '-') {
-      positionals.push_back(arg);
-      continue;
-    }
-    if (arg == "--") {
-      options_ended = true;
-      continue;
-    }
-    if (arg == "-h" || arg == "--help") {
-      command.help = true;
-      continue;
-    }
-    std::string_view name = arg;
-    std::optional<std::string_view> inline_value;
-    if (const size_t eq = name.find('='); name.starts_with("--") && eq != std::string_view::npos) {
-      inline_value = name.substr(eq + 1);
-      name = name.substr(0, eq);
-    }
-    const OptionSpec* spec = nullptr;
-    for (const OptionSpec& candidate : specs) {
-      if (candidate.name == name) spec = &candidate;
-    }
-    if (spec == nullptr) throw UsageError("unknown option " + quoted(name));
-    if (!spec->takes_value) {
-      if (inline_value) throw UsageError(std::string(name) + " takes no value");
-      spec->apply({});
-      continue;
-    }
-    if (inline_value) {
-      spec->apply(*inline_value);
-    } else if (i + 1 < args.size()) {
-      spec->apply(args[++i]);
-    } else {
-      throw UsageError(std::string(name) + " needs a value");
-    }
-  }
-  return positionals;
-}
-
 std::string one_positional(const std::vector<std::string>& positionals, std::string_view what) {
   if (positionals.empty()) throw UsageError("missing " + std::string(what));
-  if (positionals.size() > 1) throw UsageError("unexpected argument " + quoted(positionals[1]));
+  if (positionals.size() > 1) throw UsageError("unexpected argument " + single_quoted(positionals[1]));
   if (positionals[0].empty()) throw UsageError(std::string(what) + " is empty");
   return positionals[0];
 }
 
 void no_positionals(const std::vector<std::string>& positionals) {
-  if (!positionals.empty()) throw UsageError("unexpected argument " + quoted(positionals[0]));
+  if (!positionals.empty()) throw UsageError("unexpected argument " + single_quoted(positionals[0]));
 }
 
 std::int32_t parse_limit(std::string_view text) {
   return static_cast<std::int32_t>(parse_integer("--limit", text, 0, kInt32Max));
 }
 
-void parse_verb(Verb verb, const std::vector<std::string>& args, size_t first, Command& c) {
+// The options of a verb, applied to `c`, and what its one positional is (empty: none).
+std::vector<OptionSpec> verb_specs(Verb verb, Command& c, std::string_view& positional) {
   const OptionSpec json{"--json", false, [&c](std::string_view) { set_format(c, OutputFormat::kJson); }};
   std::vector<OptionSpec> specs;
-  std::string_view positional;  // what the one positional is; empty: none
   switch (verb) {
     case Verb::kSubmit:
       positional = "SCENE.json";
@@ -125,7 +147,7 @@ void parse_verb(Verb verb, const std::vector<std::string>& args, size_t first, C
            [&c](std::string_view v) {
              const double seconds = parse_finite_double("--snapshots", v);
              if (seconds < 0.0) {
-               throw UsageError("--snapshots " + quoted(v) + ": must be >= 0 (0: none)");
+               throw UsageError("--snapshots " + single_quoted(v) + ": must be >= 0 (0: none)");
              }
              c.submit.snapshot_interval_s = seconds;
            }},
@@ -176,13 +198,11 @@ void parse_verb(Verb verb, const std::vector<std::string>& args, size_t first, C
       };
       break;
   }
-  // --server belongs before the verb, but is taken after it too (people append it).
-  specs.push_back({"--server", true, [&c](std::string_view v) {
-                     if (v.empty()) throw UsageError("--server needs HOST:PORT");
-                     c.server = std::string(v);
-                   }});
-  const std::vector<std::string> positionals = parse_verb_arguments(args, first, specs, c);
-  if (c.help) return;  // `kerf submit --help` needs no scene
+  return specs;
+}
+
+// After the verb's options: its positional, and the defaults that depend on it.
+void finish_verb(Verb verb, const std::vector<std::string>& positionals, std::string_view positional, Command& c) {
   if (positional.empty()) {
     no_positionals(positionals);
   } else if (verb == Verb::kSubmit) {
@@ -218,47 +238,85 @@ std::optional<Verb> verb_from_name(std::string_view name) {
 
 namespace {
 
+constexpr Verb kVerbs[] = {Verb::kSubmit, Verb::kWatch, Verb::kResult, Verb::kList, Verb::kCancel, Verb::kQuery,
+                           Verb::kDownload};
+
 Command parse(const std::vector<std::string>& args, std::optional<std::string> env_server,
               std::optional<Verb>& verb_seen) {
   Command command;
   command.server = env_server && !env_server->empty() ? *env_server : std::string(kDefaultServer);
-  size_t i = 0;
-  // Global options, before the verb.
-  for (; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    if (arg == "-h" || arg == "--help") {
-      command.help = true;
-    } else if (arg == "--server") {
-      if (i + 1 >= args.size()) throw UsageError("--server needs HOST:PORT");
-      command.server = args[++i];
-      if (command.server.empty()) throw UsageError("--server needs HOST:PORT");
-    } else if (arg.starts_with("--server=")) {
-      command.server = arg.substr(9);
-      if (command.server.empty()) throw UsageError("--server needs HOST:PORT");
-    } else if (arg.size() > 1 && arg[0] == '-') {
-      throw UsageError("unknown option '" + arg + "'");
-    } else {
-      break;
-    }
-  }
-  if (i == args.size()) {
-    if (command.help) return command;
-    throw UsageError("missing verb");
-  }
+  CLI::App app("kerf", "kerf");
+  app.set_help_flag();
+  app.allow_extras();
+  bool help = false;
+  std::vector<std::string> servers;
+  app.add_flag("-h,--help", help);
+  // --server belongs before the verb, but is taken after it too (people append it).
+  app.add_option("--server", servers)->take_all()->allow_extra_args(false);
   // `kerf help [VERB]` reads as `kerf [VERB] --help`.
-  if (args[i] == "help") {
+  CLI::App* help_verb = app.add_subcommand("help");
+  std::vector<std::string> help_about;
+  help_verb->set_help_flag();
+  help_verb->add_option("verb", help_about);
+  std::vector<VerbLine> lines(std::size(kVerbs));
+  std::vector<std::string_view> positionals(std::size(kVerbs));
+  for (std::size_t v = 0; v < std::size(kVerbs); ++v) {
+    lines[v].app = app.add_subcommand(std::string(verb_name(kVerbs[v])));
+    lines[v].specs = verb_specs(kVerbs[v], command, positionals[v]);
+    declare(lines[v]);
+  }
+  app.require_subcommand(0, 1);
+  const auto verb_parsed = [&]() -> std::optional<std::size_t> {
+    for (std::size_t v = 0; v < lines.size(); ++v) {
+      if (lines[v].app->parsed()) return v;
+    }
+    return std::nullopt;
+  };
+  try {
+    std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 reads from the back
+    app.parse(reversed);
+  } catch (const CLI::ArgumentMismatch& e) {
+    if (const auto v = verb_parsed()) verb_seen = kVerbs[*v];
+    const std::string option = option_of(e);
+    if (std::string(e.what()).find("flag override") != std::string::npos) {
+      throw UsageError(option + " takes no value");
+    }
+    throw UsageError(option + " needs " + what_it_needs(option));
+  } catch (const CLI::ParseError& e) {
+    if (const auto v = verb_parsed()) verb_seen = kVerbs[*v];
+    throw UsageError(e.what());
+  }
+  for (const std::string& server : servers) {
+    if (server.empty()) throw UsageError("--server needs HOST:PORT");
+    command.server = server;
+  }
+  command.help = help;
+  const std::optional<std::size_t> v = verb_parsed();
+  if (v) {
+    command.verb = verb_seen = kVerbs[*v];
+  }
+  // Before the verb: an unknown option, or an unknown verb.
+  refuse_leftovers(app.remaining(), "unknown verb");
+  if (help_verb->parsed()) {
     command.help = true;
-    if (i + 1 < args.size()) {
-      command.verb = verb_from_name(args[i + 1]);
-      if (!command.verb) throw UsageError("unknown verb '" + args[i + 1] + "'");
+    if (!help_about.empty()) {
+      command.verb = verb_from_name(help_about.front());
+      if (!command.verb) throw UsageError("unknown verb " + single_quoted(help_about.front()));
     }
     return command;
   }
-  command.verb = verb_from_name(args[i]);
-  if (!command.verb) throw UsageError("unknown verb '" + args[i] + "'");
-  verb_seen = command.verb;
-  if (command.help) return command;  // `kerf --help submit`
-  parse_verb(*command.verb, args, i + 1, command);
+  if (!v) {
+    if (command.help) return command;
+    throw UsageError("missing verb");
+  }
+  const VerbLine& line = lines[*v];
+  if (command.help || line.help) {  // `kerf submit --help` needs no scene
+    command.help = true;
+    return command;
+  }
+  refuse_leftovers(line.app->remaining(), "unexpected argument");
+  apply(line);
+  finish_verb(*command.verb, line.positionals, positionals[*v], command);
   return command;
 }
 

@@ -18,6 +18,7 @@
 #include "scene_spec/scene_defaults.h"
 #include "scene_spec/scene_error.h"
 #include "scene_spec/scene_file.h"
+#include "util/checked_command_line.h"
 
 namespace kerf::cli {
 
@@ -36,11 +37,7 @@ struct Options {
 };
 
 int usage(const char* problem) {
-  std::fprintf(stderr,
-               "kerf-sim run: %s\nusage: kerf-sim run SCENE.json [--set key=value]... [--out run.h5] [--json]\n"
-               "                    [--checkpoint-interval SECONDS]   (wall time; 0: at the end only; default 60)\n"
-               "       kerf-sim run --resume RECORD.h5 [--set run.*=...] [--out next.h5] [--json]\n",
-               problem);
+  std::fprintf(stderr, "kerf-sim run: %s\n(kerf-sim run --help lists the options)\n", problem);
   return 2;
 }
 
@@ -66,30 +63,26 @@ void print_summary(const RunResult& r) {
 
 int run_scene(int argc, char** argv) {
   Options o;
-  for (int k = 0; k < argc; ++k) {
-    const std::string a = argv[k];
-    if (a == "--json") {
-      o.json = true;
-    } else if (a == "--set" && k + 1 < argc) {
-      o.overrides.push_back(argv[++k]);
-    } else if (a.rfind("--set=", 0) == 0) {
-      o.overrides.push_back(a.substr(6));
-    } else if (a == "--out" && k + 1 < argc) {
-      o.out = argv[++k];
-    } else if (a == "--checkpoint-interval" && k + 1 < argc) {
-      char* end = nullptr;
-      o.checkpoint_interval_s = std::strtod(argv[++k], &end);
-      if (*end != '\0' || !(o.checkpoint_interval_s >= 0.0)) {
-        return usage(("--checkpoint-interval " + std::string(argv[k]) + ": not a number of seconds >= 0").c_str());
-      }
-    } else if (a == "--resume" && k + 1 < argc) {
-      o.resume = argv[++k];
-    } else if (!a.empty() && a[0] != '-' && o.scene_path.empty()) {
-      o.scene_path = a;
-    } else {
-      return usage(("unknown or incomplete option '" + a + "'").c_str());
-    }
-  }
+  CLI::App app("kerf-sim run: one scene, no server. Progress goes to stderr, the result to stdout (a summary, or "
+               "one JSON object with --json); Ctrl-C stops the run after the current step and reports what it has.",
+               "kerf-sim run");
+  app.add_option("scene", o.scene_path, "the scene file (JSON; engine/scenes/ holds examples)")->type_name("SCENE.json");
+  app.add_option("--set", o.overrides, "a scene key's value, e.g. --set wire.speed_m_per_s=20 (repeat for more)")
+      ->type_name("KEY=VALUE")
+      ->take_all()
+      ->allow_extra_args(false);
+  app.add_flag("--json", o.json, "print the result as one JSON object");
+  const std::vector<CheckedOption> checked = {
+      {"--out", "RUN.h5", "write the run record (HDF5) there", "a file name",
+       [&](const std::string& v) { o.out = v; return !v.empty(); }},
+      {"--checkpoint-interval", "SECONDS", "wall time between checkpoints in the record (0: at the end only; default 60)",
+       "seconds >= 0",
+       [&](const std::string& v) { return parse_number_text(v, o.checkpoint_interval_s) && o.checkpoint_interval_s >= 0.0; }},
+      {"--resume", "RECORD.h5", "go on from a record's last checkpoint (only run.* and output.* may be --set)",
+       "a run record", [&](const std::string& v) { o.resume = v; return !v.empty(); }},
+  };
+  // argv - 1 is the verb, which CLI11 takes for the program's name.
+  if (const int code = parse_checked(app, checked, argc + 1, argv - 1, "kerf-sim run"); code >= 0) return code;
   if (o.scene_path.empty() == o.resume.empty()) return usage("give a scene file or --resume RECORD.h5, not both");
 
   kerf::v1::Scene scene;

@@ -1,76 +1,54 @@
 #include "worker_options.h"
 
 #include <cstdio>
-#include <string_view>
+#include <cstdlib>
+#include <vector>
+
+#include "util/checked_command_line.h"
 
 namespace kerf::worker {
 
 namespace {
 
-const char* const kUsage =
-    "usage: kerf-worker [--server HOST:PORT] [--name NAME] [--scratch DIR] [--slots N] [--max-jobs N]\n"
-    "  --server    the kerf-server to pull jobs from (default 127.0.0.1:50051)\n"
-    "  --name      this worker's name in the server's log and the results (default HOST/PID)\n"
-    "  --scratch   where a run's record is written before it is uploaded (default: a folder in /tmp)\n"
-    "  --slots     jobs run at once (default 1; one per core this machine gives kerf)\n"
-    "  --max-jobs  exit after this many jobs (default 0: until stopped)\n"
-    "SIGTERM or SIGINT stop it: running jobs stop, their records go to the server, and the\n"
-    "server queues them again.\n";
-
-int usage_error(const std::string& message) {
-  std::fprintf(stderr, "kerf-worker: %s\n%s", message.c_str(), kUsage);
-  return 2;
-}
-
 bool whole_number(const std::string& text, int low, int high, int& out) {
-  std::size_t used = 0;
-  try {
-    const long value = std::stol(text, &used);
-    if (used != text.size() || value < low || value > high) return false;
-    out = static_cast<int>(value);
-    return true;
-  } catch (const std::exception&) {
-    return false;
-  }
+  int value = 0;
+  if (!parse_number_text(text, value) || value < low || value > high) return false;
+  out = value;
+  return true;
 }
+
+bool host_port(const std::string& text) { return text.rfind(':') != std::string::npos; }
 
 }  // namespace
 
 int parse_worker_options(int argc, char** argv, WorkerOptions& o) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    if (flag == "--help" || flag == "-h") {
-      std::fputs(kUsage, stdout);
-      return 0;
+  // KERF_SERVER, as the clients read it, is the server unless --server names another.
+  if (const char* from_environment = std::getenv("KERF_SERVER"); from_environment && *from_environment) {
+    if (!host_port(from_environment)) {
+      std::fprintf(stderr, "kerf-worker: KERF_SERVER=%s: not a valid value; it takes HOST:PORT\n", from_environment);
+      return 2;
     }
-    if (i + 1 >= argc) return usage_error(flag + " needs a value");
-    const std::string value = argv[++i];
-    bool ok = true;
-    std::string allowed;
-    if (flag == "--server") {
-      allowed = "HOST:PORT";
-      o.server = value;
-      ok = value.rfind(':') != std::string::npos;
-    } else if (flag == "--name") {
-      allowed = "a name without spaces";
-      o.name = value;
-      ok = !value.empty() && value.find_first_of(" \t\n") == std::string::npos;
-    } else if (flag == "--scratch") {
-      allowed = "a folder";
-      o.scratch = value;
-      ok = !value.empty();
-    } else if (flag == "--slots") {
-      allowed = "a whole number in [1, 256]";
-      ok = whole_number(value, 1, 256, o.slots);
-    } else if (flag == "--max-jobs") {
-      allowed = "a whole number >= 0 (0: no limit)";
-      ok = whole_number(value, 0, 1'000'000'000, o.max_jobs);
-    } else {
-      return usage_error("unknown option '" + flag + "'");
-    }
-    if (!ok) return usage_error(flag + " " + value + ": not a valid value; it takes " + allowed);
+    o.server = from_environment;
   }
-  return -1;
+  const std::vector<CheckedOption> options = {
+      {"--server", "HOST:PORT", "the kerf-server to pull jobs from (default $KERF_SERVER, else 127.0.0.1:50051)",
+       "HOST:PORT", [&](const std::string& v) { o.server = v; return host_port(v); }},
+      {"--name", "NAME", "this worker's name in the server's log and the results (default HOST/PID)",
+       "a name without spaces",
+       [&](const std::string& v) { o.name = v; return !v.empty() && v.find_first_of(" \t\n") == std::string::npos; }},
+      {"--scratch", "DIR", "where a run's record is written before it is uploaded (default: a folder in /tmp)",
+       "a folder", [&](const std::string& v) { o.scratch = v; return !v.empty(); }},
+      {"--slots", "N", "jobs run at once (default 1; one per core this machine gives kerf)",
+       "a whole number in [1, 256]", [&](const std::string& v) { return whole_number(v, 1, 256, o.slots); }},
+      {"--max-jobs", "N", "exit after this many jobs (default 0: until stopped)", "a whole number >= 0 (0: no limit)",
+       [&](const std::string& v) { return whole_number(v, 0, 1'000'000'000, o.max_jobs); }},
+  };
+  CLI::App app("kerf-worker: runs a kerf-server's queued jobs on this machine and uploads their records.",
+               "kerf-worker");
+  app.footer("SIGTERM or SIGINT stop it: running jobs stop, their records go to the server, and the\n"
+             "server queues them again.");
+  app.get_formatter()->column_width(24);
+  return parse_checked(app, options, argc, argv, "kerf-worker");
 }
 
 }  // namespace kerf::worker

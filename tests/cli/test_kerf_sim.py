@@ -94,6 +94,22 @@ def test_run_refuses_bad_input_with_one_clear_line(kerf_sim, tmp_path):
     assert result.returncode == 2 and "speeed_m_per_s" in result.stderr
 
 
+def test_run_reads_one_dialect_of_options_and_helps(kerf_sim):
+    # `--set k=v` and `--set=k=v` alike, a scene before or after its options.
+    spaced = run_json(kerf_sim, "fluid_only.json", "run.sim_time_s=2e-7", "seed=6")
+    joined = json.loads(kerf_sim("run", "--set=run.sim_time_s=2e-7", "--set=seed=6", str(SCENES / "fluid_only.json"),
+                                 "--json").stdout)
+    assert joined["state_digest"] == spaced["state_digest"] and joined["scene"]["seed"] == 6
+    bad = kerf_sim("run", str(SCENES / "fluid_only.json"), "--checkpoint-interval=-1", check=False)
+    assert bad.returncode == 2
+    assert bad.stderr.splitlines()[0] == "kerf-sim run: --checkpoint-interval -1: not a valid value; it takes seconds >= 0"
+    unknown = kerf_sim("run", str(SCENES / "fluid_only.json"), "--bogus", check=False)
+    assert unknown.returncode == 2 and "--bogus" in unknown.stderr
+    helped = kerf_sim("run", "--help")
+    for option in ("--set", "--json", "--out", "--checkpoint-interval", "--resume"):
+        assert option in helped.stdout, option
+
+
 def test_run_writes_an_hdf5_record_h5py_can_read(kerf_sim, tmp_path):
     h5py = __import__("pytest").importorskip("h5py")
     out = tmp_path / "run.h5"

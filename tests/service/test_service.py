@@ -252,4 +252,9 @@ def test_a_bad_server_option_names_the_flag_its_value_and_what_it_takes(tmp_path
         assert run.returncode == 2, (flag, run.stderr)
         first = run.stderr.splitlines()[0]
         assert first == f"kerf-server: {flag} {value}: not a valid value; it takes {allowed}", first
+        joined = subprocess.run([binary("KERF_SERVER_BIN"), f"--db={tmp_path / 'x.db'}", f"{flag}={value}"],
+                                capture_output=True, text=True, timeout=60)  # --flag=value reads the same
+        assert joined.returncode == 2 and joined.stderr.splitlines()[0] == first, joined.stderr
     assert not (tmp_path / "x.db").exists()  # refused before anything was opened
+    helped = subprocess.run([binary("KERF_SERVER_BIN"), "--help"], capture_output=True, text=True, timeout=60)
+    assert helped.returncode == 0 and all(flag in helped.stdout for flag, _ in cases)

@@ -201,3 +201,10 @@ def test_a_worker_without_a_server_waits_and_bad_options_are_named(tmp_path):
         run = subprocess.run([binary("KERF_WORKER_BIN"), flag, value], capture_output=True, text=True, timeout=30)
         assert run.returncode == 2
         assert run.stderr.splitlines()[0] == f"kerf-worker: {flag} {value}: not a valid value; it takes {allowed}"
+        joined = subprocess.run([binary("KERF_WORKER_BIN"), f"{flag}={value}"], capture_output=True, text=True, timeout=30)
+        assert joined.returncode == 2 and joined.stderr.splitlines()[0] == run.stderr.splitlines()[0]
+    # KERF_SERVER names the server, as for the clients; a bad one is refused by its name.
+    env = {**os.environ, "KERF_SERVER": "nowhere"}
+    run = subprocess.run([binary("KERF_WORKER_BIN")], capture_output=True, text=True, timeout=30, env=env)
+    assert run.returncode == 2
+    assert run.stderr.splitlines()[0] == "kerf-worker: KERF_SERVER=nowhere: not a valid value; it takes HOST:PORT"
