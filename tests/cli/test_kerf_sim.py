@@ -49,6 +49,24 @@ def test_accuracy_converges_and_writes_csv_and_plot(kerf_sim, tmp_path):
     assert png_size(tmp_path / "accuracy.png") == (round(2 * 4.2 * 110), round(3.8 * 110))
 
 
+def test_the_full_accuracy_report_holds_what_the_manual_says(kerf_sim, tmp_path):
+    # docs/engine.md "Error against run time" states each of these numbers.
+    rows = json.loads(kerf_sim("accuracy", "--json", "--out", str(tmp_path)).stdout)
+    err = {(r["case"], r["scheme"], r["steps_per_tc"]): r["error"] for r in rows}
+    assert err["flat_impact", "velocity_verlet", 640] < 1e-5  # second order through a linear contact
+    assert err["flat_impact", "gear5", 640] > 1e-4            # first order there
+    assert err["flat_impact", "velocity_verlet", 40] < 2.5e-3 and err["flat_impact", "gear5", 40] < 5e-3
+    assert all(err["corner_impact", s, n] < 1e-4 for s in ("gear5", "velocity_verlet")
+               for n in (10, 20, 40, 80, 160, 320, 640))
+    for scheme in ("gear5", "velocity_verlet"):
+        for n in (20, 40, 80, 160, 320):  # first order through the onsets: halving dt halves the error
+            ratio = err["shear_cell_40", scheme, n] / err["shear_cell_40", scheme, 2 * n]
+            assert 1.6 < ratio < 2.5, (scheme, n, ratio)
+    for n in (40, 80, 160, 320, 640):
+        gear, verlet = err["shear_cell_40", "gear5", n], err["shear_cell_40", "velocity_verlet", n]
+        assert abs(verlet / gear - 1) < 0.1, (n, gear, verlet)
+
+
 def test_stress_table_all_cases_as_expected(kerf_sim):
     rows = json.loads(kerf_sim("stress", "--json").stdout)
     names = {r["case"] for r in rows}

@@ -18,18 +18,19 @@ TEST_P(StressCaseTest, RunsStablyOrStopsAtOnceWithANamedCause) {
   ASSERT_EQ(o.stopped, c.expect_stop) << o.message;
   if (!o.stopped) {
     EXPECT_EQ(o.steps, c.steps);
-    // No body passed through another: overlaps stayed far below the guard's limit.
-    EXPECT_LT(o.max_overlap_fraction, 0.05);
+    // No body passed through another: overlaps stayed below 1 % of the smaller body, far
+    // below the guard's limit (docs/engine.md "Stiff and extreme cases" states these numbers).
+    EXPECT_LT(o.max_overlap_fraction, 0.01);
     // Energy stayed accounted for. Near Verlet's stability limit the step error is large but
     // bounded (the modified energy is conserved); elsewhere it is small.
-    const double bound = c.name == "dt below the limit" ? 1.0 : 1e-2;
+    const double bound = c.name == "dt below the limit" ? 1.0 : 2e-3;
     EXPECT_LT(std::abs(o.relative_residual), bound);
     return;
   }
   // Stopped: the message names the bodies, the quantity and what to do, and soon.
   EXPECT_NE(o.message.find("bod"), std::string::npos) << o.message;
   EXPECT_NE(o.message.find(o.quantity == "overlap" ? "overlap" : "energy"), std::string::npos) << o.message;
-  EXPECT_LE(o.steps, 256) << "the guard must stop within a few energy checks";
+  EXPECT_LE(o.steps, 192) << "the guard must stop within three energy checks";
   if (o.steps == 0) {
     EXPECT_NE(o.message.find("initial state"), std::string::npos) << o.message;
     return;
