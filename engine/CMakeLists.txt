@@ -49,6 +49,7 @@ add_library(kerf_engine STATIC
   scene/wire_saw_scene.cpp
   measure/removal_rate.cpp
   measure/student_t.cpp
+  measure/event_log_rate.cpp
   ${kerf_student_t_table}
   measure/roughness.cpp
   measure/depth_statistics.cpp

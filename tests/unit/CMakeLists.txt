@@ -84,6 +84,7 @@ kerf_unit_test(test_measure
   measure/removal_rate_test.cpp
   measure/removal_rate_coverage_test.cpp
   measure/student_t_test.cpp
+  measure/event_log_rate_test.cpp
   measure/roughness_test.cpp
   measure/preston_test.cpp
   measure/depth_statistics_test.cpp
