@@ -29,6 +29,11 @@ std::string result_json(const RunResult& r) {
   j["removal_rate_relative_error"] =
       r.removal_rate_relative_error >= 0.0 ? json_number(r.removal_rate_relative_error) : nullptr;
   j["removal_rate_batches"] = r.removal_rate_batches;
+  j["removal_rate_batch_means_m_per_s"] = json_number(r.removal_rate_batch_means_m_per_s);
+  j["removal_rate_batch_means_stderr_m_per_s"] = json_number(r.removal_rate_batch_means_stderr_m_per_s);
+  j["removal_rate_event_log_m_per_s"] = json_number(r.removal_rate_event_log_m_per_s);
+  j["removal_rate_event_log_stderr_m_per_s"] = json_number(r.removal_rate_event_log_stderr_m_per_s);
+  j["removal_cascades"] = r.removal_cascades;
   j["median_crack_depth_mean_m"] = json_number(r.median_crack_depth_mean_m);
   j["median_crack_depth_max_m"] = json_number(r.median_crack_depth_max_m);
   j["peak_surface_force_n"] = json_number(r.peak_surface_force_n);

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "io/run_record.h"
+#include "measure/event_log_rate.h"
 #include "measure/removal_rate.h"
 #include "measure/roughness.h"
 #include "run/checkpoint_file.h"
@@ -69,6 +70,33 @@ class SceneRunState {
   double length_;
 };
 
+// A removal rate, its standard error (0: not available) and its relative error (< 0: not
+// available), as the result and the progress report them.
+struct RateReport {
+  double rate_m_per_s = 0.0;
+  double standard_error_m_per_s = 0.0;
+  double relative_error = -1.0;
+};
+
+RateReport batch_means_report(const RunMeasures& measures) {
+  const RemovalRateEstimate e = measures.rate.batch_means();
+  RateReport r;
+  // No full batch yet (a run that ended within or just after its warm-up): no rate measured,
+  // reported as 0 with no error (the warnings say why).
+  r.rate_m_per_s = std::isfinite(e.rate_m_per_s) ? e.rate_m_per_s : 0.0;
+  r.standard_error_m_per_s = e.has_error() ? e.standard_error_m_per_s : 0.0;
+  r.relative_error = e.has_error() && e.rate_m_per_s > 0.0 ? e.relative_error : -1.0;
+  return r;
+}
+
+RateReport event_log_report(const EventLogEstimate& e) {
+  RateReport r;
+  r.rate_m_per_s = e.rate_m_per_s;
+  r.standard_error_m_per_s = e.has_error() ? e.standard_error_m_per_s : 0.0;
+  r.relative_error = e.has_error() && e.rate_m_per_s > 0.0 ? e.relative_error : -1.0;
+  return r;
+}
+
 // The run record (RunControl::record_path): the scene, a time series and snapshots at the
 // scene's snapshot interval, every removal event, checkpoints, the result.
 class RecordWriter {
@@ -96,7 +124,7 @@ class RecordWriter {
     advance_schedule_past(last_sample_);
   }
 
-  void write(SceneRunState& run, const RunMeasures& measures, bool force) {
+  void write(SceneRunState& run, const RateReport& rate, bool force) {
     World& world = run.world();
     if (const FractureModule* fracture = run.fracture()) {
       for (; recorded_events_ < fracture->events().size(); ++recorded_events_) {
@@ -109,10 +137,9 @@ class RecordWriter {
     if (world.time() <= last_sample_) return;
     last_sample_ = world.time();
     advance_schedule_past(last_sample_);
-    const RemovalRateEstimate r = measures.rate.batch_means();
     const EnergyLedger e = world.energy();
-    record_.add_sample({world.time(), world.steps(), run.surface_position(), r.rate_m_per_s,
-                        r.has_error() ? r.standard_error_m_per_s : 0.0, e.kinetic, e.relative_residual(),
+    record_.add_sample({world.time(), world.steps(), run.surface_position(), rate.rate_m_per_s,
+                        rate.standard_error_m_per_s, e.kinetic, e.relative_residual(),
                         world.position(run.built().wire).y, run.events()});
     const std::vector<ConvexPolygon> grains = run.grains();
     const std::vector<ConvexPolygon> surface = run.surface();
@@ -121,8 +148,8 @@ class RecordWriter {
 
   // A checkpoint while running goes to the side file (run/checkpoint_file.h); the record is
   // flushed, so that what it has so far is on disk too.
-  void checkpoint(SceneRunState& run, const RunMeasures& measures) {
-    write(run, measures, false);
+  void checkpoint(SceneRunState& run, const RunMeasures& measures, const RateReport& rate) {
+    write(run, rate, false);
     write_checkpoint_file(record_.path(), scene_json_, encode_run_checkpoint(run.world(), measures), run.world().time());
     wrote_side_file_ = true;
     record_.flush();
@@ -160,19 +187,22 @@ class RecordWriter {
 constexpr double kStationaryRoughnessCraterDepths = 3.0;
 
 void fill_result(RunResult& out, SceneRunState& run, const RunMeasures& measures, double warmup_s,
-                 const kerf::v1::Scene& scene) {
+                 const EventLogEstimate& events, const kerf::v1::Scene& scene) {
   World& world = run.world();
   const WireSawScene& built = run.built();
   const EnergyLedger e = world.energy();
-  const RemovalRateEstimate estimate = measures.rate.batch_means();
   out.warmup_s = warmup_s;
-  // No full batch yet (a run that ended within or just after its warm-up): no rate measured,
-  // reported as 0 with no error (the warnings say why).
-  out.removal_rate_m_per_s = std::isfinite(estimate.rate_m_per_s) ? estimate.rate_m_per_s : 0.0;
-  out.removal_rate_stderr_m_per_s = estimate.has_error() ? estimate.standard_error_m_per_s : 0.0;
-  out.removal_rate_relative_error =
-      estimate.has_error() && estimate.rate_m_per_s > 0.0 ? estimate.relative_error : -1.0;
-  out.removal_rate_batches = estimate.effective_batches;
+  const RateReport batches = batch_means_report(measures);
+  out.removal_rate_batch_means_m_per_s = batches.rate_m_per_s;
+  out.removal_rate_batch_means_stderr_m_per_s = batches.standard_error_m_per_s;
+  out.removal_rate_batches = measures.rate.batch_means().effective_batches;
+  out.removal_rate_event_log_m_per_s = events.rate_m_per_s;
+  out.removal_rate_event_log_stderr_m_per_s = event_log_report(events).standard_error_m_per_s;
+  out.removal_cascades = events.cascades;
+  const RateReport chosen = scene.run().rate_estimator() == "batch_means" ? batches : event_log_report(events);
+  out.removal_rate_m_per_s = chosen.rate_m_per_s;
+  out.removal_rate_stderr_m_per_s = chosen.standard_error_m_per_s;
+  out.removal_rate_relative_error = chosen.relative_error;
   const std::vector<ConvexPolygon> surface = run.surface();
   out.rz_m = roughness_rz(surface_profile(surface, built.options.window, built.surface_top - built.block_height));
   out.preston_m2_per_n = out.removal_rate_m_per_s / (scene.wire().pressure_pa() * scene.wire().speed_m_per_s());
@@ -235,6 +265,24 @@ RunResult run_scene(const kerf::v1::Scene& scene, const RunControl& control) {
     measures.warmup.update(world.time(), touches, world.velocity(wire).y);
   };
 
+  auto warmup_end = [&] {
+    return warmup_fixed ? warmup_fixed_s : measures.warmup.done() ? measures.warmup.end_s() : world.time();
+  };
+  // The event log's sums, fed from the end of the warm-up on (rebuilt from the events, which
+  // a checkpoint keeps, on a resume).
+  EventLogTally tally;
+  const double window_m = scene.window().length_um() * 1e-6;
+  auto event_log_now = [&]() -> EventLogEstimate {
+    if (!warmed_up() || !run.fracture()) return {};
+    tally.take_new(run.fracture()->events(), warmup_end());
+    return tally.estimate(warmup_end(), world.time(), window_m);
+  };
+  const bool batch_means_chosen = scene.run().rate_estimator() == "batch_means";
+  // The rate run.rate_estimator reports (docs/model.md section 7.1).
+  auto rate_now = [&]() -> RateReport {
+    return batch_means_chosen ? batch_means_report(measures) : event_log_report(event_log_now());
+  };
+
   std::vector<std::string> warnings;
   // Read before the new record is created: it may be the same file.
   std::optional<RecordedHistory> carried;
@@ -250,7 +298,7 @@ RunResult run_scene(const kerf::v1::Scene& scene, const RunControl& control) {
   if (!control.record_path.empty()) {
     record = std::make_unique<RecordWriter>(control.record_path, scene);
     if (carried) record->carry(*carried);
-    record->write(run, measures, false);
+    record->write(run, rate_now(), false);
   }
 
   const double t_end = scene.run().sim_time_s();
@@ -264,9 +312,9 @@ RunResult run_scene(const kerf::v1::Scene& scene, const RunControl& control) {
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   auto progress = [&] {
     const EnergyLedger e = world.energy();
-    const RemovalRateEstimate r = measures.rate.batch_means();
+    const RateReport r = rate_now();
     return RunProgress{world.time(),     t_end,          world.steps(),
-                       run.events(),     r.rate_m_per_s, r.has_error() ? r.standard_error_m_per_s : 0.0,
+                       run.events(),     r.rate_m_per_s, r.standard_error_m_per_s,
                        e.relative_residual(), world.max_step_error().max_position_correction, wall()};
   };
   const bool live_snapshots = control.on_snapshot && control.snapshot_interval_s > 0.0;
@@ -282,7 +330,7 @@ RunResult run_scene(const kerf::v1::Scene& scene, const RunControl& control) {
       world.step();
       if (!warmup_fixed && !measures.warmup.done()) follow_warmup();
       if (world.steps() % sample_every == 0 && warmed_up()) measures.rate.add(world.time(), run.surface_position());
-      if (record && record->due(world.time())) record->write(run, measures, false);
+      if (record && record->due(world.time())) record->write(run, rate_now(), false);
       if (live_snapshots && world.time() >= next_live_snapshot) {
         control.on_snapshot(run.snapshot());
         next_live_snapshot += control.snapshot_interval_s;
@@ -300,7 +348,7 @@ RunResult run_scene(const kerf::v1::Scene& scene, const RunControl& control) {
       if (record && control.checkpoint_interval_wall_s > 0.0 &&
           std::chrono::duration<double>(now - last_checkpoint).count() >= control.checkpoint_interval_wall_s) {
         last_checkpoint = now;
-        record->checkpoint(run, measures);
+        record->checkpoint(run, measures, rate_now());
       }
       if (std::chrono::duration<double>(now - last_progress).count() >= progress_every) {
         last_progress = now;
@@ -320,8 +368,7 @@ RunResult run_scene(const kerf::v1::Scene& scene, const RunControl& control) {
   if (control.on_progress) control.on_progress(progress());
 
   result.wall_s = wall();
-  const double warmup_s = warmup_fixed ? warmup_fixed_s : measures.warmup.done() ? measures.warmup.end_s() : world.time();
-  fill_result(result, run, measures, warmup_s, scene);
+  fill_result(result, run, measures, warmup_end(), event_log_now(), scene);
   if (!warmed_up()) {
     warnings.push_back("the run ended within its warm-up (t = " + format_number(world.time()) +
                        " s): the wire had not landed and settled, so no removal rate was measured");
@@ -333,10 +380,15 @@ RunResult run_scene(const kerf::v1::Scene& scene, const RunControl& control) {
   }
   result.warnings.insert(result.warnings.end(), warnings.begin(), warnings.end());
   if (record) {
-    record->write(run, measures, true);  // a last sample and snapshot of the final state
+    record->write(run, rate_now(), true);  // a last sample and snapshot of the final state
     RunRecorder& r = record->recorder();
     r.set_result("removal_rate_m_per_s", result.removal_rate_m_per_s);
     r.set_result("removal_rate_stderr_m_per_s", result.removal_rate_stderr_m_per_s);
+    r.set_result("removal_rate_batch_means_m_per_s", result.removal_rate_batch_means_m_per_s);
+    r.set_result("removal_rate_batch_means_stderr_m_per_s", result.removal_rate_batch_means_stderr_m_per_s);
+    r.set_result("removal_rate_event_log_m_per_s", result.removal_rate_event_log_m_per_s);
+    r.set_result("removal_rate_event_log_stderr_m_per_s", result.removal_rate_event_log_stderr_m_per_s);
+    r.set_result("removal_cascades", static_cast<std::int64_t>(result.removal_cascades));
     r.set_result("rz_m", result.rz_m);
     r.set_result("preston_m2_per_n", result.preston_m2_per_n);
     r.set_result("sim_time_s", result.sim_time_s);

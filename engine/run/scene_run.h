@@ -60,10 +60,17 @@ struct RunControl {
 };
 
 struct RunResult {
+  // The estimate run.rate_estimator chooses (event_log by default; docs/model.md section 7.1).
   double removal_rate_m_per_s = 0.0;
   double removal_rate_stderr_m_per_s = 0.0;
   double removal_rate_relative_error = -1.0;  // < 0: not available
+  // Both estimates, whichever is chosen: the staircase's batch means and the event log's.
   int removal_rate_batches = 0;
+  double removal_rate_batch_means_m_per_s = 0.0;
+  double removal_rate_batch_means_stderr_m_per_s = 0.0;  // 0: not available
+  double removal_rate_event_log_m_per_s = 0.0;
+  double removal_rate_event_log_stderr_m_per_s = 0.0;  // 0: fewer than 5 cascades
+  long long removal_cascades = 0;
   double rz_m = 0.0;
   double preston_m2_per_n = 0.0;
   double sim_time_s = 0.0;

@@ -101,6 +101,7 @@ v1::Scene resolve_defaults(v1::Scene s) {
   if (!r->has_target_rel_error()) r->set_target_rel_error(0.0);
   if (!r->has_warmup()) r->set_warmup("wire_settled");
   if (!r->has_warmup_s()) r->set_warmup_s(0.0);
+  if (!r->has_rate_estimator()) r->set_rate_estimator("event_log");
 
   v1::Output* o = s.mutable_output();
   if (!o->has_snapshot_interval_s()) o->set_snapshot_interval_s(1e-7);
@@ -247,6 +248,7 @@ void validate_scene(const v1::Scene& s) {
   check("run.wall_time_limit_s", r.wall_time_limit_s(), {0.0, 1e7, false, false, "s (0: none)"});
   check("run.target_rel_error", r.target_rel_error(), {0.0, 1.0, false, true, "(0: none)"});
   check_name("run.warmup", r.warmup(), {"wire_settled", "fixed"});
+  check_name("run.rate_estimator", r.rate_estimator(), {"event_log", "batch_means"});
   check("run.warmup_s", r.warmup_s(), {0.0, r.sim_time_s(), false, true, "s (below run.sim_time_s)"});
 
   const v1::Output& o = s.output();

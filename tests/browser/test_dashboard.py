@@ -111,7 +111,8 @@ def test_the_rate_curve_grows_live_and_ends_on_the_result(dashboard_server, brow
     assert kerf(dashboard_server, "cancel", long).returncode == 0
 
     # Finished: a run with removal draws its recorded curve, which ends on the result's rate.
-    done = kerf(dashboard_server, "submit", FRACTURE, "--set", "run.sim_time_s=6e-5", "--set", "seed=44",
+    # 150 us: the event log has its 5 cascades, and so an error band, from ~110 us on.
+    done = kerf(dashboard_server, "submit", FRACTURE, "--set", "run.sim_time_s=1.5e-4", "--set", "seed=44",
                 "--set", "run.warmup=fixed", "--watch", "--json")
     assert done.returncode == 0, done.stderr
     finished = json.loads(done.stdout)

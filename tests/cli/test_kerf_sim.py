@@ -266,6 +266,30 @@ def test_a_run_stops_at_its_target_relative_error(kerf_sim):
     assert 0 < r["removal_rate_relative_error"] <= 0.7
     assert r["removal_rate_stderr_m_per_s"] <= 0.7 * r["removal_rate_m_per_s"]
     assert r["sim_time_s"] < 1e-3
+    # The default estimate is the event log's, and the result carries the batch means beside it.
+    assert r["scene"]["run"]["rate_estimator"] == "event_log"
+    assert r["removal_rate_m_per_s"] == r["removal_rate_event_log_m_per_s"]
+    assert r["removal_rate_stderr_m_per_s"] == r["removal_rate_event_log_stderr_m_per_s"]
+    assert r["removal_cascades"] >= 5 and r["removal_events"] >= r["removal_cascades"]
+
+
+def test_the_rate_estimator_chooses_what_is_reported_and_stopped_on(kerf_sim):
+    sets = ("wire.speed_m_per_s=20", "run.sim_time_s=1e-2", "run.target_rel_error=0.7", "output.progress_interval_s=0.1",
+            "run.wall_time_limit_s=300")
+    by_batches = run_json(kerf_sim, "fracture_only.json", *sets, "run.rate_estimator=batch_means")
+    assert by_batches["stop_reason"] == "target_rel_error"
+    assert by_batches["removal_rate_m_per_s"] == by_batches["removal_rate_batch_means_m_per_s"]
+    assert by_batches["removal_rate_stderr_m_per_s"] == by_batches["removal_rate_batch_means_stderr_m_per_s"]
+    assert 0 < by_batches["removal_rate_relative_error"] <= 0.7
+    # The same physics to the same state at each step: the two runs differ only in when they stop.
+    by_events = run_json(kerf_sim, "fracture_only.json", *sets)
+    assert by_events["removal_rate_batch_means_m_per_s"] > 0 and by_events["removal_rate_event_log_m_per_s"] > 0
+    # Measured over the same events, the two estimates of one run agree within their errors.
+    for r in (by_batches, by_events):
+        gap = abs(r["removal_rate_batch_means_m_per_s"] - r["removal_rate_event_log_m_per_s"])
+        assert gap <= 2 * (r["removal_rate_batch_means_stderr_m_per_s"] + r["removal_rate_event_log_stderr_m_per_s"])
+    bad = kerf_sim("run", str(SCENES / "fracture_only.json"), "--set", "run.rate_estimator=median", check=False)
+    assert bad.returncode == 2 and "run.rate_estimator" in bad.stderr and "event_log" in bad.stderr
 
 
 def test_ctrl_c_ends_a_run_cleanly_with_a_record_that_resumes(tmp_path):

@@ -22,6 +22,7 @@ from kerf.fit import t975
 
 # An event of the grain that made another less than this long before is a follower: the grain
 # is still pressed above F_crit and cuts the fresh surface beside its last fragment (a chain).
+# The engine's live estimate uses the same gap (kCascadeGapS, engine/measure/event_log_rate.h).
 CASCADE_GAP_S = 1e-6
 
 

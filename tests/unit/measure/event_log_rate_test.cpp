@@ -46,6 +46,23 @@ TEST(EventLogRate, SumsByCascadeOnAHandMadeLog) {
   EXPECT_TRUE(std::isinf(none.relative_error));
 }
 
+TEST(EventLogRate, ATallyFedAsTheLogGrowsGivesTheSameBitsAsTheWholeLog) {
+  std::vector<RemovalEvent> log;
+  EventLogTally tally;
+  for (int k = 0; k < 300; ++k) {
+    log.push_back(event(1e-6 * (k / 3) + 1e-8 * (k % 3), k % 7, 1.0 + 0.01 * k));
+    if (k % 11 == 0) tally.take_new(log, 2e-6);  // a run asks now and then, the log only grows
+  }
+  tally.take_new(log, 2e-6);
+  const EventLogEstimate whole = event_log_rate(log, 2e-6, 1e-4, 1e-3);
+  const EventLogEstimate grown = tally.estimate(2e-6, 1e-4, 1e-3);
+  EXPECT_EQ(grown.events, whole.events);
+  EXPECT_EQ(grown.cascades, whole.cascades);
+  EXPECT_EQ(grown.rate_m_per_s, whole.rate_m_per_s);
+  EXPECT_EQ(grown.standard_error_m_per_s, whole.standard_error_m_per_s);
+  EXPECT_EQ(whole.events, 300 - 6);  // the first two microseconds' six events are before from_s
+}
+
 // Cascades arriving as a Poisson process at `rate_per_s`, each of a geometric number of
 // events (mean 2.1, as at 20 m/s) 0.3 us apart on one of 40 grains, with lognormal areas.
 struct CascadeProcess {
