@@ -9,7 +9,8 @@ running side by side on the server's workers, and what that time is made of.
 Debian's /usr/bin/python3 (it has grpcio and protobuf); PYTHONPATH=clients/python.
 The replicas (seeds 1..N, every one run afresh: skip_cache) are watched through their
 progress streams; the pooled rate is the replicas' rates weighted by their simulated time,
-its standard error the same weights' combination of theirs (the batch means of each run).
+its standard error the same weights' combination of theirs (each run's run.rate_estimator's:
+the event log's by default).
 When it is at most --target of the rate, every replica is cancelled and the time since the
 first submission is the answer. Its parts, which multiply back to it:
 

@@ -131,7 +131,8 @@ def between_runs_log_stderr(rows):
 
 def pooled(rows):
     """The event-log rate of the runs of one variant, pooled: rate, the standard error of its
-    logarithm, events per second, mean area per event, and the mean of the batch-means rates.
+    logarithm, events per second, mean area per event, and the mean of the rates the runs
+    themselves reported (their run.rate_estimator's: batch means before that key existed).
     The between-run error is widened to a 95 % interval with Student's t on the runs' degrees
     of freedom, expressed as a normal-equivalent standard error."""
     measured = [r for r in rows if r["measured_time_s"] > 0]
@@ -146,7 +147,7 @@ def pooled(rows):
     relative = max(cascades, between)
     if len(measured) >= 2:
         between *= t975(len(measured) - 1) / 1.96
-    batch = [r["removal_rate_m_per_s"] for r in measured if not math.isnan(r["removal_rate_m_per_s"])]
+    reported = [r["removal_rate_m_per_s"] for r in measured if not math.isnan(r["removal_rate_m_per_s"])]
     return {"runs": len(rows), "censored": sum(1 for r in rows if r["stop_reason"] == "unstable"),
             "measured_time_s": sim_time,
             "events": events, "event_rate_per_s": events / sim_time if sim_time else math.nan,
@@ -154,6 +155,6 @@ def pooled(rows):
             "area_per_event_m2": area / events if events else math.nan,
             "rate_m_per_s": area / time_length if time_length else math.nan,
             "relative_error": relative, "log_rate_stderr": max(cascades, between),
-            "batch_means_rate_m_per_s": sum(batch) / len(batch) if batch else math.nan}
+            "reported_rate_mean_m_per_s": sum(reported) / len(reported) if reported else math.nan}
 
 
