@@ -32,7 +32,7 @@ if(KERF_SANITIZE)
 endif()
 
 # Every JSON kerf writes but the canonical scene text (whose spelling is the cache key's
-# contract, scene_spec/canonical_json.h): results, the stress report, the gateway, the CLI.
+# contract, spec/canonical_json.h): results, the stress report, the gateway, the CLI.
 find_package(nlohmann_json 3.11 CONFIG REQUIRED)
 # The command lines of kerf-server, kerf-worker and kerf-sim: one dialect (`--x v`, `--x=v`),
 # --help everywhere.

@@ -72,13 +72,13 @@ target_link_libraries(kerf_cases PUBLIC kerf_engine)
 
 # The scene message (kerf.v1.Scene): reading, defaults, validation, canonical text. Kept out
 # of kerf_engine so that the physics core depends on no serialisation library.
-add_library(kerf_scene_spec STATIC
-  scene_spec/scene_file.cpp
-  scene_spec/scene_defaults.cpp
-  scene_spec/canonical_json.cpp
-  scene_spec/scene_to_world.cpp
+add_library(kerf_spec STATIC
+  spec/scene_file.cpp
+  spec/scene_defaults.cpp
+  spec/canonical_json.cpp
+  spec/scene_to_world.cpp
 )
-target_link_libraries(kerf_scene_spec PUBLIC kerf_engine kerf_proto)
+target_link_libraries(kerf_spec PUBLIC kerf_engine kerf_proto)
 
 # Run records: one HDF5 file per run (io/run_record.h). Kept out of kerf_engine so that the
 # physics core depends on no file format library. HDF5::HDF5 is FindHDF5's imported target
@@ -98,7 +98,7 @@ add_library(kerf_run STATIC
   run/checkpoint_file.cpp
   run/result_json.cpp
 )
-target_link_libraries(kerf_run PUBLIC kerf_scene_spec kerf_io PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(kerf_run PUBLIC kerf_spec kerf_io PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(kerf-sim cli/kerf_sim.cpp cli/contact_demo.cpp cli/accuracy.cpp cli/plot.cpp
                cli/stress.cpp cli/run.cpp)

@@ -15,9 +15,9 @@
 #include "io/run_record.h"
 #include "run/checkpoint_file.h"
 #include "run/scene_run.h"
-#include "scene_spec/scene_defaults.h"
-#include "scene_spec/scene_error.h"
-#include "scene_spec/scene_file.h"
+#include "spec/scene_defaults.h"
+#include "spec/scene_error.h"
+#include "spec/scene_file.h"
 #include "util/checked_command_line.h"
 
 namespace kerf::cli {

@@ -8,7 +8,7 @@
 //   /                                 attributes: format = "kerf-run" (string),
 //   |                                             format_version = 1 (int64)
 //   |-- scene                         string dataset (scalar, UTF-8): the resolved scene as
-//   |                                 canonical JSON (scene_spec/canonical_json.h)
+//   |                                 canonical JSON (spec/canonical_json.h)
 //   |-- time_series/                  one row per sample, all of the same length n
 //   |   |-- t                         float64 [n]  simulated time, s
 //   |   |-- steps                     int64   [n]  time steps taken

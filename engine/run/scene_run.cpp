@@ -14,8 +14,8 @@
 #include "measure/roughness.h"
 #include "run/checkpoint_file.h"
 #include "run/run_checkpoint.h"
-#include "scene_spec/canonical_json.h"
-#include "scene_spec/scene_to_world.h"
+#include "spec/canonical_json.h"
+#include "spec/scene_to_world.h"
 #include "util/format.h"
 
 namespace kerf {

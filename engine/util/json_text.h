@@ -1,5 +1,5 @@
 // The text of a JSON value, as kerf writes it everywhere but the canonical scene text
-// (scene_spec/canonical_json.h, whose spelling is the cache key's contract): nlohmann's
+// (spec/canonical_json.h, whose spelling is the cache key's contract): nlohmann's
 // compact form, numbers in their shortest round-trip spelling, and bytes that are not UTF-8
 // (an echoed file name, say) replaced by U+FFFD rather than failing the whole answer.
 // Header-only, for the libraries that link nlohmann_json (run/, cli/, the server); the

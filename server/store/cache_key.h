@@ -11,7 +11,7 @@
 
 namespace kerf::store {
 
-// `resolved` must have every default filled in (scene_spec/scene_defaults.h).
+// `resolved` must have every default filled in (spec/scene_defaults.h).
 std::string cache_key(const kerf::v1::Scene& resolved, std::string_view model_version);
 
 }  // namespace kerf::store

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "scene_spec/canonical_json.h"
+#include "spec/canonical_json.h"
 #include "store/page_token.h"
 #include "store/result_columns.h"
 #include "store/schema.h"

@@ -14,7 +14,7 @@
 #include "io/run_record.h"
 #include "run/checkpoint_file.h"
 #include "run/scene_run.h"
-#include "scene_spec/canonical_json.h"
+#include "spec/canonical_json.h"
 #include "service/conversions.h"
 #include "util/format.h"
 

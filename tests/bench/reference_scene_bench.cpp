@@ -6,9 +6,9 @@
 #include <string>
 
 #include "measure/removal_rate.h"
-#include "scene_spec/scene_defaults.h"
-#include "scene_spec/scene_file.h"
-#include "scene_spec/scene_to_world.h"
+#include "spec/scene_defaults.h"
+#include "spec/scene_file.h"
+#include "spec/scene_to_world.h"
 
 namespace kerf {
 namespace {

@@ -53,11 +53,11 @@ kerf_unit_test(test_world
   world/stress_test.cpp
   world/time_step_test.cpp
 )
-kerf_unit_test(test_scene_spec
-  scene_spec/scene_spec_test.cpp
+kerf_unit_test(test_spec
+  spec/spec_test.cpp
 )
-target_link_libraries(test_scene_spec PRIVATE kerf_scene_spec)
-target_compile_definitions(test_scene_spec PRIVATE KERF_SCENES_DIR="${PROJECT_SOURCE_DIR}/engine/scenes")
+target_link_libraries(test_spec PRIVATE kerf_spec)
+target_compile_definitions(test_spec PRIVATE KERF_SCENES_DIR="${PROJECT_SOURCE_DIR}/engine/scenes")
 kerf_unit_test(test_scene
   scene/standard_normal_test.cpp
   scene/grit_fit_test.cpp

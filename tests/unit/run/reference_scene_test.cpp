@@ -11,9 +11,9 @@
 
 #include "contact/restitution.h"
 #include "run/scene_run.h"
-#include "scene_spec/scene_defaults.h"
-#include "scene_spec/scene_file.h"
-#include "scene_spec/scene_to_world.h"
+#include "spec/scene_defaults.h"
+#include "spec/scene_file.h"
+#include "spec/scene_to_world.h"
 
 namespace kerf {
 namespace {

@@ -16,8 +16,8 @@
 #include "io/run_record.h"
 #include "run/checkpoint_file.h"
 #include "run/scene_run.h"
-#include "scene_spec/scene_defaults.h"
-#include "scene_spec/scene_file.h"
+#include "spec/scene_defaults.h"
+#include "spec/scene_file.h"
 
 namespace kerf {
 namespace {

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "run/scene_run.h"
-#include "scene_spec/scene_file.h"
+#include "spec/scene_file.h"
 #include "service/conversions.h"
 #include "service/job_manager.h"
 #include "service/record_pruner.h"

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "scene_spec/canonical_json.h"
-#include "scene_spec/scene_defaults.h"
-#include "scene_spec/scene_file.h"
+#include "spec/canonical_json.h"
+#include "spec/scene_defaults.h"
+#include "spec/scene_file.h"
 #include "store/cache_key.h"
 #include "store/sha256.h"
 

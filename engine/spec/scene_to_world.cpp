@@ -1,7 +1,7 @@
-#include "scene_spec/scene_to_world.h"
+#include "spec/scene_to_world.h"
 
 #include "contact/material.h"
-#include "scene_spec/scene_error.h"
+#include "spec/scene_error.h"
 
 namespace kerf {
 

@@ -1,4 +1,4 @@
-#include "scene_spec/canonical_json.h"
+#include "spec/canonical_json.h"
 
 #include <algorithm>
 #include <vector>

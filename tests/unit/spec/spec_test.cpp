@@ -3,11 +3,11 @@
 
 #include <string>
 
-#include "scene_spec/canonical_json.h"
-#include "scene_spec/scene_defaults.h"
-#include "scene_spec/scene_error.h"
-#include "scene_spec/scene_file.h"
-#include "scene_spec/scene_to_world.h"
+#include "spec/canonical_json.h"
+#include "spec/scene_defaults.h"
+#include "spec/scene_error.h"
+#include "spec/scene_file.h"
+#include "spec/scene_to_world.h"
 
 namespace kerf {
 namespace {

@@ -1,4 +1,4 @@
-#include "scene_spec/scene_file.h"
+#include "spec/scene_file.h"
 
 #include <charconv>
 #include <fstream>
@@ -6,7 +6,7 @@
 
 #include <google/protobuf/util/json_util.h>
 
-#include "scene_spec/scene_error.h"
+#include "spec/scene_error.h"
 
 namespace kerf {
 

@@ -1,4 +1,4 @@
-#include "scene_spec/scene_defaults.h"
+#include "spec/scene_defaults.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include "contact/pair_parameters.h"
 #include "scene/grit.h"
-#include "scene_spec/scene_error.h"
+#include "spec/scene_error.h"
 #include "util/format.h"
 
 namespace kerf {
