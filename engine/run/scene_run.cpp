@@ -78,8 +78,7 @@ struct RateReport {
   double relative_error = -1.0;
 };
 
-RateReport batch_means_report(const RunMeasures& measures) {
-  const RemovalRateEstimate e = measures.rate.batch_means();
+RateReport batch_means_report(const RemovalRateEstimate& e) {
   RateReport r;
   // No full batch yet (a run that ended within or just after its warm-up): no rate measured,
   // reported as 0 with no error (the warnings say why).
@@ -192,10 +191,11 @@ void fill_result(RunResult& out, SceneRunState& run, const RunMeasures& measures
   const WireSawScene& built = run.built();
   const EnergyLedger e = world.energy();
   out.warmup_s = warmup_s;
-  const RateReport batches = batch_means_report(measures);
+  const RemovalRateEstimate batch_means = measures.rate.batch_means();
+  const RateReport batches = batch_means_report(batch_means);
   out.removal_rate_batch_means_m_per_s = batches.rate_m_per_s;
   out.removal_rate_batch_means_stderr_m_per_s = batches.standard_error_m_per_s;
-  out.removal_rate_batches = measures.rate.batch_means().effective_batches;
+  out.removal_rate_batches = batch_means.effective_batches;
   out.removal_rate_event_log_m_per_s = events.rate_m_per_s;
   out.removal_rate_event_log_stderr_m_per_s = event_log_report(events).standard_error_m_per_s;
   out.removal_cascades = events.cascades;
@@ -280,7 +280,7 @@ RunResult run_scene(const kerf::v1::Scene& scene, const RunControl& control) {
   const bool batch_means_chosen = scene.run().rate_estimator() == "batch_means";
   // The rate run.rate_estimator reports (docs/model.md section 7.1).
   auto rate_now = [&]() -> RateReport {
-    return batch_means_chosen ? batch_means_report(measures) : event_log_report(event_log_now());
+    return batch_means_chosen ? batch_means_report(measures.rate.batch_means()) : event_log_report(event_log_now());
   };
 
   std::vector<std::string> warnings;
