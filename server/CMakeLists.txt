@@ -8,12 +8,16 @@ add_library(kerf_service STATIC
   service/conversions.cpp
   service/download_reactor.cpp
   service/job_feed.cpp
+  service/job_journal.cpp
   service/job_manager.cpp
-  service/job_manager_leases.cpp
   service/job_service.cpp
   service/limits.cpp
+  service/local_executors.cpp
   service/random_id.cpp
+  service/record_archive.cpp
   service/record_pruner.cpp
+  service/scheduler.cpp
+  service/scheduler_leases.cpp
   service/status.cpp
   service/watch_reactor.cpp
   service/worker_service.cpp

@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
   }
   kerf::server::JobManagerConfig config;
   config.data_dir = options.data_dir;
-  config.workers = options.workers;
+  config.local_executors = options.workers;
   config.limits = options.limits;
   config.host = host_name();
   config.checkpoint_interval_wall_s = options.checkpoint_interval_s;
@@ -109,7 +109,7 @@ int main(int argc, char** argv) {
                 std::to_string(http->port()) + "/";
   }
   std::printf("kerf-server: listening on %s:%d, %d workers, database %s, data %s%s\n", host.c_str(), port,
-              manager->workers(), options.db_path.c_str(), options.data_dir.c_str(), dashboard.c_str());
+              manager->local_executors(), options.db_path.c_str(), options.data_dir.c_str(), dashboard.c_str());
   std::fflush(stdout);
 
   std::thread stopper([&] {

@@ -61,7 +61,7 @@ struct Fixture {
   static JobManagerConfig config(const std::string& dir, int workers) {
     JobManagerConfig c;
     c.data_dir = dir + "/data";
-    c.workers = workers;
+    c.local_executors = workers;
     c.host = "test";
     c.checkpoint_interval_wall_s = 0.0;
     return c;

@@ -46,7 +46,7 @@ kerf::v1::SubmitRequest fluid_job(double sim_time_s, int seed = 1) {
 JobManagerConfig remote_only(const std::string& dir, double lease_timeout_s = 30.0) {
   JobManagerConfig c;
   c.data_dir = dir + "/data";
-  c.workers = 0;  // every job waits for a remote worker
+  c.local_executors = 0;  // every job waits for a remote worker
   c.host = "server";
   c.checkpoint_interval_wall_s = 0.0;
   c.lease_timeout_s = lease_timeout_s;
