@@ -127,7 +127,8 @@ kerf_unit_test(test_run run/checkpoint_file_test.cpp run/resumed_record_test.cpp
 target_link_libraries(test_run PRIVATE kerf_run)
 target_compile_definitions(test_run PRIVATE KERF_SCENES_DIR="${PROJECT_SOURCE_DIR}/engine/scenes")
 # The server's job manager and watch feeds, without a network.
-kerf_unit_test(test_service service/job_feed_test.cpp service/job_manager_test.cpp service/worker_lease_test.cpp)
+kerf_unit_test(test_service service/job_feed_test.cpp service/job_journal_test.cpp service/job_manager_test.cpp
+  service/record_archive_test.cpp service/worker_lease_test.cpp)
 target_link_libraries(test_service PRIVATE kerf_service)
 target_compile_definitions(test_service PRIVATE KERF_SCENES_DIR="${PROJECT_SOURCE_DIR}/engine/scenes")
 # The HTTP gateway's parser and server, over loopback sockets.

@@ -415,3 +415,41 @@ TEST(WorkerLease, AStoppingServerTakesItsWorkersCheckpointsAndTheNextServerGoesO
 
 }  // namespace
 }  // namespace kerf::server
+
+namespace kerf::server {
+namespace {
+
+// The server's own executor and a remote worker take from one queue; only the remote lease
+// expires. The local run reports nothing for longer than the lease timeout (its progress
+// interval is 5 s), and still runs on as its first attempt.
+TEST(WorkerLease, TheServersExecutorAndARemoteWorkerShareTheQueueAndOnlyTheRemoteLeaseExpires) {
+  const std::string dir = fresh_dir("shared-queue");
+  store::Store store(dir + "/kerf.db");
+  JobManagerConfig config = remote_only(dir, /*lease_timeout_s=*/0.3);
+  config.local_executors = 1;
+  JobManager manager(store, config);
+  manager.start();
+  kerf::v1::SubmitRequest long_run = fluid_job(0.05);
+  long_run.add_overrides("output.progress_interval_s=5");
+  const Job local = manager.submit(long_run);
+  EXPECT_EQ(wait_for_state(manager, local.job_id(), JobState::RUNNING).worker(), "server");
+
+  const Job remote = manager.submit(fluid_job(3e-6, 2));
+  const auto lease = manager.lease("remote");
+  ASSERT_TRUE(lease.has_value());
+  EXPECT_EQ(lease->job.job_id(), remote.job_id());  // the local executor is busy
+  EXPECT_EQ(wait_for_state(manager, remote.job_id(), JobState::QUEUED).state(), JobState::QUEUED);  // expired
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));  // twice the timeout more
+  const Job still = manager.get(local.job_id());
+  EXPECT_EQ(still.state(), JobState::RUNNING);
+  EXPECT_EQ(still.attempts(), 1);
+
+  EXPECT_EQ(manager.cancel(local.job_id()).state(), JobState::CANCELLED);
+  const Job done = wait_for_state(manager, remote.job_id(), JobState::SUCCEEDED);
+  EXPECT_EQ(done.state(), JobState::SUCCEEDED);
+  EXPECT_EQ(done.worker(), "server");  // the expired job, run here
+  EXPECT_EQ(done.attempts(), 2);
+}
+
+}  // namespace
+}  // namespace kerf::server

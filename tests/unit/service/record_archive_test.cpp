@@ -1,0 +1,89 @@
+// The record archive's uploads: a record arrives in pieces in order, is kept only whole, and a
+// piece of an upload that has ended is refused, never written.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "service/record_archive.h"
+#include "service/service_error.h"
+
+namespace kerf::server {
+namespace {
+
+struct Fixture {
+  explicit Fixture(const std::string& name)
+      : dir(std::filesystem::path(testing::TempDir()) / ("kerf-archive-" + name)),
+        store((prepare(dir) / "kerf.db").string()),
+        archive(store, dir / "runs", 0) {}
+  static const std::filesystem::path& prepare(const std::filesystem::path& dir) {
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir;
+  }
+  std::filesystem::path dir;
+  store::Store store;
+  RecordArchive archive;
+};
+
+std::string contents(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+ErrorKind refusal(const std::function<void()>& call) {
+  try {
+    call();
+  } catch (const ServiceError& e) {
+    return e.kind();
+  }
+  ADD_FAILURE() << "not refused";
+  return ErrorKind::kInternal;
+}
+
+TEST(RecordArchive, AWholeUploadBecomesTheRecordAndNothingElseStays) {
+  Fixture f("whole");
+  const std::string record = (f.dir / "runs" / "job-a-1.h5").string();
+  // What an earlier upload of this attempt left: the first piece starts the file afresh.
+  std::ofstream(record + ".part") << "stale bytes of an earlier upload";
+  f.archive.begin_upload("lease-1", record);
+  EXPECT_EQ(f.archive.append("lease-1", 0, "abc"), 3);
+  EXPECT_EQ(refusal([&] { f.archive.append("lease-1", 1, "x"); }), ErrorKind::kInvalidArgument);
+  EXPECT_EQ(f.archive.append("lease-1", 3, "defg"), 7);
+  EXPECT_EQ(f.archive.keep_upload("lease-1", 7), "");
+  EXPECT_EQ(contents(record), "abcdefg");
+  EXPECT_FALSE(std::filesystem::exists(record + ".part"));
+  // Ended: a late piece is refused and writes nothing.
+  EXPECT_EQ(refusal([&] { f.archive.append("lease-1", 7, "h"); }), ErrorKind::kFailedPrecondition);
+  EXPECT_EQ(contents(record), "abcdefg");
+}
+
+TEST(RecordArchive, AnIncompleteOrDiscardedUploadLeavesNoRecord) {
+  Fixture f("incomplete");
+  const std::string record = (f.dir / "runs" / "job-b-1.h5").string();
+  f.archive.begin_upload("lease-2", record);
+  f.archive.append("lease-2", 0, "abc");
+  EXPECT_EQ(f.archive.keep_upload("lease-2", 10), "the run record arrived incomplete: 3 of 10 bytes");
+  EXPECT_FALSE(std::filesystem::exists(record));
+  EXPECT_FALSE(std::filesystem::exists(record + ".part"));
+
+  f.archive.begin_upload("lease-3", record);
+  f.archive.append("lease-3", 0, "abc");
+  f.archive.discard_upload("lease-3");
+  EXPECT_FALSE(std::filesystem::exists(record + ".part"));
+  EXPECT_EQ(refusal([&] { f.archive.append("lease-3", 3, "d"); }), ErrorKind::kFailedPrecondition);
+  EXPECT_EQ(refusal([&] { f.archive.append("lease-never", 0, "d"); }), ErrorKind::kFailedPrecondition);
+}
+
+TEST(RecordArchive, StartUpRemovesUnfinishedUploadsOnly) {
+  Fixture f("start-up");
+  std::ofstream(f.dir / "runs" / "job-c-1.h5.part") << "half";
+  std::ofstream(f.dir / "runs" / "job-d-1.h5") << "whole";
+  f.archive.remove_partial_uploads();
+  EXPECT_FALSE(std::filesystem::exists(f.dir / "runs" / "job-c-1.h5.part"));
+  EXPECT_TRUE(std::filesystem::exists(f.dir / "runs" / "job-d-1.h5"));
+}
+
+}  // namespace
+}  // namespace kerf::server
