@@ -142,20 +142,20 @@ void Server::stop() {
   listen_fd_ = -1;
   std::lock_guard lock(mutex_);
   // A thread blocked reading or writing returns at once; a stream sees stopping() and ends.
-  for (const auto& worker : workers_) shutdown(worker->fd, SHUT_RDWR);
-  for (const auto& worker : workers_) {
-    worker->thread.join();
-    close(worker->fd);
+  for (const auto& connection : connections_) shutdown(connection->fd, SHUT_RDWR);
+  for (const auto& connection : connections_) {
+    connection->thread.join();
+    close(connection->fd);
   }
-  workers_.clear();
+  connections_.clear();
 }
 
 void Server::reap_finished_locked() {
-  for (auto it = workers_.begin(); it != workers_.end();) {
+  for (auto it = connections_.begin(); it != connections_.end();) {
     if ((*it)->done.load()) {
       (*it)->thread.join();
       close((*it)->fd);  // closed only here, after the join: stop() never shuts down a reused fd
-      it = workers_.erase(it);
+      it = connections_.erase(it);
     } else {
       ++it;
     }
@@ -183,21 +183,21 @@ void Server::accept_loop() {
     set_timeout(fd, SO_SNDTIMEO, options_.send_timeout_ms);
     std::lock_guard lock(mutex_);
     reap_finished_locked();
-    if (static_cast<int>(workers_.size()) >= options_.max_connections) {
+    if (static_cast<int>(connections_.size()) >= options_.max_connections) {
       Connection busy(fd, stopping_);
       refuse(busy, 503, "too many connections: try again shortly");
       close(fd);
       continue;
     }
-    auto worker = std::make_unique<Worker>();
-    worker->fd = fd;
-    Worker* raw = worker.get();
-    worker->thread = std::thread([this, raw] {
+    auto connection = std::make_unique<ConnectionThread>();
+    connection->fd = fd;
+    ConnectionThread* raw = connection.get();
+    connection->thread = std::thread([this, raw] {
       serve(raw->fd);
       shutdown(raw->fd, SHUT_WR);
       raw->done = true;
     });
-    workers_.push_back(std::move(worker));
+    connections_.push_back(std::move(connection));
   }
 }
 

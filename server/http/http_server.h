@@ -76,7 +76,7 @@ class Server {
   void stop();
 
  private:
-  struct Worker {
+  struct ConnectionThread {
     int fd = -1;
     std::thread thread;
     std::atomic<bool> done{false};
@@ -92,8 +92,8 @@ class Server {
   int port_ = 0;
   std::atomic<bool> stopping_{false};
   std::thread acceptor_;
-  std::mutex mutex_;  // guards workers_
-  std::list<std::unique_ptr<Worker>> workers_;
+  std::mutex mutex_;  // guards connections_
+  std::list<std::unique_ptr<ConnectionThread>> connections_;
 };
 
 }  // namespace kerf::server::http
