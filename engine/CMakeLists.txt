@@ -10,6 +10,14 @@ add_custom_command(
   DEPENDS ${kerf_student_t_json} ${CMAKE_CURRENT_SOURCE_DIR}/measure/embed_student_t.cmake
   COMMENT "Compiling in the Student t table")
 
+# Two faces. include/kerf/ is what the server and the clients may use: the run, the scene
+# message's reading and canonical text, the run record, the value types they carry. The rest
+# (world/, contact/, physics/, ...) is the engine's own, seen by its libraries, kerf-sim, the
+# validation cases, the tests and the benchmarks through kerf_engine_internals, so that a reach
+# into world/ from server/ does not compile.
+add_library(kerf_engine_internals INTERFACE)
+target_include_directories(kerf_engine_internals INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+
 add_library(kerf_engine STATIC
   geometry/polygon.cpp
   geometry/convex_clip.cpp
@@ -54,10 +62,10 @@ add_library(kerf_engine STATIC
   measure/roughness.cpp
   measure/depth_statistics.cpp
 )
-target_include_directories(kerf_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+target_include_directories(kerf_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 find_package(Threads REQUIRED)
-target_link_libraries(kerf_engine PUBLIC kerf_options Threads::Threads)
+target_link_libraries(kerf_engine PUBLIC kerf_options Threads::Threads PRIVATE kerf_engine_internals)
 
 # Validation and benchmark cases (impacts, the shear cell, the dense stack, the stress table):
 # scenes built in code for kerf-sim's accuracy and stress reports, the tests and the
@@ -68,7 +76,7 @@ add_library(kerf_cases STATIC
   cases/shear_cell.cpp
   cases/stress_cases.cpp
 )
-target_link_libraries(kerf_cases PUBLIC kerf_engine)
+target_link_libraries(kerf_cases PUBLIC kerf_engine kerf_engine_internals)
 
 # The scene message (kerf.v1.Scene): reading, defaults, validation, canonical text. Kept out
 # of kerf_engine so that the physics core depends on no serialisation library.
@@ -78,7 +86,7 @@ add_library(kerf_spec STATIC
   spec/canonical_json.cpp
   spec/scene_to_world.cpp
 )
-target_link_libraries(kerf_spec PUBLIC kerf_engine kerf_proto)
+target_link_libraries(kerf_spec PUBLIC kerf_engine kerf_proto PRIVATE kerf_engine_internals)
 
 # Run records: one HDF5 file per run (io/run_record.h). Kept out of kerf_engine so that the
 # physics core depends on no file format library. HDF5::HDF5 is FindHDF5's imported target
@@ -89,7 +97,7 @@ find_package(HDF5 REQUIRED COMPONENTS C CXX)
 add_library(kerf_io STATIC
   io/run_record.cpp
 )
-target_link_libraries(kerf_io PUBLIC kerf_engine PRIVATE HDF5::HDF5)
+target_link_libraries(kerf_io PUBLIC kerf_engine PRIVATE HDF5::HDF5 kerf_engine_internals)
 
 # The run loop (run/scene_run.h): shared by kerf-sim and the server's workers.
 add_library(kerf_run STATIC
@@ -98,7 +106,7 @@ add_library(kerf_run STATIC
   run/checkpoint_file.cpp
   run/result_json.cpp
 )
-target_link_libraries(kerf_run PUBLIC kerf_spec kerf_io PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(kerf_run PUBLIC kerf_spec kerf_io PRIVATE nlohmann_json::nlohmann_json kerf_engine_internals)
 
 add_executable(kerf-sim cli/kerf_sim.cpp cli/contact_demo.cpp cli/accuracy.cpp cli/plot.cpp
                cli/stress.cpp cli/run.cpp)

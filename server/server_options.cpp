@@ -4,7 +4,7 @@
 #include <thread>
 #include <vector>
 
-#include "util/checked_command_line.h"
+#include "kerf/util/checked_command_line.h"
 
 namespace kerf::server {
 

@@ -2,6 +2,7 @@ find_package(GTest REQUIRED)
 
 if(KERF_BUILD_TESTS)
   add_subdirectory(unit)
+  add_subdirectory(layering)
 endif()
 # Command-line tests, in Python: with an interpreter that has Debian's packages (pytest,
 # matplotlib). /usr/bin/python3 by default: the python3 first on PATH may be another one.

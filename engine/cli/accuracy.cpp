@@ -17,7 +17,7 @@
 #include "cases/shear_cell.h"
 #include "cli/commands.h"
 #include "cli/plot.h"
-#include "util/format.h"
+#include "kerf/util/format.h"
 
 namespace kerf::cli {
 

@@ -6,7 +6,7 @@
 
 #include "cli/commands.h"
 #include "geometry/face_lanes.h"
-#include "run/model_version.h"
+#include "kerf/run/model_version.h"
 
 namespace {
 

@@ -12,13 +12,13 @@
 #include <vector>
 
 #include "cli/commands.h"
-#include "io/run_record.h"
-#include "run/checkpoint_file.h"
-#include "run/scene_run.h"
-#include "spec/scene_defaults.h"
-#include "spec/scene_error.h"
-#include "spec/scene_file.h"
-#include "util/checked_command_line.h"
+#include "kerf/io/run_record.h"
+#include "kerf/run/checkpoint_file.h"
+#include "kerf/run/scene_run.h"
+#include "kerf/spec/scene_defaults.h"
+#include "kerf/spec/scene_error.h"
+#include "kerf/spec/scene_file.h"
+#include "kerf/util/checked_command_line.h"
 
 namespace kerf::cli {
 

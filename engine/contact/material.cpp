@@ -4,7 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "util/format.h"
+#include "kerf/util/format.h"
 
 namespace kerf {
 

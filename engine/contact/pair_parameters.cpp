@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "contact/restitution.h"
-#include "util/format.h"
+#include "kerf/util/format.h"
 
 namespace kerf {
 

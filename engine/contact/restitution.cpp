@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <tuple>
 
-#include "util/format.h"
+#include "kerf/util/format.h"
 
 namespace kerf {
 

@@ -19,8 +19,8 @@
 #include <cstring>
 #include <limits>
 
-#include "geometry/aabb.h"
-#include "geometry/vec2.h"
+#include "kerf/geometry/aabb.h"
+#include "kerf/geometry/vec2.h"
 
 namespace kerf {
 

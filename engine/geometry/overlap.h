@@ -31,8 +31,8 @@
 // along which the polygons overlap least, again oriented from a to b.
 #pragma once
 
-#include "geometry/aabb.h"
-#include "geometry/polygon.h"
+#include "kerf/geometry/aabb.h"
+#include "kerf/geometry/polygon.h"
 #include "geometry/sutherland_hodgman.h"
 
 namespace kerf {

@@ -1,11 +1,11 @@
-#include "geometry/polygon.h"
+#include "kerf/geometry/polygon.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 
-#include "util/format.h"
+#include "kerf/util/format.h"
 
 namespace kerf {
 

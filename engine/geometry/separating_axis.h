@@ -4,7 +4,7 @@
 
 #include <span>
 
-#include "geometry/vec2.h"
+#include "kerf/geometry/vec2.h"
 
 namespace kerf {
 

@@ -9,7 +9,7 @@
 
 #include <span>
 
-#include "geometry/polygon.h"
+#include "kerf/geometry/polygon.h"
 
 namespace kerf {
 

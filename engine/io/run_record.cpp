@@ -1,4 +1,4 @@
-#include "io/run_record.h"
+#include "kerf/io/run_record.h"
 
 #include <H5Cpp.h>
 

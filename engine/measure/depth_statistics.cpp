@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "util/format.h"
+#include "kerf/util/format.h"
 
 namespace kerf {
 namespace {

@@ -14,7 +14,7 @@
 #include <string>
 
 #include "measure/removal_rate.h"
-#include "util/format.h"
+#include "kerf/util/format.h"
 
 namespace kerf {
 

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "measure/student_t.h"
-#include "util/format.h"
+#include "kerf/util/format.h"
 
 namespace kerf {
 namespace {

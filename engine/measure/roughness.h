@@ -36,7 +36,7 @@
 #include <span>
 #include <vector>
 
-#include "geometry/polygon.h"
+#include "kerf/geometry/polygon.h"
 #include "world/periodic_window.h"
 
 namespace kerf {

@@ -1,4 +1,4 @@
-#include "run/checkpoint_file.h"
+#include "kerf/run/checkpoint_file.h"
 
 #include <unistd.h>
 

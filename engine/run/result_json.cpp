@@ -1,9 +1,9 @@
 // The JSON object of `kerf-sim run --json`: the contract's fields first, then the diagnostics.
 #include <string>
 
-#include "run/model_version.h"
-#include "run/scene_run.h"
-#include "util/json_text.h"
+#include "kerf/run/model_version.h"
+#include "kerf/run/scene_run.h"
+#include "kerf/util/json_text.h"
 
 namespace kerf {
 

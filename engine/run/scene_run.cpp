@@ -1,4 +1,4 @@
-#include "run/scene_run.h"
+#include "kerf/run/scene_run.h"
 
 #include <algorithm>
 #include <chrono>
@@ -8,15 +8,15 @@
 #include <optional>
 #include <stdexcept>
 
-#include "io/run_record.h"
+#include "kerf/io/run_record.h"
 #include "measure/event_log_rate.h"
 #include "measure/removal_rate.h"
 #include "measure/roughness.h"
-#include "run/checkpoint_file.h"
+#include "kerf/run/checkpoint_file.h"
 #include "run/run_checkpoint.h"
-#include "spec/canonical_json.h"
+#include "kerf/spec/canonical_json.h"
 #include "spec/scene_to_world.h"
-#include "util/format.h"
+#include "kerf/util/format.h"
 
 namespace kerf {
 

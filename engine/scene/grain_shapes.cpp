@@ -8,7 +8,7 @@
 
 #include "scene/size_sampler.h"
 #include "scene/unit_uniform.h"
-#include "util/format.h"
+#include "kerf/util/format.h"
 
 namespace kerf {
 namespace {

@@ -16,7 +16,7 @@
 #include <span>
 #include <vector>
 
-#include "geometry/polygon.h"
+#include "kerf/geometry/polygon.h"
 #include "scene/grit.h"
 #include "scene/size_sampler.h"
 #include "scene/voronoi.h"

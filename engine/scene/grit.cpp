@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "scene/standard_normal.h"
-#include "util/format.h"
+#include "kerf/util/format.h"
 
 namespace kerf {
 namespace {

@@ -6,7 +6,7 @@
 
 #include "scene/standard_normal.h"
 #include "scene/unit_uniform.h"
-#include "util/format.h"
+#include "kerf/util/format.h"
 
 namespace kerf {
 namespace {

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "util/format.h"
+#include "kerf/util/format.h"
 
 namespace kerf {
 namespace {

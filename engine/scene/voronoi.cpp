@@ -7,7 +7,7 @@
 #include <string>
 
 #include "scene/unit_uniform.h"
-#include "util/format.h"
+#include "kerf/util/format.h"
 
 namespace kerf {
 namespace {

@@ -17,9 +17,9 @@
 #include <span>
 #include <vector>
 
-#include "geometry/aabb.h"
-#include "geometry/polygon.h"
-#include "geometry/vec2.h"
+#include "kerf/geometry/aabb.h"
+#include "kerf/geometry/polygon.h"
+#include "kerf/geometry/vec2.h"
 
 namespace kerf {
 

@@ -1,9 +1,9 @@
-#include "spec/canonical_json.h"
+#include "kerf/spec/canonical_json.h"
 
 #include <algorithm>
 #include <vector>
 
-#include "util/format.h"
+#include "kerf/util/format.h"
 #include "util/json_string.h"
 
 namespace kerf {

@@ -1,4 +1,4 @@
-#include "spec/scene_defaults.h"
+#include "kerf/spec/scene_defaults.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,8 +8,8 @@
 
 #include "contact/pair_parameters.h"
 #include "scene/grit.h"
-#include "spec/scene_error.h"
-#include "util/format.h"
+#include "kerf/spec/scene_error.h"
+#include "kerf/util/format.h"
 
 namespace kerf {
 

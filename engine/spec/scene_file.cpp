@@ -1,4 +1,4 @@
-#include "spec/scene_file.h"
+#include "kerf/spec/scene_file.h"
 
 #include <charconv>
 #include <fstream>
@@ -6,7 +6,7 @@
 
 #include <google/protobuf/util/json_util.h>
 
-#include "spec/scene_error.h"
+#include "kerf/spec/scene_error.h"
 
 namespace kerf {
 

@@ -1,7 +1,7 @@
 #include "spec/scene_to_world.h"
 
 #include "contact/material.h"
-#include "spec/scene_error.h"
+#include "kerf/spec/scene_error.h"
 
 namespace kerf {
 

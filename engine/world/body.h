@@ -4,7 +4,7 @@
 #include <string>
 
 #include "contact/material.h"
-#include "geometry/polygon.h"
+#include "kerf/geometry/polygon.h"
 
 namespace kerf {
 

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "geometry/polygon.h"
+#include "kerf/geometry/polygon.h"
 #include "world/body.h"
 
 namespace kerf {

@@ -12,7 +12,7 @@
 #include "world/step_threads.h"
 #include "world/time_step.h"
 #include "util/fnv1a.h"
-#include "util/format.h"
+#include "kerf/util/format.h"
 
 namespace kerf {
 

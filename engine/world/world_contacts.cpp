@@ -16,7 +16,7 @@
 
 #include "contact/contact_law.h"
 #include "geometry/overlap.h"
-#include "util/format.h"
+#include "kerf/util/format.h"
 #include "world/step_threads.h"
 #include "world/world.h"
 

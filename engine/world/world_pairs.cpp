@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "world/broad_phase.h"
-#include "util/format.h"
+#include "kerf/util/format.h"
 #include "world/step_threads.h"
 #include "world/world.h"
 

@@ -6,11 +6,11 @@
 #include <condition_variable>
 #include <mutex>
 
-#include "io/run_record.h"
+#include "kerf/io/run_record.h"
 #include "service/conversions.h"
 #include "http/time_series_json.h"
 #include "service/service_error.h"
-#include "util/json_text.h"
+#include "kerf/util/json_text.h"
 
 namespace kerf::server::http {
 

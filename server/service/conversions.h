@@ -2,8 +2,8 @@
 #pragma once
 
 #include "kerf/v1/service.pb.h"
-#include "io/run_record.h"
-#include "run/scene_run.h"
+#include "kerf/io/run_record.h"
+#include "kerf/run/scene_run.h"
 
 namespace kerf::server {
 

@@ -4,15 +4,15 @@
 #include <filesystem>
 #include <future>
 
-#include "run/model_version.h"
-#include "spec/scene_defaults.h"
-#include "spec/scene_error.h"
-#include "spec/scene_file.h"
+#include "kerf/run/model_version.h"
+#include "kerf/spec/scene_defaults.h"
+#include "kerf/spec/scene_error.h"
+#include "kerf/spec/scene_file.h"
 #include "service/conversions.h"
 #include "service/random_id.h"
 #include "service/service_error.h"
 #include "store/cache_key.h"
-#include "util/format.h"
+#include "kerf/util/format.h"
 
 namespace kerf::server {
 

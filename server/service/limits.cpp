@@ -3,7 +3,7 @@
 #include <string>
 
 #include "service/service_error.h"
-#include "util/format.h"
+#include "kerf/util/format.h"
 
 namespace kerf::server {
 

@@ -3,9 +3,9 @@
 #include <cstdio>
 #include <future>
 
-#include "run/scene_run.h"
+#include "kerf/run/scene_run.h"
 #include "service/conversions.h"
-#include "util/format.h"
+#include "kerf/util/format.h"
 
 namespace kerf::server {
 

@@ -3,11 +3,11 @@
 #include <cstdio>
 #include <fstream>
 
-#include "run/checkpoint_file.h"
+#include "kerf/run/checkpoint_file.h"
 #include "service/record_pruner.h"
 #include "service/service_error.h"
-#include "spec/canonical_json.h"
-#include "util/format.h"
+#include "kerf/spec/canonical_json.h"
+#include "kerf/util/format.h"
 
 namespace kerf::server {
 

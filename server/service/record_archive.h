@@ -14,7 +14,7 @@
 #include <string>
 #include <string_view>
 
-#include "io/run_record.h"
+#include "kerf/io/run_record.h"
 #include "kerf/v1/service.pb.h"
 #include "store/store.h"
 

@@ -7,7 +7,7 @@
 #include "service/random_id.h"
 #include "service/scheduler.h"
 #include "service/service_error.h"
-#include "util/format.h"
+#include "kerf/util/format.h"
 
 namespace kerf::server {
 

@@ -3,7 +3,7 @@
 #include "service/download_reactor.h"
 #include "service/status.h"
 #include "service/watch_reactor.h"
-#include "util/format.h"
+#include "kerf/util/format.h"
 
 namespace kerf::server {
 

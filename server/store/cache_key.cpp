@@ -1,6 +1,6 @@
 #include "store/cache_key.h"
 
-#include "spec/canonical_json.h"
+#include "kerf/spec/canonical_json.h"
 #include "store/sha256.h"
 
 namespace kerf::store {

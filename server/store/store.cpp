@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "spec/canonical_json.h"
+#include "kerf/spec/canonical_json.h"
 #include "store/page_token.h"
 #include "store/result_columns.h"
 #include "store/schema.h"
 #include "store/sqlite_statement.h"
-#include "util/format.h"
+#include "kerf/util/format.h"
 
 namespace kerf::store {
 

@@ -11,12 +11,12 @@
 #include <optional>
 #include <thread>
 
-#include "io/run_record.h"
-#include "run/checkpoint_file.h"
-#include "run/scene_run.h"
-#include "spec/canonical_json.h"
+#include "kerf/io/run_record.h"
+#include "kerf/run/checkpoint_file.h"
+#include "kerf/run/scene_run.h"
+#include "kerf/spec/canonical_json.h"
 #include "service/conversions.h"
-#include "util/format.h"
+#include "kerf/util/format.h"
 
 namespace kerf::worker {
 

@@ -6,8 +6,8 @@
 #include <string>
 
 #include "measure/removal_rate.h"
-#include "spec/scene_defaults.h"
-#include "spec/scene_file.h"
+#include "kerf/spec/scene_defaults.h"
+#include "kerf/spec/scene_file.h"
 #include "spec/scene_to_world.h"
 
 namespace kerf {

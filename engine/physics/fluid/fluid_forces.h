@@ -60,8 +60,8 @@
 
 #include <span>
 
-#include "geometry/polygon.h"
-#include "geometry/vec2.h"
+#include "kerf/geometry/polygon.h"
+#include "kerf/geometry/vec2.h"
 #include "physics/fluid/couette.h"
 
 namespace kerf {

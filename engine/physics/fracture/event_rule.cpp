@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "util/format.h"
+#include "kerf/util/format.h"
 
 namespace kerf {
 

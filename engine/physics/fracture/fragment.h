@@ -16,8 +16,8 @@
 // (counter-clockwise), so edge 0 is the bottom (the crack) and is cut first; see surface_cut.h.
 #pragma once
 
-#include "geometry/polygon.h"
-#include "geometry/vec2.h"
+#include "kerf/geometry/polygon.h"
+#include "kerf/geometry/vec2.h"
 #include "physics/fracture/indentation.h"
 
 namespace kerf {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "util/format.h"
+#include "kerf/util/format.h"
 
 namespace kerf {
 

@@ -25,7 +25,7 @@
 #include <cmath>
 #include <optional>
 
-#include "geometry/vec2.h"
+#include "kerf/geometry/vec2.h"
 
 namespace kerf {
 

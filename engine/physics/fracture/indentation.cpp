@@ -5,7 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "util/format.h"
+#include "kerf/util/format.h"
 
 namespace kerf {
 

@@ -51,7 +51,7 @@
 #include <span>
 #include <vector>
 
-#include "geometry/polygon.h"
+#include "kerf/geometry/polygon.h"
 #include "physics/fracture/fragment.h"
 
 namespace kerf {

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "geometry/overlap.h"
-#include "geometry/polygon.h"
+#include "kerf/geometry/polygon.h"
 
 namespace kerf {
 namespace {

@@ -8,7 +8,7 @@
 #include <span>
 #include <vector>
 
-#include "geometry/polygon.h"
+#include "kerf/geometry/polygon.h"
 #include "geometry/sutherland_hodgman.h"
 #include "physics/fracture/surface_cut.h"
 

@@ -6,7 +6,7 @@
 #include <numbers>
 #include <random>
 
-#include "geometry/polygon.h"
+#include "kerf/geometry/polygon.h"
 #include "polygon_fixtures.h"
 
 namespace kerf {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "geometry/polygon.h"
+#include "kerf/geometry/polygon.h"
 
 namespace kerf {
 namespace {

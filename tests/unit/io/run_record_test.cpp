@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "io/run_record.h"
+#include "kerf/io/run_record.h"
 
 namespace kerf {
 namespace {

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "geometry/polygon.h"
+#include "kerf/geometry/polygon.h"
 #include "measure/roughness.h"
 
 namespace kerf {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <vector>
 
-#include "geometry/polygon.h"
+#include "kerf/geometry/polygon.h"
 #include "measure/roughness.h"
 #include "physics/fracture/fragment.h"
 #include "physics/fracture/surface_cut.h"

@@ -1,6 +1,6 @@
 // The side file of periodic checkpoints: what is written reads back exactly; a torn, foreign
 // or missing one is never half-read (the record's own checkpoint is used, or a clear error).
-#include "run/checkpoint_file.h"
+#include "kerf/run/checkpoint_file.h"
 
 #include <gtest/gtest.h>
 

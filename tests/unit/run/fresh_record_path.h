@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <string>
 
-#include "run/checkpoint_file.h"
+#include "kerf/run/checkpoint_file.h"
 
 namespace kerf {
 

@@ -10,9 +10,9 @@
 #include <utility>
 
 #include "contact/restitution.h"
-#include "run/scene_run.h"
-#include "spec/scene_defaults.h"
-#include "spec/scene_file.h"
+#include "kerf/run/scene_run.h"
+#include "kerf/spec/scene_defaults.h"
+#include "kerf/spec/scene_file.h"
 #include "spec/scene_to_world.h"
 
 namespace kerf {

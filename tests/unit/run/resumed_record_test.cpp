@@ -13,11 +13,11 @@
 #include <string>
 
 #include "fresh_record_path.h"
-#include "io/run_record.h"
-#include "run/checkpoint_file.h"
-#include "run/scene_run.h"
-#include "spec/scene_defaults.h"
-#include "spec/scene_file.h"
+#include "kerf/io/run_record.h"
+#include "kerf/run/checkpoint_file.h"
+#include "kerf/run/scene_run.h"
+#include "kerf/spec/scene_defaults.h"
+#include "kerf/spec/scene_file.h"
 
 namespace kerf {
 namespace {

@@ -8,11 +8,11 @@
 #include <limits>
 #include <thread>
 
-#include "io/run_record.h"
-#include "run/model_version.h"
-#include "run/scene_run.h"
-#include "spec/scene_defaults.h"
-#include "spec/scene_file.h"
+#include "kerf/io/run_record.h"
+#include "kerf/run/model_version.h"
+#include "kerf/run/scene_run.h"
+#include "kerf/spec/scene_defaults.h"
+#include "kerf/spec/scene_file.h"
 #include "service/job_manager.h"
 #include "service/record_pruner.h"
 #include "service/service_error.h"

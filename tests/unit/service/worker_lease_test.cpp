@@ -13,8 +13,8 @@
 #include <thread>
 #include <vector>
 
-#include "run/scene_run.h"
-#include "spec/scene_file.h"
+#include "kerf/run/scene_run.h"
+#include "kerf/spec/scene_file.h"
 #include "service/conversions.h"
 #include "service/job_manager.h"
 #include "service/record_pruner.h"

@@ -3,10 +3,10 @@
 
 #include <string>
 
-#include "spec/canonical_json.h"
-#include "spec/scene_defaults.h"
-#include "spec/scene_error.h"
-#include "spec/scene_file.h"
+#include "kerf/spec/canonical_json.h"
+#include "kerf/spec/scene_defaults.h"
+#include "kerf/spec/scene_error.h"
+#include "kerf/spec/scene_file.h"
 #include "spec/scene_to_world.h"
 
 namespace kerf {

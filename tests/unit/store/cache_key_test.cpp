@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "spec/canonical_json.h"
-#include "spec/scene_defaults.h"
-#include "spec/scene_file.h"
+#include "kerf/spec/canonical_json.h"
+#include "kerf/spec/scene_defaults.h"
+#include "kerf/spec/scene_file.h"
 #include "store/cache_key.h"
 #include "store/sha256.h"
 

@@ -20,8 +20,8 @@
 #include <thread>
 #include <vector>
 
-#include "spec/scene_defaults.h"
-#include "spec/scene_file.h"
+#include "kerf/spec/scene_defaults.h"
+#include "kerf/spec/scene_file.h"
 #include "store/page_token.h"
 #include "store/store.h"
 

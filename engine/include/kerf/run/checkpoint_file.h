@@ -11,7 +11,7 @@
 #include <string>
 #include <string_view>
 
-#include "io/run_record.h"
+#include "kerf/io/run_record.h"
 
 namespace kerf {
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "geometry/polygon.h"
+#include "kerf/geometry/polygon.h"
 #include "kerf/v1/scene.pb.h"
 
 namespace kerf {

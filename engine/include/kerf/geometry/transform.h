@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "geometry/vec2.h"
+#include "kerf/geometry/vec2.h"
 
 namespace kerf {
 

@@ -12,9 +12,9 @@
 #include <string>
 #include <string_view>
 
-#include "geometry/aabb.h"
-#include "geometry/transform.h"
-#include "geometry/vec2.h"
+#include "kerf/geometry/aabb.h"
+#include "kerf/geometry/transform.h"
+#include "kerf/geometry/vec2.h"
 
 namespace kerf {
 

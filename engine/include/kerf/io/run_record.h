@@ -61,7 +61,7 @@
 #include <string_view>
 #include <vector>
 
-#include "geometry/polygon.h"
+#include "kerf/geometry/polygon.h"
 
 namespace kerf {
 
