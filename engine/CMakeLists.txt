@@ -104,9 +104,9 @@ add_library(kerf_run STATIC
   run/scene_run.cpp
   run/run_checkpoint.cpp
   run/checkpoint_file.cpp
-  run/result_json.cpp
+  run/run_messages.cpp
 )
-target_link_libraries(kerf_run PUBLIC kerf_spec kerf_io PRIVATE nlohmann_json::nlohmann_json kerf_engine_internals)
+target_link_libraries(kerf_run PUBLIC kerf_spec kerf_io kerf_proto_json PRIVATE kerf_engine_internals)
 
 add_executable(kerf-sim cli/kerf_sim.cpp cli/contact_demo.cpp cli/accuracy.cpp cli/plot.cpp
                cli/stress.cpp cli/run.cpp)

@@ -7,7 +7,7 @@ find_package(gRPC CONFIG REQUIRED)
 set(KERF_PROTO_OUT ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${KERF_PROTO_OUT})
 
-add_library(kerf_proto STATIC kerf/v1/scene.proto)
+add_library(kerf_proto STATIC kerf/v1/scene.proto kerf/v1/run.proto)
 target_link_libraries(kerf_proto PUBLIC protobuf::libprotobuf)
 target_include_directories(kerf_proto PUBLIC ${KERF_PROTO_OUT})
 protobuf_generate(TARGET kerf_proto LANGUAGE cpp
@@ -28,11 +28,18 @@ protobuf_generate(TARGET kerf_service_proto LANGUAGE grpc
 # Generated code is not ours to warn about.
 set_target_properties(kerf_proto kerf_service_proto PROPERTIES COMPILE_OPTIONS "-w")
 
+# The one JSON spelling of the messages (kerf/json/message_json.h) and of any JSON value kerf
+# writes (kerf/json/json_text.h): for the engine's programs, the server and the clients alike.
+add_library(kerf_proto_json STATIC kerf/json/message_json.cpp)
+target_include_directories(kerf_proto_json PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(kerf_proto_json PUBLIC kerf_proto nlohmann_json::nlohmann_json PRIVATE kerf_options)
+
 # Python messages and stubs for clients/python/kerf, which finds them in <build>/python
 # (kerf/__init__.py adds that folder to the package path).
 set(KERF_PYTHON_OUT ${CMAKE_BINARY_DIR}/python)
 set(kerf_python_generated
     ${KERF_PYTHON_OUT}/kerf/v1/scene_pb2.py
+    ${KERF_PYTHON_OUT}/kerf/v1/run_pb2.py
     ${KERF_PYTHON_OUT}/kerf/v1/service_pb2.py
     ${KERF_PYTHON_OUT}/kerf/v1/service_pb2_grpc.py)
 find_program(KERF_GRPC_PYTHON_PLUGIN grpc_python_plugin REQUIRED)
@@ -43,8 +50,8 @@ add_custom_command(
           --python_out=${KERF_PYTHON_OUT}
           --grpc_python_out=${KERF_PYTHON_OUT}
           --plugin=protoc-gen-grpc_python=${KERF_GRPC_PYTHON_PLUGIN}
-          kerf/v1/scene.proto kerf/v1/service.proto
-  DEPENDS kerf/v1/scene.proto kerf/v1/service.proto
+          kerf/v1/scene.proto kerf/v1/run.proto kerf/v1/service.proto
+  DEPENDS kerf/v1/scene.proto kerf/v1/run.proto kerf/v1/service.proto
   COMMENT "Generating the Python messages and gRPC stubs"
   VERBATIM)
 add_custom_target(kerf_python_proto ALL DEPENDS ${kerf_python_generated})

@@ -5,7 +5,6 @@ add_subdirectory(store)
 # The service over the engine's run loop; the gRPC layer is only job_service, the reactors
 # and status. Kept a library so that tests can drive a JobManager without a network.
 add_library(kerf_service STATIC
-  service/conversions.cpp
   service/download_reactor.cpp
   service/job_feed.cpp
   service/job_journal.cpp

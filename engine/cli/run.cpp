@@ -13,7 +13,9 @@
 
 #include "cli/commands.h"
 #include "kerf/io/run_record.h"
+#include "kerf/json/message_json.h"
 #include "kerf/run/checkpoint_file.h"
+#include "kerf/run/run_messages.h"
 #include "kerf/run/scene_run.h"
 #include "kerf/spec/scene_defaults.h"
 #include "kerf/spec/scene_error.h"
@@ -132,7 +134,7 @@ int run_scene(int argc, char** argv) {
   std::signal(SIGINT, SIG_DFL);
   std::fprintf(stderr, "\n");
   if (o.json) {
-    std::printf("%s\n", result_json(result).c_str());
+    std::printf("%s\n", message_json_text(to_message(result)).c_str());
   } else {
     std::fprintf(stderr, "kerf-sim run: %d grains, %d surface blocks; %s\n", result.grain_count,
                  result.surface_blocks, result.time_step_reason.c_str());

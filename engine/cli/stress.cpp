@@ -7,7 +7,7 @@
 
 #include "cases/stress_cases.h"
 #include "cli/commands.h"
-#include "kerf/util/json_text.h"
+#include "kerf/json/json_text.h"
 
 namespace kerf::cli {
 

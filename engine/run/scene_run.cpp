@@ -228,7 +228,7 @@ void fill_result(RunResult& out, SceneRunState& run, const RunMeasures& measures
   }
   out.integrator_max_position_correction = world.max_step_error().max_position_correction;
   out.integrator_max_velocity_correction = world.max_step_error().max_velocity_correction;
-  out.scene_json = canonical_json(scene);
+  out.scene = scene;
   out.grain_count = built.grain_count;
   out.surface_blocks = built.surface_blocks;
 }

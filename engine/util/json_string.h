@@ -1,7 +1,7 @@
 // A string as a JSON string literal for the canonical scene text (spec/canonical_json.h):
 // quotes and backslashes escaped, control characters as \u00XX, everything else (UTF-8
 // included) as it is. This spelling is part of the cache key, so it is kerf's own code; every
-// other JSON kerf writes goes through nlohmann's (util/json_text.h).
+// other JSON kerf writes goes through nlohmann's (kerf/json/json_text.h).
 #pragma once
 
 #include <string>

@@ -1,16 +1,16 @@
 #include "http/gateway.h"
 
-#include <google/protobuf/util/json_util.h>
 
 #include <chrono>
 #include <condition_variable>
 #include <mutex>
 
 #include "kerf/io/run_record.h"
-#include "service/conversions.h"
+#include "kerf/run/run_messages.h"
 #include "http/time_series_json.h"
 #include "service/service_error.h"
-#include "kerf/util/json_text.h"
+#include "kerf/json/json_text.h"
+#include "kerf/json/message_json.h"
 
 namespace kerf::server::http {
 
@@ -18,14 +18,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::string to_json(const google::protobuf::Message& message) {
-  google::protobuf::util::JsonPrintOptions options;
-  options.preserve_proto_field_names = true;  // job_id, sim_time_s: the names of kerf-sim --json
-  options.always_print_primitive_fields = true;  // a dashboard reads state QUEUED, cached false
-  std::string out;
-  if (!google::protobuf::util::MessageToJsonString(message, &out, options).ok()) return "{}";
-  return out;
-}
+// kerf's one spelling of a message: the names of kerf-sim --json, every field (a dashboard reads
+// state QUEUED, cached false), counts as numbers, a result as an object.
+std::string to_json(const google::protobuf::Message& message) { return message_json_text(message); }
 
 int http_status(ErrorKind kind) {
   switch (kind) {
@@ -275,7 +270,7 @@ void Gateway::recorded_snapshot(const Request& request, Connection& connection, 
   }
   const double window_m = manager_.get(job_id).scene().window().length_um() * 1e-6;
   nlohmann::ordered_json answer = {{"index", at.index}, {"count", at.count}};
-  answer["snapshot"] = nlohmann::ordered_json::parse(to_json(to_message(*at.snapshot, window_m)));
+  answer["snapshot"] = message_json(to_message(*at.snapshot, window_m));
   send_json(connection, request, 200, json_text(answer));
 }
 

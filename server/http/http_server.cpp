@@ -11,7 +11,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "kerf/util/json_text.h"
+#include "kerf/json/json_text.h"
 
 namespace kerf::server::http {
 

@@ -1,6 +1,6 @@
 #include "http/time_series_json.h"
 
-#include "kerf/util/json_text.h"
+#include "kerf/json/json_text.h"
 
 namespace kerf::server::http {
 

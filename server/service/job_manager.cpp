@@ -8,7 +8,7 @@
 #include "kerf/spec/scene_defaults.h"
 #include "kerf/spec/scene_error.h"
 #include "kerf/spec/scene_file.h"
-#include "service/conversions.h"
+#include "service/unix_time.h"
 #include "service/random_id.h"
 #include "service/service_error.h"
 #include "store/cache_key.h"

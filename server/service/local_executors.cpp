@@ -4,7 +4,7 @@
 #include <future>
 
 #include "kerf/run/scene_run.h"
-#include "service/conversions.h"
+#include "kerf/run/run_messages.h"
 #include "kerf/util/format.h"
 
 namespace kerf::server {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "service/conversions.h"
+#include "service/unix_time.h"
 #include "service/service_error.h"
 
 namespace kerf::server {

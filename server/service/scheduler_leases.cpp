@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "service/conversions.h"
+#include "service/unix_time.h"
 #include "service/random_id.h"
 #include "service/scheduler.h"
 #include "service/service_error.h"

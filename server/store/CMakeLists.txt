@@ -15,5 +15,5 @@ add_library(kerf_store STATIC
   page_token.cpp        # where the next page of a query starts
 )
 target_include_directories(kerf_store PUBLIC ${PROJECT_SOURCE_DIR}/server)
-target_link_libraries(kerf_store PUBLIC kerf_service_proto kerf_spec
+target_link_libraries(kerf_store PUBLIC kerf_service_proto kerf_spec kerf_proto_json
                       PRIVATE SQLite::SQLite3 OpenSSL::Crypto kerf_options)

@@ -2,6 +2,10 @@
 
 #include <sqlite3.h>
 
+#include <google/protobuf/util/json_util.h>
+
+#include "kerf/json/message_json.h"
+#include "kerf/v1/run.pb.h"
 #include "store/sqlite_statement.h"
 #include "store/store.h"
 
@@ -73,6 +77,32 @@ CREATE INDEX results_newest ON results (succeeded, finished_unix_s DESC);
 CREATE INDEX results_by_version ON results (model_version, finished_unix_s DESC);
 )sql";
 
+// Version 2: a result is one message (kerf.v1.RunResult, every field of kerf-sim run --json),
+// where version 1 kept 13 of its fields in the BLOB and the whole as a JSON string inside it
+// (its field 14, now reserved) and in result_json. Each row's message is read back from that
+// JSON, which has every field, and its BLOB and result_json are written anew. The hash, and so
+// the cache key, stays the same; so do the queryable columns (the same values).
+void results_as_one_message(sqlite3* db, const std::string& path) {
+  std::vector<std::pair<std::string, std::string>> rows;  // hash, the version-1 JSON
+  {
+    Statement s(db, path, "SELECT hash, result_json FROM results");
+    while (s.step()) rows.emplace_back(s.column_text(0), s.column_text(1));
+  }
+  google::protobuf::util::JsonParseOptions options;
+  options.ignore_unknown_fields = true;  // a key an older kerf-sim wrote and this one does not
+  for (const auto& [hash, json] : rows) {
+    kerf::v1::RunResult result;
+    const auto parsed = google::protobuf::util::JsonStringToMessage(json, &result, options);
+    if (!parsed.ok()) {
+      throw StoreError(path + ": result " + hash + " cannot be migrated to schema 2: its JSON does not read (" +
+                       std::string(parsed.message()) + ")");
+    }
+    Statement update(db, path, "UPDATE results SET result = ?, result_json = ? WHERE hash = ?");
+    update.bind_blob(result.SerializeAsString()).bind_text(message_json_text(result)).bind_text(hash);
+    update.run();
+  }
+}
+
 // A PRAGMA's single value as text (PRAGMAs take no bound parameters).
 std::string pragma_text(sqlite3* db, const std::string& path, const std::string& pragma) {
   Statement s(db, path, "PRAGMA " + pragma);
@@ -81,8 +111,11 @@ std::string pragma_text(sqlite3* db, const std::string& path, const std::string&
 
 }  // namespace
 
-const std::vector<std::string>& migrations() {
-  static const std::vector<std::string> steps = {kVersion1};
+const std::vector<Migration>& migrations() {
+  static const std::vector<Migration> steps = {
+      [](sqlite3* db, const std::string& path) { exec(db, path, kVersion1); },
+      results_as_one_message,
+  };
   return steps;
 }
 
@@ -116,7 +149,7 @@ void configure_connection(sqlite3* db, const std::string& path, int known) {
 }
 
 void migrate(sqlite3* db, const std::string& path, int target) {
-  const std::vector<std::string>& steps = migrations();
+  const std::vector<Migration>& steps = migrations();
   if (static_cast<int>(steps.size()) != target) {
     throw StoreError(path + ": this build has " + std::to_string(steps.size()) + " migration steps for schema version " +
                      std::to_string(target));
@@ -126,7 +159,7 @@ void migrate(sqlite3* db, const std::string& path, int target) {
     // Read again under the write lock: another process may have migrated meanwhile.
     const int version = user_version(db, path);
     if (version >= target) return;  // the transaction rolls back; nothing was written
-    exec(db, path, steps[static_cast<std::size_t>(version)]);
+    steps[static_cast<std::size_t>(version)](db, path);
     // The version is this build's own integer, not a value from outside.
     exec(db, path, "PRAGMA user_version = " + std::to_string(version + 1));
     transaction.commit();

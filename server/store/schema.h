@@ -3,6 +3,7 @@
 // kerf_store.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -10,9 +11,11 @@ struct sqlite3;
 
 namespace kerf::store::detail {
 
-// migrations()[v] takes a database from user_version v to v + 1. Steps are history: once
-// released, a step never changes; a new schema is a new step.
-const std::vector<std::string>& migrations();
+// migrations()[v] takes a database from user_version v to v + 1, inside the transaction that
+// then sets user_version. Steps are history: once released, a step never changes; a new
+// schema is a new step.
+using Migration = std::function<void(sqlite3* db, const std::string& path)>;
+const std::vector<Migration>& migrations();
 
 int user_version(sqlite3* db, const std::string& path);
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "kerf/json/message_json.h"
 #include "kerf/spec/canonical_json.h"
 #include "store/page_token.h"
 #include "store/result_columns.h"
@@ -265,7 +266,7 @@ void Store::put_result(const ResultRecord& record) {
   s.bind_text(record.hash).bind_text(record.model_version).bind_text(record.job_id);
   s.bind_int(record.succeeded ? 1 : 0).bind_text(record.error);
   s.bind_text(kerf::canonical_json(record.scene)).bind_blob(record.scene.SerializeAsString());
-  s.bind_blob(record.result.SerializeAsString()).bind_text(record.result.json());
+  s.bind_blob(record.result.SerializeAsString()).bind_text(message_json_text(record.result));
   s.bind_text(record.artifact_path).bind_int(record.artifact_bytes).bind_text(record.host);
   s.bind_real(record.started_unix_s).bind_real(record.finished_unix_s);
   for (const detail::ResultColumn& c : detail::result_columns()) bind_value(s, c.value(record.scene, record.result));

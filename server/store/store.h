@@ -51,7 +51,7 @@ struct ResultRecord {
 
 class Store {
  public:
-  static constexpr int kSchemaVersion = 1;
+  static constexpr int kSchemaVersion = 2;
   static constexpr int kDefaultListRows = 100;  // jobs in a List answer that asks no limit
 
   // Opens or creates the database at `path` and migrates it to kSchemaVersion. Throws

@@ -15,7 +15,7 @@
 #include "kerf/run/checkpoint_file.h"
 #include "kerf/run/scene_run.h"
 #include "kerf/spec/canonical_json.h"
-#include "service/conversions.h"
+#include "kerf/run/run_messages.h"
 #include "kerf/util/format.h"
 
 namespace kerf::worker {
@@ -65,11 +65,11 @@ class Reporter {
 
   void progress(const RunProgress& p) {
     std::lock_guard lock(mutex_);
-    progress_ = server::to_message(p);
+    progress_ = to_message(p);
     changed_.notify_one();
   }
   void snapshot(const RunSnapshot& s) {
-    kerf::v1::Snapshot message = server::to_message(s);
+    kerf::v1::Snapshot message = to_message(s);
     std::lock_guard lock(mutex_);
     snapshot_ = std::move(message);
     changed_.notify_one();
@@ -220,7 +220,7 @@ LeaseEnd run_lease(kerf::v1::WorkerService::Stub& stub, const kerf::v1::LeaseRes
     if (control.snapshot_interval_s > 0.0) control.on_snapshot = [&](const RunSnapshot& s) { reporter.snapshot(s); };
     try {
       const RunResult result = run_scene_or_start_over(job.scene(), control);
-      *completion.mutable_result() = server::to_message(result);
+      *completion.mutable_result() = to_message(result);
       completion.set_unstable_error(result.error);
     } catch (const std::exception& e) {
       completion.set_failure(e.what());

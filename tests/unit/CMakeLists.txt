@@ -126,6 +126,9 @@ target_compile_definitions(test_store PRIVATE KERF_SCENES_DIR="${PROJECT_SOURCE_
 kerf_unit_test(test_run run/checkpoint_file_test.cpp run/resumed_record_test.cpp run/reference_scene_test.cpp)
 target_link_libraries(test_run PRIVATE kerf_run)
 target_compile_definitions(test_run PRIVATE KERF_SCENES_DIR="${PROJECT_SOURCE_DIR}/engine/scenes")
+# kerf's one JSON spelling of the messages (proto/kerf/json).
+kerf_unit_test(test_json json/message_json_test.cpp)
+target_link_libraries(test_json PRIVATE kerf_proto_json kerf_service_proto)
 # The server's job manager and watch feeds, without a network.
 kerf_unit_test(test_service service/job_feed_test.cpp service/job_journal_test.cpp service/job_manager_test.cpp
   service/record_archive_test.cpp service/worker_lease_test.cpp)

@@ -12,8 +12,9 @@ in as dicts, JSON files or Scene messages; what comes back is plain Python (dict
 numpy arrays for geometry), and every failed call is a kerf.errors.KerfError subclass. numpy is
 imported only when a snapshot arrives.
 """
+import base64
 import dataclasses
-import json
+import math
 import os
 import pathlib
 import tempfile
@@ -160,13 +161,42 @@ def snapshot_event(s):
                          wire=_ring(s.wire), window_length_m=s.window_length_m)
 
 
+def message_dict(message):
+    """A message as kerf prints it everywhere (kerf-sim run --json, the kerf CLI, the HTTP
+    gateway; proto/kerf/json/message_json.h): proto field names in the .proto's order, every
+    field, 64-bit counts as numbers, enums by name, None for an unset field with presence and
+    for a double that is not finite."""
+    out = {}
+    for field in message.DESCRIPTOR.fields:
+        value = getattr(message, field.name)
+        if field.message_type is not None and field.message_type.GetOptions().map_entry:
+            value_field = field.message_type.fields_by_name["value"]
+            out[field.name] = {str(k): _field_value(value_field, v) for k, v in value.items()}
+        elif field.label == field.LABEL_REPEATED:
+            out[field.name] = [_field_value(field, v) for v in value]
+        elif field.has_presence and not message.HasField(field.name):
+            out[field.name] = None
+        else:
+            out[field.name] = _field_value(field, value)
+    return out
+
+
+def _field_value(field, value):
+    if field.type == field.TYPE_MESSAGE:
+        return message_dict(value)
+    if field.type == field.TYPE_ENUM:
+        named = field.enum_type.values_by_number.get(value)
+        return named.name if named is not None else value
+    if field.type == field.TYPE_BYTES:
+        return base64.b64encode(value).decode("ascii")
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
 def result_dict(result):
-    """The kerf-sim JSON object of a RunResult; its typed fields if the JSON is absent."""
-    if result.json.strip():
-        return json.loads(result.json)
-    fields = flatten(result)
-    del fields["json"]
-    return fields
+    """A RunResult as kerf-sim run --json prints it."""
+    return message_dict(result)
 
 
 def job_dict(job):

@@ -29,16 +29,24 @@ TEST(SubmittedJson, IdHashCached) {
   EXPECT_EQ(submitted_json(j), R"({"job_id":"j-7","hash":"abc123","cached":false,"attached":true})");
 }
 
-TEST(OutcomeJson, SucceededEmbedsTheRunResultJsonsObject) {
+// The result is the RunResult message as kerf-sim run --json prints it: every field in the
+// .proto's order, an unset error null, the scene an object.
+TEST(OutcomeJson, SucceededHoldsTheResultAsKerfSimPrintsIt) {
   JobOutcome outcome;
   outcome.job = job(kerf::v1::JobState::SUCCEEDED);
   outcome.job.set_cached(true);
   kerf::v1::RunResult result;
-  result.set_json("{\"removal_rate_m_per_s\": 9.2e-05, \"scene\": {\"seed\": 1}}\n");
+  result.set_removal_rate_m_per_s(9.2e-5);
+  result.mutable_scene()->set_seed(1);
   outcome.result = result;
-  EXPECT_EQ(outcome_json(outcome),
-            R"({"job_id":"j-7","hash":"abc123","cached":true,"state":"SUCCEEDED","error":null,)"
-            R"("result":{"removal_rate_m_per_s":9.2e-05,"scene":{"seed":1}}})");
+  const std::string json = outcome_json(outcome);
+  EXPECT_EQ(json.rfind(R"({"job_id":"j-7","hash":"abc123","cached":true,"state":"SUCCEEDED","error":null,)"
+                       R"("result":{"removal_rate_m_per_s":9.2e-05,"removal_rate_stderr_m_per_s":0.0,)",
+                       0),
+            0u)
+      << json;
+  EXPECT_NE(json.find(R"("stop_reason":"","error":null,"warnings":[],)"), std::string::npos) << json;
+  EXPECT_NE(json.find(R"("scene":{"seed":1,"window":null,)"), std::string::npos) << json;
 }
 
 TEST(OutcomeJson, StringsAreEscapedAndNonUtf8BytesReplaced) {
@@ -64,7 +72,7 @@ TEST(OutcomeJson, FailedHasItsErrorAndNoResult) {
             std::string::npos);
 }
 
-TEST(OutcomeJson, TypedFieldsWhenTheServerSentNoJsonNumbersExactNonFiniteNull) {
+TEST(OutcomeJson, NumbersExactNonFiniteNullCountsAsNumbers) {
   JobOutcome outcome;
   outcome.job = job(kerf::v1::JobState::SUCCEEDED);
   kerf::v1::RunResult result;
@@ -110,19 +118,16 @@ TEST(QueryJson, ColumnsSceneWithProtoNamesAndResult) {
   row->mutable_scene()->mutable_wire()->set_speed_m_per_s(10);
   row->mutable_scene()->mutable_run()->set_sim_time_s(1e-4);
   row->mutable_result()->set_removal_rate_m_per_s(9.2e-5);
-  row->mutable_result()->set_json(R"({"removal_rate_m_per_s": 9.2e-05})");
   const std::string json = query_json(response);
   EXPECT_EQ(json.rfind(R"([{"hash":"h1","model_version":"","job_id":"","grains.grit":null,)", 0),
             0u)
       << json;
   EXPECT_NE(json.find(R"("wire.speed_m_per_s":10.0,)"), std::string::npos) << json;
   EXPECT_NE(json.find(R"("removal_rate_m_per_s":9.2e-05,)"), std::string::npos) << json;
-  // preserve_proto_field_names: speed_m_per_s, not speedMPerS.
-  EXPECT_NE(json.find(R"("scene":{"wire":{"speed_m_per_s":10},"run":{"sim_time_s":0.0001}})"),
-            std::string::npos)
-      << json;
-  EXPECT_NE(json.find(R"("result":{"removal_rate_m_per_s":9.2e-05}}])"), std::string::npos)
-      << json;
+  // The proto's field names: speed_m_per_s, not speedMPerS; unset keys null.
+  EXPECT_NE(json.find(R"("wire":{"speed_m_per_s":10.0,"pressure_pa":null,)"), std::string::npos) << json;
+  EXPECT_NE(json.find(R"("run":{"sim_time_s":0.0001,)"), std::string::npos) << json;
+  EXPECT_NE(json.find(R"("result":{"removal_rate_m_per_s":9.2e-05,)"), std::string::npos) << json;
 }
 
 TEST(OutcomeText, StateLineAndMainResults) {

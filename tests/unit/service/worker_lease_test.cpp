@@ -15,7 +15,7 @@
 
 #include "kerf/run/scene_run.h"
 #include "kerf/spec/scene_file.h"
-#include "service/conversions.h"
+#include "kerf/run/run_messages.h"
 #include "service/job_manager.h"
 #include "service/record_pruner.h"
 #include "service/service_error.h"

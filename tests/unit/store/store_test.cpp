@@ -20,6 +20,7 @@
 #include <thread>
 #include <vector>
 
+#include "kerf/json/message_json.h"
 #include "kerf/spec/scene_defaults.h"
 #include "kerf/spec/scene_file.h"
 #include "store/page_token.h"
@@ -162,7 +163,8 @@ ResultRecord make_result(const std::string& hash, const std::vector<std::string>
   r.result.set_energy_relative_residual(1e-7);
   r.result.set_median_crack_depth_mean_m(3e-6);
   r.result.set_median_crack_depth_max_m(7e-6);
-  r.result.set_json(R"({"removal_rate_m_per_s":1e-09})");
+  r.result.set_removal_cascades(17);
+  r.result.add_warnings("a warning");
   r.artifact_path = "/data/" + hash + ".h5";
   r.artifact_bytes = 987654321;
   r.host = "worker-1";
@@ -185,10 +187,10 @@ TEST(StoreFile, FreshFileIsWalAtTheCurrentSchemaVersion) {
   TempDb db;
   Store store(db.path());
   EXPECT_EQ(store.schema_version(), Store::kSchemaVersion);
-  EXPECT_EQ(Store::kSchemaVersion, 1);
+  EXPECT_EQ(Store::kSchemaVersion, 2);
   RawDb raw(db.path());
   EXPECT_EQ(raw.text("PRAGMA journal_mode"), "wal");  // WAL is a property of the file
-  EXPECT_EQ(raw.text("PRAGMA user_version"), "1");
+  EXPECT_EQ(raw.text("PRAGMA user_version"), "2");
   EXPECT_EQ(raw.text("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name IN ('jobs', 'results')"), "2");
   EXPECT_EQ(raw.text("SELECT tbl_name FROM sqlite_master WHERE type = 'index' AND name = 'jobs_by_state'"), "jobs");
 }
@@ -201,7 +203,7 @@ TEST(StoreFile, ReopenKeepsJobsAndResults) {
     store.put_result(make_result("h1"));
   }
   Store again(db.path());
-  EXPECT_EQ(again.schema_version(), 1);
+  EXPECT_EQ(again.schema_version(), Store::kSchemaVersion);
   const std::optional<v1::Job> job = again.job("a");
   ASSERT_TRUE(job.has_value());
   EXPECT_TRUE(MessageDifferencer::Equals(*job, make_job("a", 0, v1::JobState::QUEUED, {{"who", "ana"}})));
@@ -220,7 +222,7 @@ TEST(StoreFile, NewerSchemaIsRefusedAndLeftAlone) {
   const std::string message = message_of<StoreError>([&] { Store store(db.path()); });
   EXPECT_TRUE(contains(message, db.path())) << message;
   EXPECT_TRUE(contains(message, "99")) << message;
-  EXPECT_TRUE(contains(message, "(1)")) << message;
+  EXPECT_TRUE(contains(message, "(" + std::to_string(Store::kSchemaVersion) + ")")) << message;
   RawDb raw(db.path());
   EXPECT_EQ(raw.text("PRAGMA user_version"), "99");
   EXPECT_EQ(raw.text("PRAGMA journal_mode"), "delete");  // not switched to WAL before refusing
@@ -438,6 +440,64 @@ TEST(StoreJobs, AListTokenThisServerDidNotGiveIsRefusedByName) {
   }
 }
 
+// A schema-1 database: its result BLOBs held 13 fields of the result and, in field 14, the
+// whole of kerf-sim's JSON, also in result_json. Schema 2 reads each result back from that
+// JSON, as one message with every field, and keeps the row's hash, so the cache still answers.
+TEST(StoreFile, SchemaOneResultsBecomeOneMessageAndKeepTheirCacheKey) {
+  TempDb db;
+  const ResultRecord r = make_result("h-old", {"wire.speed_m_per_s=12.5"});
+  {
+    Store store(db.path());
+    store.put_result(r);
+  }
+  // What a schema-1 server wrote: fields 1-13, then field 14 (a length-delimited string, tag
+  // 14 << 3 | 2) holding the JSON; an older kerf-sim's JSON may carry keys this one dropped.
+  const std::string old_json = R"({"removal_rate_m_per_s":1e-09,"steps":123456,"state_digest":"d-old",)"
+                               R"("removal_cascades":9,"warnings":["w"],"error":null,"grain_count":40,)"
+                               R"("removal_rate_relative_error":null,"scene":{"seed":3}})";
+  kerf::v1::RunResult thirteen;
+  thirteen.set_removal_rate_m_per_s(1e-9);
+  thirteen.set_steps(123456);
+  thirteen.set_state_digest("d-old");
+  std::string blob = thirteen.SerializeAsString();
+  blob.push_back(static_cast<char>(14 << 3 | 2));
+  for (std::size_t n = old_json.size(); ; n >>= 7) {  // the length as a varint
+    blob.push_back(static_cast<char>((n & 0x7f) | (n >= 0x80 ? 0x80 : 0)));
+    if (n < 0x80) break;
+  }
+  blob += old_json;
+  {
+    RawDb raw(db.path());
+    sqlite3* handle = nullptr;
+    ASSERT_EQ(sqlite3_open(db.path().c_str(), &handle), SQLITE_OK);
+    sqlite3_stmt* s = nullptr;
+    ASSERT_EQ(sqlite3_prepare_v2(handle, "UPDATE results SET result = ?, result_json = ?", -1, &s, nullptr), SQLITE_OK);
+    sqlite3_bind_blob(s, 1, blob.data(), static_cast<int>(blob.size()), SQLITE_TRANSIENT);
+    sqlite3_bind_text(s, 2, old_json.data(), static_cast<int>(old_json.size()), SQLITE_TRANSIENT);
+    EXPECT_EQ(sqlite3_step(s), SQLITE_DONE);
+    sqlite3_finalize(s);
+    sqlite3_close(handle);
+    raw.exec("PRAGMA user_version = 1");
+  }
+  Store store(db.path());
+  EXPECT_EQ(store.schema_version(), 2);
+  const std::optional<ResultRecord> back = store.cached_result("h-old");
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->result.removal_rate_m_per_s(), 1e-9);
+  EXPECT_EQ(back->result.steps(), 123456);
+  EXPECT_EQ(back->result.removal_cascades(), 9);  // a field only the JSON had
+  ASSERT_EQ(back->result.warnings_size(), 1);
+  EXPECT_EQ(back->result.warnings(0), "w");
+  EXPECT_FALSE(back->result.has_error());
+  EXPECT_FALSE(back->result.has_removal_rate_relative_error());
+  EXPECT_EQ(back->result.scene().seed(), 3u);
+  EXPECT_TRUE(MessageDifferencer::Equals(back->scene, r.scene));  // the row's own scene, untouched
+  RawDb raw(db.path());
+  EXPECT_EQ(raw.text("SELECT result_json FROM results"), message_json_text(back->result));
+  EXPECT_EQ(raw.text("SELECT wire_speed_m_per_s FROM results"), "12.5");
+}
+
+
 // --- Results ---
 
 TEST(StoreResults, RoundTripOfEveryField) {
@@ -452,7 +512,6 @@ TEST(StoreResults, RoundTripOfEveryField) {
   EXPECT_EQ(back->job_id, r.job_id);
   EXPECT_TRUE(MessageDifferencer::Equals(back->scene, r.scene));
   EXPECT_TRUE(MessageDifferencer::Equals(back->result, r.result));
-  EXPECT_EQ(back->result.json(), r.result.json());
   EXPECT_TRUE(back->succeeded);
   EXPECT_EQ(back->error, "");
   EXPECT_EQ(back->artifact_path, r.artifact_path);
@@ -468,7 +527,7 @@ TEST(StoreResults, RoundTripOfEveryField) {
   EXPECT_EQ(raw.text("SELECT grains_grit FROM results"), "F600");
   EXPECT_EQ(raw.text("SELECT numerics_integrator FROM results"), "velocity_verlet");
   EXPECT_EQ(raw.text("SELECT steps FROM results"), "123456");
-  EXPECT_EQ(raw.text("SELECT result_json FROM results"), r.result.json());
+  EXPECT_EQ(raw.text("SELECT result_json FROM results"), message_json_text(r.result));
   EXPECT_EQ(raw.text("SELECT substr(scene_json, 1, 11) FROM results"), R"({"contact":)");
 }
 

@@ -90,7 +90,7 @@ struct RunResult {
   double peak_surface_force_n = 0.0;
   double integrator_max_position_correction = 0.0;
   double integrator_max_velocity_correction = 0.0;
-  std::string scene_json;  // the resolved scene, canonical
+  kerf::v1::Scene scene;  // the resolved scene it ran
   int grain_count = 0;
   int surface_blocks = 0;
   double warmup_s = 0.0;        // the start-up left out of the rates (measure/warmup.h)
@@ -108,8 +108,5 @@ RunResult run_scene(const kerf::v1::Scene& resolved, const RunControl& control);
 // server and its remote workers do with a job's earlier attempt. Anything else is thrown as
 // run_scene throws it.
 RunResult run_scene_or_start_over(const kerf::v1::Scene& resolved, RunControl& control);
-
-// The result as the JSON object of `kerf-sim run --json` (the public contract).
-std::string result_json(const RunResult& result);
 
 }  // namespace kerf

@@ -1,8 +1,8 @@
-#include "service/conversions.h"
+#include "kerf/run/run_messages.h"
 
-#include <chrono>
+#include "kerf/run/model_version.h"
 
-namespace kerf::server {
+namespace kerf {
 
 namespace {
 
@@ -71,16 +71,32 @@ kerf::v1::RunResult to_message(const RunResult& r) {
   out.set_wall_s(r.wall_s);
   out.set_removal_events(r.removal_events);
   out.set_state_digest(r.state_digest);
-  out.set_stop_reason(r.stop_reason);
+  out.set_dt_s(r.dt_s);
+  out.set_time_step_reason(r.time_step_reason);
   out.set_energy_relative_residual(r.energy_relative_residual);
+  out.set_max_overlap_fraction(r.max_overlap_fraction);
+  out.set_stop_reason(r.stop_reason);
+  if (!r.error.empty()) out.set_error(r.error);
+  for (const std::string& warning : r.warnings) out.add_warnings(warning);
+  // Negative: not measured (no batches yet).
+  if (r.removal_rate_relative_error >= 0.0) out.set_removal_rate_relative_error(r.removal_rate_relative_error);
+  out.set_removal_rate_batches(r.removal_rate_batches);
+  out.set_removal_rate_batch_means_m_per_s(r.removal_rate_batch_means_m_per_s);
+  out.set_removal_rate_batch_means_stderr_m_per_s(r.removal_rate_batch_means_stderr_m_per_s);
+  out.set_removal_rate_event_log_m_per_s(r.removal_rate_event_log_m_per_s);
+  out.set_removal_rate_event_log_stderr_m_per_s(r.removal_rate_event_log_stderr_m_per_s);
+  out.set_removal_cascades(r.removal_cascades);
   out.set_median_crack_depth_mean_m(r.median_crack_depth_mean_m);
   out.set_median_crack_depth_max_m(r.median_crack_depth_max_m);
-  out.set_json(result_json(r));
+  out.set_peak_surface_force_n(r.peak_surface_force_n);
+  out.set_warmup_s(r.warmup_s);
+  out.set_removed_depth_m(r.removed_depth_m);
+  out.set_rz_stationary(r.rz_stationary);
+  out.set_integrator_max_position_correction(r.integrator_max_position_correction);
+  out.set_integrator_max_velocity_correction(r.integrator_max_velocity_correction);
+  out.set_model_version(kModelVersion);
+  if (r.scene.ByteSizeLong() > 0) *out.mutable_scene() = r.scene;
   return out;
 }
 
-double unix_now_s() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
-
-}  // namespace kerf::server
+}  // namespace kerf

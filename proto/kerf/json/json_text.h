@@ -1,9 +1,9 @@
 // The text of a JSON value, as kerf writes it everywhere but the canonical scene text
-// (spec/canonical_json.h, whose spelling is the cache key's contract): nlohmann's
+// (engine spec/canonical_json.h, whose spelling is the cache key's contract): nlohmann's
 // compact form, numbers in their shortest round-trip spelling, and bytes that are not UTF-8
 // (an echoed file name, say) replaced by U+FFFD rather than failing the whole answer.
-// Header-only, for the libraries that link nlohmann_json (run/, cli/, the server); the
-// physics core does not.
+// Header-only, beside the messages, so that the engine's programs, the server and the clients
+// (which depend on proto/ only) write JSON one way.
 #pragma once
 
 #include <cmath>
