@@ -96,6 +96,7 @@ target_link_libraries(kerf_spec PUBLIC kerf_engine kerf_proto PRIVATE kerf_engin
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 add_library(kerf_io STATIC
   io/run_record.cpp
+  io/durable_file.cpp
 )
 target_link_libraries(kerf_io PUBLIC kerf_engine PRIVATE HDF5::HDF5 kerf_engine_internals)
 

@@ -1,15 +1,23 @@
 // kerf-server --listen HOST:PORT --db FILE --data-dir DIR [--workers N] [--http HOST:PORT]: the
 // lab's job server, and with --http its web dashboard.
-// Loopback by default. SIGTERM or SIGINT stop it gracefully: no new work is taken, running
-// jobs write a checkpoint and go back to the queue, the database is closed cleanly; the next
-// server takes them up again.
+// Loopback by default. SIGTERM, SIGINT or SIGHUP stop it gracefully: no new work is taken,
+// running jobs write a checkpoint and go back to the queue, the database is closed cleanly; the
+// next server takes them up again. A second signal stops it at once. One server per database
+// (a lock file beside it).
 #include <grpcpp/ext/proto_server_reflection_plugin.h>
 #include <grpcpp/grpcpp.h>
 #include <grpcpp/health_check_service_interface.h>
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
 #include <memory>
 #include <thread>
 
@@ -22,6 +30,15 @@
 #include "store/store.h"
 
 namespace {
+
+const char* signal_name(int signal_number) {
+  switch (signal_number) {
+    case SIGTERM: return "SIGTERM";
+    case SIGINT: return "SIGINT";
+    case SIGHUP: return "SIGHUP";
+  }
+  return "a signal";
+}
 
 std::string host_name() {
   char buffer[256] = {};
@@ -41,11 +58,25 @@ int main(int argc, char** argv) {
   sigemptyset(&stop_signals);
   sigaddset(&stop_signals, SIGTERM);
   sigaddset(&stop_signals, SIGINT);
+  sigaddset(&stop_signals, SIGHUP);  // a closed terminal or a service manager's reload: stop cleanly too
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+
+  // One server per database: a second one would run the same queue twice.
+  const std::string lock_path = options.db_path + ".lock";
+  const int lock_fd = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (lock_fd < 0 || ::flock(lock_fd, LOCK_EX | LOCK_NB) != 0) {
+    std::fprintf(stderr, "kerf-server: --db %s: %s\n", options.db_path.c_str(),
+                 lock_fd < 0 ? ("cannot open its lock file " + lock_path + ": " + std::strerror(errno)).c_str()
+                             : ("another kerf-server has this database (it holds " + lock_path +
+                                "); stop it first, or give this one its own --db")
+                                   .c_str());
+    return 2;
+  }
 
   std::unique_ptr<kerf::store::Store> store;
   try {
-    store = std::make_unique<kerf::store::Store>(options.db_path);
+    store = std::make_unique<kerf::store::Store>(
+        options.db_path, options.db_sync_full ? kerf::store::Store::Sync::kFull : kerf::store::Store::Sync::kNormal);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "kerf-server: --db %s: %s\n", options.db_path.c_str(), e.what());
     return 2;
@@ -112,15 +143,32 @@ int main(int argc, char** argv) {
               manager->local_executors(), options.db_path.c_str(), options.data_dir.c_str(), dashboard.c_str());
   std::fflush(stdout);
 
+  // The first stop signal stops cleanly; a second one, while that is under way (a run slow to
+  // checkpoint, a worker slow to answer), stops at once: the database is consistent after any
+  // commit, and the jobs that were running go on from their last periodic checkpoint.
+  std::atomic<bool> stopped{false};
   std::thread stopper([&] {
     int signal_number = 0;
     sigwait(&stop_signals, &signal_number);
-    std::fprintf(stderr, "kerf-server: %s: stopping; running jobs are checkpointed and requeued\n",
-                 signal_number == SIGTERM ? "SIGTERM" : "SIGINT");
+    std::fprintf(stderr, "kerf-server: %s: stopping; running jobs are checkpointed and requeued (a second signal stops at once)\n",
+                 signal_name(signal_number));
+    std::thread forcer([&] {
+      const timespec tick{0, 200'000'000};
+      while (!stopped) {
+        const int second = sigtimedwait(&stop_signals, nullptr, &tick);
+        if (second > 0) {
+          std::fprintf(stderr, "kerf-server: %s again: stopping now; running jobs go on from their last checkpoint\n",
+                       signal_name(second));
+          std::_Exit(3);
+        }
+      }
+    });
     server->GetHealthCheckService()->SetServingStatus(false);
     manager->shutdown();  // closes the job feeds: event streams end with `closed`
     if (http) http->stop();
     server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(5));
+    stopped = true;
+    forcer.join();
   });
   server->Wait();
   stopper.join();

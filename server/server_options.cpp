@@ -40,6 +40,14 @@ int parse_server_options(int argc, char** argv, ServerOptions& o) {
          o.max_record_bytes = static_cast<std::uintmax_t>(gb * 1e9);
          return true;
        }},
+      {"--db-sync", "full|normal",
+       "full: every change of a job is on disk before it is answered (the default); normal: a power loss may "
+       "undo the last ones (their jobs run again)",
+       "full or normal",
+       [&](const std::string& v) {
+         o.db_sync_full = v == "full";
+         return v == "full" || v == "normal";
+       }},
       {"--http", "HOST:PORT", "also serve the web dashboard and its read-only JSON API there (default: not)", "HOST:PORT",
        [&](const std::string& v) { o.http_listen = v; return !v.empty(); }},
       {"--worker-timeout", "SECONDS",
@@ -52,7 +60,8 @@ int parse_server_options(int argc, char** argv, ServerOptions& o) {
   CLI::App app("kerf-server: queues simulation jobs onto a pool of workers, streams their progress and "
                "keeps every result in a shared SQLite database.",
                "kerf-server");
-  app.footer("SIGTERM or SIGINT stop it; running jobs are checkpointed and go on after a restart.");
+  app.footer("SIGTERM, SIGINT or SIGHUP stop it; running jobs are checkpointed and go on after a restart. A "
+             "second one stops it at once; its running jobs go on from their last periodic checkpoint.");
   app.get_formatter()->column_width(26);
   if (const int code = parse_checked(app, options, argc, argv, "kerf-server"); code >= 0) return code;
   if (o.workers < 0) o.workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

@@ -17,6 +17,7 @@ struct ServerOptions {
   double checkpoint_interval_s = 30.0;
   std::string http_listen;  // --http HOST:PORT; empty: no HTTP gateway
   std::uintmax_t max_record_bytes = 0;  // --max-record-gb, in bytes; 0: no limit
+  bool db_sync_full = true;  // --db-sync full (the default) or normal: store/store.h
   ServerLimits limits;
 };
 

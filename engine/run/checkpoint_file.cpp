@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "kerf/io/durable_file.h"
 #include "util/fnv1a.h"
 
 namespace kerf {
@@ -74,6 +75,9 @@ void write_checkpoint_file(const std::string& record_path, std::string_view scen
     std::remove(temporary.c_str());
     throw std::runtime_error(path + ": the checkpoint cannot be written: " + std::strerror(errno));
   }
+  // The rename is an entry of the directory: synced too, or a power loss could bring back the
+  // previous checkpoint's name (or none) with the new one's bytes lost.
+  sync_directory_of(path);
 }
 
 RecordedCheckpoint read_latest_checkpoint(const std::string& record_path) {

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "kerf/io/durable_file.h"
 #include "kerf/run/checkpoint_file.h"
 #include "service/record_pruner.h"
 #include "service/service_error.h"
@@ -37,7 +38,19 @@ void RecordArchive::remove_earlier_attempts(const kerf::v1::Job& job) {
   for (int attempt = 1; attempt < job.attempts(); ++attempt) {
     std::error_code ignored;  // none there (a run that died before writing): nothing to do
     std::filesystem::remove(record_path(job, attempt), ignored);
+    // A run killed outright leaves its last checkpoint beside its record.
+    std::filesystem::remove(checkpoint_file_path(record_path(job, attempt)), ignored);
   }
+}
+
+std::string RecordArchive::make_durable(const std::string& record_path) {
+  try {
+    sync_file(record_path);
+    sync_directory_of(record_path);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
 }
 
 void RecordArchive::remove_partial_uploads() {
@@ -69,6 +82,7 @@ void RecordArchive::prune(const std::function<bool(const std::string& job_id)>& 
     if (!std::filesystem::remove(record.path, error) || error) continue;
     ++deleted;
     freed += record.bytes;
+    std::filesystem::remove(checkpoint_file_path(record.path.string()), error);
     try {
       store_.forget_artifact(record.path.string());
     } catch (const store::StoreError& e) {

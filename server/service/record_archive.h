@@ -38,8 +38,12 @@ class RecordArchive {
   };
   std::optional<ResumePoint> resume_point(const kerf::v1::Job& job) const;
 
-  // A finished job's earlier attempts' records: its last one carries what they held.
+  // A finished job's earlier attempts' records, and their checkpoint side files: its last
+  // record carries what they held.
   void remove_earlier_attempts(const kerf::v1::Job& job);
+  // The record, its name included, on disk for good (fsync of it and of runs/): before its job
+  // is marked done. "" or why not.
+  std::string make_durable(const std::string& record_path);
   // Deletes the oldest records of finished work while the runs are over budget; a record of a
   // job `in_use` says is queued or running is kept. Its results forget the path.
   void prune(const std::function<bool(const std::string& job_id)>& in_use);

@@ -284,7 +284,10 @@ Job Scheduler::finish(const std::shared_ptr<Active>& active, const RunOutcome& o
   if (!stopped_for_restart) archive_.remove_earlier_attempts(job);
   archive_.prune([this](const std::string& job_id) { return in_flight(job_id); });
   const bool has_result = outcome.failure.empty() && !interrupted;
-  const std::string not_stored = has_result ? store_result(job, outcome) : "";
+  // The record is on disk for good before the result that names it is stored.
+  std::string not_stored;
+  if (has_result && std::filesystem::exists(outcome.record_path)) not_stored = archive_.make_durable(outcome.record_path);
+  if (has_result && not_stored.empty()) not_stored = store_result(job, outcome);
 
   std::optional<kerf::v1::RunResult> result;
   bool requeued = false;

@@ -124,7 +124,7 @@ int user_version(sqlite3* db, const std::string& path) {
   return s.step() ? static_cast<int>(s.column_int(0)) : 0;
 }
 
-void configure_connection(sqlite3* db, const std::string& path, int known) {
+void configure_connection(sqlite3* db, const std::string& path, int known, bool sync_full) {
   if (sqlite3_busy_timeout(db, 5000) != SQLITE_OK) throw_sqlite(db, path, "cannot set the busy timeout");
 
   const int found = user_version(db, path);
@@ -143,9 +143,7 @@ void configure_connection(sqlite3* db, const std::string& path, int known) {
   if (mode != "wal" && !(path == ":memory:" && mode == "memory")) {
     throw StoreError(path + ": cannot use write-ahead logging (journal_mode is '" + mode + "')");
   }
-  // In WAL mode NORMAL is durable against crashes of the process, and loses at most the last
-  // commits on power loss; it spares an fsync per transaction.
-  exec(db, path, "PRAGMA synchronous = NORMAL");
+  exec(db, path, sync_full ? "PRAGMA synchronous = FULL" : "PRAGMA synchronous = NORMAL");
 }
 
 void migrate(sqlite3* db, const std::string& path, int target) {

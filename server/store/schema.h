@@ -20,8 +20,9 @@ const std::vector<Migration>& migrations();
 int user_version(sqlite3* db, const std::string& path);
 
 // Sets the busy timeout, refuses (StoreError) a database of a schema newer than `known`
-// before changing anything in it, then turns on foreign keys, WAL and synchronous=NORMAL.
-void configure_connection(sqlite3* db, const std::string& path, int known);
+// before changing anything in it, then turns on foreign keys, WAL and synchronous FULL (or
+// NORMAL: Store::Sync says why either).
+void configure_connection(sqlite3* db, const std::string& path, int known, bool sync_full);
 
 // Runs the steps from the database's user_version to `target`, each in its own transaction
 // together with its new user_version, so that a crash leaves a whole version.

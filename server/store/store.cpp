@@ -144,11 +144,11 @@ Filter query_filter(const v1::QueryResultsRequest& request, const std::string& o
 
 }  // namespace
 
-Store::Store(const std::string& path) : path_(path) {
+Store::Store(const std::string& path, Sync sync) : path_(path) {
   const int status = sqlite3_open_v2(path_.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
   try {
     if (status != SQLITE_OK) detail::throw_sqlite(db_, path_, "cannot open the database");
-    detail::configure_connection(db_, path_, kSchemaVersion);
+    detail::configure_connection(db_, path_, kSchemaVersion, sync == Sync::kFull);
     detail::migrate(db_, path_, kSchemaVersion);
   } catch (...) {
     // The destructor does not run for a constructor that throws; sqlite3_open_v2 gives a
@@ -160,6 +160,12 @@ Store::Store(const std::string& path) : path_(path) {
 }
 
 Store::~Store() { sqlite3_close_v2(db_); }
+
+Store::Sync Store::sync() {
+  std::lock_guard lock(mutex_);
+  Statement s(db_, path_, "PRAGMA synchronous");
+  return s.step() && s.column_int(0) >= 2 ? Sync::kFull : Sync::kNormal;  // 2 FULL, 3 EXTRA
+}
 
 int Store::schema_version() {
   std::lock_guard lock(mutex_);

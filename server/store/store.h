@@ -54,14 +54,22 @@ class Store {
   static constexpr int kSchemaVersion = 2;
   static constexpr int kDefaultListRows = 100;  // jobs in a List answer that asks no limit
 
+  // How SQLite syncs a commit. kFull: every commit is on disk before it returns, so a job
+  // reported done stays done through a power loss; the store is written a few times per job
+  // (its states, its result), never per step, and outside the scheduler's lock, so the fsync
+  // holds nothing up. kNormal (in WAL mode, durable against a crash of the process) spares that
+  // fsync; a power loss may undo the last commits, and their jobs run again.
+  enum class Sync { kFull, kNormal };
+
   // Opens or creates the database at `path` and migrates it to kSchemaVersion. Throws
   // StoreError; a database of a newer schema than this build knows is refused.
-  explicit Store(const std::string& path);
+  explicit Store(const std::string& path, Sync sync = Sync::kFull);
   ~Store();
   Store(const Store&) = delete;
   Store& operator=(const Store&) = delete;
 
   int schema_version();
+  Sync sync();  // as SQLite reports it for this connection
 
   // Jobs. insert_job refuses an existing id (StoreError); update_job replaces by job_id.
   void insert_job(const kerf::v1::Job& job);

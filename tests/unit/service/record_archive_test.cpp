@@ -87,3 +87,36 @@ TEST(RecordArchive, StartUpRemovesUnfinishedUploadsOnly) {
 
 }  // namespace
 }  // namespace kerf::server
+
+namespace kerf::server {
+namespace {
+
+TEST(RecordArchive, AFinishedJobsEarlierAttemptsGoWithTheirCheckpointSideFiles) {
+  Fixture f("earlier-attempts");
+  kerf::v1::Job job;
+  job.set_job_id("job-e");
+  job.set_attempts(3);
+  const auto runs = f.dir / "runs";
+  for (const char* name : {"job-e-1.h5", "job-e-1.h5.checkpoint", "job-e-2.h5.checkpoint", "job-e-3.h5"}) {
+    std::ofstream(runs / name) << "x";
+  }
+  f.archive.remove_earlier_attempts(job);
+  EXPECT_FALSE(std::filesystem::exists(runs / "job-e-1.h5"));
+  EXPECT_FALSE(std::filesystem::exists(runs / "job-e-1.h5.checkpoint"));
+  EXPECT_FALSE(std::filesystem::exists(runs / "job-e-2.h5.checkpoint"));  // a killed run's, without its record
+  EXPECT_TRUE(std::filesystem::exists(runs / "job-e-3.h5"));              // the last attempt's is the record
+}
+
+TEST(RecordArchive, MakingARecordDurableSaysWhyWhenItCannot) {
+  Fixture f("durable");
+  const std::string record = (f.dir / "runs" / "job-f-1.h5").string();
+  std::ofstream(record) << "x";
+  EXPECT_EQ(f.archive.make_durable(record), "");
+  const std::string missing = (f.dir / "runs" / "job-g-1.h5").string();
+  const std::string why = f.archive.make_durable(missing);
+  EXPECT_NE(why.find(missing), std::string::npos) << why;
+  EXPECT_NE(why.find("No such file"), std::string::npos) << why;
+}
+
+}  // namespace
+}  // namespace kerf::server

@@ -191,6 +191,8 @@ TEST(StoreFile, FreshFileIsWalAtTheCurrentSchemaVersion) {
   RawDb raw(db.path());
   EXPECT_EQ(raw.text("PRAGMA journal_mode"), "wal");  // WAL is a property of the file
   EXPECT_EQ(raw.text("PRAGMA user_version"), "2");
+  EXPECT_EQ(store.sync(), Store::Sync::kFull);  // a connection's own setting: FULL unless asked
+  EXPECT_EQ(Store(db.path(), Store::Sync::kNormal).sync(), Store::Sync::kNormal);
   EXPECT_EQ(raw.text("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name IN ('jobs', 'results')"), "2");
   EXPECT_EQ(raw.text("SELECT tbl_name FROM sqlite_master WHERE type = 'index' AND name = 'jobs_by_state'"), "jobs");
 }
