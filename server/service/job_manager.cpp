@@ -101,7 +101,7 @@ Job JobManager::submit(const kerf::v1::SubmitRequest& request) {
   check_limits(scene, request.snapshot_interval_s(), config_.limits);
 
   Job job;
-  job.set_job_id(random_id("job-", 12));
+  job.set_job_id(random_id("job-"));
   job.set_hash(store::cache_key(scene, kModelVersion));
   job.set_model_version(kModelVersion);
   job.set_priority(request.priority());

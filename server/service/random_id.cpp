@@ -1,23 +1,41 @@
 #include "service/random_id.h"
 
-#include <cstdio>
-#include <mutex>
-#include <random>
+#include <sys/random.h>
+
+#include <cerrno>
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
 
 namespace kerf::server {
 
-std::string random_id(const std::string& prefix, int hex_digits) {
-  static std::mutex mutex;
-  static std::mt19937_64 generator{std::random_device{}()};
-  unsigned long long bits = 0;
-  {
-    std::lock_guard lock(mutex);
-    bits = generator();
+std::string random_id(std::string_view prefix) {
+  std::uint8_t bits[16];
+  std::size_t got = 0;
+  while (got < sizeof bits) {
+    const ssize_t n = ::getrandom(bits + got, sizeof bits - got, 0);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw std::runtime_error(std::string("getrandom: ") + std::strerror(errno));
+    got += static_cast<std::size_t>(n);
   }
-  if (hex_digits < 16) bits &= (1ULL << (4 * hex_digits)) - 1;
-  char digits[17];
-  std::snprintf(digits, sizeof digits, "%0*llx", hex_digits, bits);
-  return prefix + digits;
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string id(prefix);
+  for (const std::uint8_t b : bits) {
+    id.push_back(kHex[b >> 4]);
+    id.push_back(kHex[b & 0xf]);
+  }
+  return id;
+}
+
+bool is_job_id(std::string_view id) {
+  constexpr std::string_view kPrefix = "job-";
+  if (id.substr(0, kPrefix.size()) != kPrefix) return false;
+  const std::string_view digits = id.substr(kPrefix.size());
+  if (digits.size() < 12 || digits.size() > 32) return false;
+  for (const char c : digits) {
+    if (!((c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'))) return false;
+  }
+  return true;
 }
 
 }  // namespace kerf::server

@@ -31,7 +31,7 @@ std::optional<Scheduler::Lease> Scheduler::lease_locked(const std::string& execu
     active->job.set_worker(executor);
     journal_.record(active->job);
     later.push_back([feed = active->feed, job = active->job] { feed->publish_state(job); });
-    active->lease_id = random_id("lease-", 16);
+    active->lease_id = random_id("lease-");
     active->where = where;
     active->heard = Clock::now();
     leases_[active->lease_id] = id;

@@ -16,6 +16,7 @@
 #include "kerf/run/scene_run.h"
 #include "kerf/spec/canonical_json.h"
 #include "kerf/run/run_messages.h"
+#include "service/random_id.h"
 #include "kerf/util/format.h"
 
 namespace kerf::worker {
@@ -201,6 +202,18 @@ void prepare_resume(kerf::v1::WorkerService::Stub& stub, const kerf::v1::LeaseRe
 LeaseEnd run_lease(kerf::v1::WorkerService::Stub& stub, const kerf::v1::LeaseResponse& lease,
                    const std::string& scratch, const std::atomic<bool>& stopping) {
   const kerf::v1::Job& job = lease.job();
+  kerf::v1::CompleteRequest completion;
+  completion.set_lease_id(lease.lease_id());
+  // The id names files in the scratch folder: one not of a server's form (a path, say) is
+  // refused before it names anything, and the job fails with why.
+  if (!server::is_job_id(job.job_id())) {
+    completion.set_failure("the job id '" + job.job_id().substr(0, 64) +
+                           "' is not of a kerf-server's form (job- and 12 to 32 hexadecimal digits); the worker ran nothing");
+    kerf::v1::CompleteResponse response;
+    const grpc::Status status =
+        with_retries([&](grpc::ClientContext& c) { return stub.Complete(&c, completion, &response); });
+    return {status.ok(), status.ok() ? kerf::v1::JobState::Value_Name(response.job().state()) : "", completion.failure()};
+  }
   std::atomic<bool> stop_run{false};
   RunControl control;
   control.stop = &stop_run;
@@ -208,8 +221,6 @@ LeaseEnd run_lease(kerf::v1::WorkerService::Stub& stub, const kerf::v1::LeaseRes
                          (job.job_id() + "-" + std::to_string(job.attempts()) + ".h5")).string();
   control.snapshot_interval_s = job.snapshot_interval_s();
   const std::string resume_path = control.record_path + ".resume";
-  kerf::v1::CompleteRequest completion;
-  completion.set_lease_id(lease.lease_id());
   std::error_code ignored;
   {
     // Reporting from the start: its heartbeats keep the lease while a large earlier record

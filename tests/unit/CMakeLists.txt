@@ -131,7 +131,7 @@ kerf_unit_test(test_json json/message_json_test.cpp)
 target_link_libraries(test_json PRIVATE kerf_proto_json kerf_service_proto)
 # The server's job manager and watch feeds, without a network.
 kerf_unit_test(test_service service/job_feed_test.cpp service/job_journal_test.cpp service/job_manager_test.cpp
-  service/record_archive_test.cpp service/worker_lease_test.cpp)
+  service/random_id_test.cpp service/record_archive_test.cpp service/worker_lease_test.cpp)
 target_link_libraries(test_service PRIVATE kerf_service)
 target_compile_definitions(test_service PRIVATE KERF_SCENES_DIR="${PROJECT_SOURCE_DIR}/engine/scenes")
 # The HTTP gateway's parser and server, over loopback sockets.
