@@ -73,6 +73,10 @@ target_link_libraries(kerf_cases PUBLIC kerf_engine)
 # The scene message (kerf.v1.Scene): reading, defaults, validation, canonical text. Kept out
 # of kerf_engine so that the physics core depends on no serialisation library.
 add_library(kerf_spec STATIC
+  spec/parameters.cpp
+  spec/number_range.cpp
+  spec/choice_names.cpp
+  spec/declared_parameters.cpp
   spec/scene_file.cpp
   spec/scene_defaults.cpp
   spec/canonical_json.cpp

@@ -7,7 +7,7 @@ find_package(gRPC CONFIG REQUIRED)
 set(KERF_PROTO_OUT ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${KERF_PROTO_OUT})
 
-add_library(kerf_proto STATIC kerf/v1/scene.proto)
+add_library(kerf_proto STATIC kerf/v1/parameter.proto kerf/v1/scene.proto)
 target_link_libraries(kerf_proto PUBLIC protobuf::libprotobuf)
 target_include_directories(kerf_proto PUBLIC ${KERF_PROTO_OUT})
 protobuf_generate(TARGET kerf_proto LANGUAGE cpp
@@ -32,6 +32,7 @@ set_target_properties(kerf_proto kerf_service_proto PROPERTIES COMPILE_OPTIONS "
 # (kerf/__init__.py adds that folder to the package path).
 set(KERF_PYTHON_OUT ${CMAKE_BINARY_DIR}/python)
 set(kerf_python_generated
+    ${KERF_PYTHON_OUT}/kerf/v1/parameter_pb2.py
     ${KERF_PYTHON_OUT}/kerf/v1/scene_pb2.py
     ${KERF_PYTHON_OUT}/kerf/v1/service_pb2.py
     ${KERF_PYTHON_OUT}/kerf/v1/service_pb2_grpc.py)
@@ -43,8 +44,8 @@ add_custom_command(
           --python_out=${KERF_PYTHON_OUT}
           --grpc_python_out=${KERF_PYTHON_OUT}
           --plugin=protoc-gen-grpc_python=${KERF_GRPC_PYTHON_PLUGIN}
-          kerf/v1/scene.proto kerf/v1/service.proto
-  DEPENDS kerf/v1/scene.proto kerf/v1/service.proto
+          kerf/v1/parameter.proto kerf/v1/scene.proto kerf/v1/service.proto
+  DEPENDS kerf/v1/parameter.proto kerf/v1/scene.proto kerf/v1/service.proto
   COMMENT "Generating the Python messages and gRPC stubs"
   VERBATIM)
 add_custom_target(kerf_python_proto ALL DEPENDS ${kerf_python_generated})

@@ -199,7 +199,7 @@ void fill_result(RunResult& out, SceneRunState& run, const RunMeasures& measures
   out.removal_rate_event_log_m_per_s = events.rate_m_per_s;
   out.removal_rate_event_log_stderr_m_per_s = event_log_report(events).standard_error_m_per_s;
   out.removal_cascades = events.cascades;
-  const RateReport chosen = scene.run().rate_estimator() == "batch_means" ? batches : event_log_report(events);
+  const RateReport chosen = scene.run().rate_estimator() == kerf::v1::Run::RateEstimator::batch_means ? batches : event_log_report(events);
   out.removal_rate_m_per_s = chosen.rate_m_per_s;
   out.removal_rate_stderr_m_per_s = chosen.standard_error_m_per_s;
   out.removal_rate_relative_error = chosen.relative_error;
@@ -253,7 +253,7 @@ RunResult run_scene(const kerf::v1::Scene& scene, const RunControl& control) {
   const long long sample_every = 16;  // steps between samples of the surface position
   if (!control.resume_from.empty()) restore_run_checkpoint(control.resume_from, world, measures);
   // The rates are measured from the end of the warm-up on (measure/warmup.h).
-  const bool warmup_fixed = scene.run().warmup() == "fixed";
+  const bool warmup_fixed = scene.run().warmup() == kerf::v1::Run::Warmup::fixed;
   const double warmup_fixed_s = scene.run().warmup_s();
   const int wire = run.built().wire;
   auto warmed_up = [&] { return warmup_fixed ? world.time() >= warmup_fixed_s : measures.warmup.done(); };
@@ -277,7 +277,7 @@ RunResult run_scene(const kerf::v1::Scene& scene, const RunControl& control) {
     tally.take_new(run.fracture()->events(), warmup_end());
     return tally.estimate(warmup_end(), world.time(), window_m);
   };
-  const bool batch_means_chosen = scene.run().rate_estimator() == "batch_means";
+  const bool batch_means_chosen = scene.run().rate_estimator() == kerf::v1::Run::RateEstimator::batch_means;
   // The rate run.rate_estimator reports (docs/model.md section 7.1).
   auto rate_now = [&]() -> RateReport {
     return batch_means_chosen ? batch_means_report(measures.rate.batch_means()) : event_log_report(event_log_now());

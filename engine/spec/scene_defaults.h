@@ -1,5 +1,6 @@
-// The paper's values for every field a scene leaves out (docs/model.md), and the check of every
-// field against its allowed range.
+// The default of every field a scene leaves out, and the check of every field against its
+// allowed range: what each field's (param) option in scene.proto declares
+// (declared_parameters.h), and, here, what depends on other fields.
 #pragma once
 
 #include "kerf/v1/scene.pb.h"

@@ -5,6 +5,8 @@
 
 namespace kerf {
 
+namespace v1 = kerf::v1;
+
 namespace {
 
 const Material* builtin(const std::string& name, const char* path) {
@@ -25,7 +27,7 @@ WireSawSpec wire_saw_spec(const kerf::v1::Scene& s) {
   w.grain_sizes = s.grains().has_lognormal_mu()
                       ? lognormal_size(s.grains().lognormal_mu(), s.grains().lognormal_sigma())
                       : fit_lognormal(require_grit(s.grains().grit()).sizes);
-  if (s.grains().size_distribution() == "truncated_lognormal") {
+  if (s.grains().size_distribution() == v1::Grains::SizeDistribution::truncated_lognormal) {
     w.grain_size_range = {s.grains().min_size_um(), s.grains().max_size_um()};
   }
   w.lloyd_iterations = static_cast<int>(s.grains().lloyd_iterations());
@@ -45,7 +47,7 @@ WireSawSpec wire_saw_spec(const kerf::v1::Scene& s) {
   w.slurry_properties.drag_coefficient = s.slurry().drag_coefficient();
   w.fluid_model.slip_rotation =
       s.slurry().slip_includes_rotation() ? SlipRotation::kRigidBody : SlipRotation::kIgnored;
-  w.fluid_model.drag_law = s.slurry().drag_law() == "schiller_naumann" ? DragLaw::kSchillerNaumann : DragLaw::kFlatPlate;
+  w.fluid_model.drag_law = s.slurry().drag_law() == v1::Slurry::DragLaw::schiller_naumann ? DragLaw::kSchillerNaumann : DragLaw::kFlatPlate;
 
   w.fracture = s.fracture().enabled();
   IndentationParameters& ind = w.fracture_settings.indentation;
@@ -57,26 +59,26 @@ WireSawSpec wire_saw_spec(const kerf::v1::Scene& s) {
   ind.psi_deg = s.fracture().indenter_half_angle_deg();
   ind.alpha = s.fracture().vickers_factor();
   ind.eps = s.fracture().median_crack_factor();
-  ind.lc_meaning = s.fracture().lateral_length_meaning() == "full_length" ? LateralLengthMeaning::kFullLength
+  ind.lc_meaning = s.fracture().lateral_length_meaning() == v1::Fracture::LateralLengthMeaning::full_length ? LateralLengthMeaning::kFullLength
                                                                           : LateralLengthMeaning::kHalfLength;
-  const std::string& rule = s.fracture().event_rule();
+  const v1::Fracture::EventRule::Value rule = s.fracture().event_rule();
   w.fracture_settings.events = event_rule_parameters_for(
-      ind, s.fracture().event_hysteresis(), rule == "first_peak" ? EpisodeRefire::kNever : EpisodeRefire::kHigherPeaks);
-  w.fracture_settings.scope = rule == "grain" ? EventScope::kGrain : EventScope::kContact;
-  w.fracture_settings.event_force = s.fracture().event_force() == "total" ? EventForce::kTotal : EventForce::kElastic;
+      ind, s.fracture().event_hysteresis(), rule == v1::Fracture::EventRule::first_peak ? EpisodeRefire::kNever : EpisodeRefire::kHigherPeaks);
+  w.fracture_settings.scope = rule == v1::Fracture::EventRule::grain ? EventScope::kGrain : EventScope::kContact;
+  w.fracture_settings.event_force = s.fracture().event_force() == v1::Fracture::EventForce::total ? EventForce::kTotal : EventForce::kElastic;
 
   ContactRules& c = w.world.contact;
   c.normal_restitution = s.contact().normal_restitution();
   c.stiffness_size_fraction = s.contact().stiffness_size_fraction();
-  c.stiffness_rule = s.contact().stiffness_rule() == "arithmetic_mean" ? PairStiffnessRule::kArithmeticMean
+  c.stiffness_rule = s.contact().stiffness_rule() == v1::Contact::StiffnessRule::arithmetic_mean ? PairStiffnessRule::kArithmeticMean
                                                                        : PairStiffnessRule::kSeries;
-  c.friction_rule = s.contact().friction_rule() == "arithmetic_mean" ? PairFrictionRule::kArithmeticMean
+  c.friction_rule = s.contact().friction_rule() == v1::Contact::FrictionRule::arithmetic_mean ? PairFrictionRule::kArithmeticMean
                                                                      : PairFrictionRule::kMinimum;
   c.clamp_tensile_normal_force = s.contact().clamp_tensile_normal_force();
-  c.damping_sizing = s.contact().damping_sizing() == "normal_stiffness" ? DampingSizing::kNormalStiffness
+  c.damping_sizing = s.contact().damping_sizing() == v1::Contact::DampingSizing::normal_stiffness ? DampingSizing::kNormalStiffness
                                                                         : DampingSizing::kContactStiffness;
-  c.surface_law = s.contact().surface_law() == "area" ? SurfaceLaw::kArea : SurfaceLaw::kPlastic;
-  w.world.integrator = s.numerics().integrator() == "gear5" ? IntegratorKind::kGear5 : IntegratorKind::kVelocityVerlet;
+  c.surface_law = s.contact().surface_law() == v1::Contact::SurfaceLaw::area ? SurfaceLaw::kArea : SurfaceLaw::kPlastic;
+  w.world.integrator = s.numerics().integrator() == v1::Numerics::Integrator::gear5 ? IntegratorKind::kGear5 : IntegratorKind::kVelocityVerlet;
   w.world.time_step = s.numerics().time_step_s();
   w.world.steps_per_collision = static_cast<int>(s.numerics().steps_per_collision());
   w.world.threads = static_cast<int>(s.numerics().threads());

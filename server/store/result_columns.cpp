@@ -43,7 +43,7 @@ const std::vector<ResultColumn>& result_columns() {
        [](S s, R) -> ColumnValue { return s.fracture().critical_force_n(); }},
       {"run.sim_time_s", "run_sim_time_s", true, [](S s, R) -> ColumnValue { return s.run().sim_time_s(); }},
       {"numerics.integrator", "numerics_integrator", false,
-       [](S s, R) -> ColumnValue { return s.numerics().integrator(); }},
+       [](S s, R) -> ColumnValue { return v1::Numerics::Integrator::Value_Name(s.numerics().integrator()); }},
       // The result's metrics.
       {"removal_rate_m_per_s", "removal_rate_m_per_s", true,
        [](S, R r) -> ColumnValue { return r.removal_rate_m_per_s(); }},

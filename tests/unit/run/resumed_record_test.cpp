@@ -33,7 +33,7 @@ kerf::v1::Scene scene() {
   s.mutable_run()->set_sim_time_s(kSimTime);
   // A run this short ends before the wire lands: its rates are measured from a fixed warm-up
   // instead, within the run, so that a resume also carries the estimator's start.
-  s.mutable_run()->set_warmup("fixed");
+  s.mutable_run()->set_warmup(kerf::v1::Run::Warmup::fixed);
   s.mutable_run()->set_warmup_s(0.2 * kSimTime);
   s.mutable_output()->set_snapshot_interval_s(kSampleInterval);
   return resolve_defaults(s);

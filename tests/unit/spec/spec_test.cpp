@@ -174,14 +174,14 @@ TEST(Validation, ContactAndSizeChoicesAreNamed) {
 // a user's lognormal is drawn whole unless a range is given.
 TEST(Defaults, GrainSizesAreTruncatedToTheGritsRange) {
   const kerf::v1::Scene grit = resolved("{}");
-  EXPECT_EQ(grit.grains().size_distribution(), "truncated_lognormal");
+  EXPECT_EQ(grit.grains().size_distribution(), kerf::v1::Grains::SizeDistribution::truncated_lognormal);
   EXPECT_DOUBLE_EQ(grit.grains().min_size_um(), 2.5);
   EXPECT_DOUBLE_EQ(grit.grains().max_size_um(), 32.5);
   const WireSawSpec spec = wire_saw_spec(grit);
   EXPECT_DOUBLE_EQ(spec.grain_size_range.min_um, 2.5);
   EXPECT_DOUBLE_EQ(spec.grain_size_range.max_um, 32.5);
   const kerf::v1::Scene user = resolved(R"({"grains": {"lognormal_mu": 2.5, "lognormal_sigma": 0.5}})");
-  EXPECT_EQ(user.grains().size_distribution(), "lognormal");
+  EXPECT_EQ(user.grains().size_distribution(), kerf::v1::Grains::SizeDistribution::lognormal);
   EXPECT_EQ(wire_saw_spec(user).grain_size_range.max_um, INFINITY);
   const kerf::v1::Scene old = resolved(R"({"grains": {"size_distribution": "lognormal"}})");
   EXPECT_EQ(wire_saw_spec(old).grain_size_range.min_um, 0.0);
