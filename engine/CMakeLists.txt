@@ -81,8 +81,13 @@ add_library(kerf_spec STATIC
   spec/scene_defaults.cpp
   spec/canonical_json.cpp
   spec/scene_to_world.cpp
+  spec/scene_table.cpp
 )
 target_link_libraries(kerf_spec PUBLIC kerf_engine kerf_proto)
+
+# docs/scenes.md, printed from scene.proto's (param) options: `kerf-scene-table docs/model.md`.
+add_executable(kerf-scene-table spec/scene_table_main.cpp)
+target_link_libraries(kerf-scene-table PRIVATE kerf_spec)
 
 # Run records: one HDF5 file per run (io/run_record.h). Kept out of kerf_engine so that the
 # physics core depends on no file format library. HDF5::HDF5 is FindHDF5's imported target

@@ -59,6 +59,11 @@ kerf_unit_test(test_spec
 )
 target_link_libraries(test_spec PRIVATE kerf_spec)
 target_compile_definitions(test_spec PRIVATE KERF_SCENES_DIR="${PROJECT_SOURCE_DIR}/engine/scenes")
+# docs/scenes.md is kerf-scene-table's output: the table cannot drift from scene.proto.
+add_test(NAME spec.scenes_doc_is_current
+         COMMAND ${CMAKE_COMMAND} -DTABLE_TOOL=$<TARGET_FILE:kerf-scene-table>
+                 -DMODEL=${PROJECT_SOURCE_DIR}/docs/model.md -DDOC=${PROJECT_SOURCE_DIR}/docs/scenes.md
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/spec/scenes_doc_is_current.cmake)
 kerf_unit_test(test_scene
   scene/standard_normal_test.cpp
   scene/grit_fit_test.cpp

@@ -15,6 +15,7 @@
 #include "spec/scene_defaults.h"
 #include "spec/scene_error.h"
 #include "spec/scene_file.h"
+#include "spec/scene_table.h"
 #include "util/format.h"
 
 namespace kerf {
@@ -220,6 +221,23 @@ TEST(Choices, CamelCaseKeysOfJsonAreCheckedToo) {
   EXPECT_EQ(e->path(), "fracture.event_rule");
   EXPECT_EQ(parse_scene_json(R"({"fracture": {"eventRule": "first_peak"}})", "f.json").fracture().event_rule(),
             v1::Fracture::EventRule::first_peak);
+}
+
+TEST(SceneTable, OneRowPerParameterLinkingTheModelsHeadings) {
+  const std::string model = "# The model\n## 1. What is simulated\n### 2.2 The area law (Eq. 1-2): pairs\n"
+                            "### 2.3 x\n### 2.4 x\n## 3. x\n## 4. x\n### 4.1 x\n### 4.2 The grain's event rule\n"
+                            "### 4.3 x\n## 5. x\n## 6. x\n### 7.1 x\n### 7.2 x\n## 8. x\n";
+  const std::string table = scene_table_markdown(model);
+  size_t rows = 0;
+  for (size_t at = 0; (at = table.find("\n| `", at)) != std::string::npos; ++at) ++rows;
+  EXPECT_EQ(rows, scene_parameters().size());
+  EXPECT_NE(table.find("| `wire.speed_m_per_s` | 10 | (0, 100] | m/s | v_wire, along +x |"), std::string::npos);
+  EXPECT_NE(table.find("([model.md 4.2](model.md#42-the-grains-event-rule))"), std::string::npos);
+  EXPECT_NE(table.find("([model.md 2.2](model.md#22-the-area-law-eq-1-2-pairs))"), std::string::npos);
+  EXPECT_NE(table.find("| `numerics.integrator` | velocity_verlet | velocity_verlet, gear5 |"), std::string::npos);
+  EXPECT_NE(table.find("v\\|v\\|"), std::string::npos);  // a bar in a cell does not end it
+  // A heading the model no longer has is an error, not a dead link.
+  EXPECT_THROW(scene_table_markdown("# The model\n## 1. What is simulated\n"), std::invalid_argument);
 }
 
 }  // namespace
