@@ -15,10 +15,10 @@
 namespace kerf {
 
 struct SceneParameter {
-  std::string path;                                    // "wire.speed_m_per_s"
-  std::vector<const google::protobuf::FieldDescriptor*> groups;  // Scene.wire: the way to it
+  std::string path;                                              // "wire.speed_m_per_s"
+  std::vector<const google::protobuf::FieldDescriptor*> groups;  // the way to it: Scene.wire
   const google::protobuf::FieldDescriptor* field = nullptr;      // Wire.speed_m_per_s
-  const kerf::v1::Parameter* definition = nullptr;     // its (param) option
+  const kerf::v1::Parameter* definition = nullptr;               // its (param) option
 
   bool is_number() const;  // a double or an integer field
   bool is_choice() const { return field->enum_type() != nullptr; }

@@ -28,15 +28,14 @@ v1::Scene defaults() { return resolve_defaults(v1::Scene()); }
 
 // {"fracture": {"event_rule": VALUE}} for the path "fracture.event_rule".
 std::string json_setting(const std::string& path, const std::string& value_json) {
-  std::string json = value_json;
-  std::string rest = path;
-  std::string closing;
   std::string opening;
+  std::string closing;
+  std::string rest = path;
   for (size_t dot; (dot = rest.find('.')) != std::string::npos; rest = rest.substr(dot + 1)) {
     opening += "{\"" + rest.substr(0, dot) + "\": ";
     closing += "}";
   }
-  return opening + "{\"" + rest + "\": " + json + "}" + closing;
+  return opening + "{\"" + rest + "\": " + value_json + "}" + closing;
 }
 
 template <class F>
