@@ -83,7 +83,7 @@ add_library(kerf_spec STATIC
   spec/scene_to_world.cpp
   spec/scene_table.cpp
 )
-target_link_libraries(kerf_spec PUBLIC kerf_engine kerf_proto)
+target_link_libraries(kerf_spec PUBLIC kerf_engine kerf_proto kerf_scene_json)
 
 # docs/scenes.md, printed from scene.proto's (param) options: `kerf-scene-table docs/model.md`.
 add_executable(kerf-scene-table spec/scene_table_main.cpp)

@@ -4,13 +4,22 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include <google/protobuf/util/json_util.h>
 
+#include "scene_json/scene_choices.h"
+
 namespace kerf::client {
 
 kerf::v1::Scene parse_scene_json(std::string_view json, std::string_view source) {
+  // A choice by its names alone, each refused with the names it allows.
+  if (const std::optional<ChoiceRefusal> refusal = refused_choice(json)) {
+    std::string message(source);
+    message.append(": ").append(refusal->message);
+    throw InputError(message);
+  }
   google::protobuf::util::JsonParseOptions options;
   options.ignore_unknown_fields = false;  // a misspelt key must not be silently dropped
   kerf::v1::Scene scene;

@@ -1,6 +1,7 @@
 // Reading a scene file for `kerf submit`. The client parses the JSON itself (protobuf's JSON
-// mapping, unknown keys refused, as kerf-sim does), so a misspelt key is reported with the
-// file's name before anything is sent; the server then resolves and validates the values.
+// mapping, unknown keys refused, choices by their names alone, as kerf-sim does), so a misspelt
+// key or choice is reported with the file's name before anything is sent; the server then
+// resolves and validates the values.
 #pragma once
 
 #include <stdexcept>

@@ -2,11 +2,12 @@
 
 #include <charconv>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
-#include <google/protobuf/struct.pb.h>
 #include <google/protobuf/util/json_util.h>
 
+#include "scene_json/scene_choices.h"
 #include "spec/choice_names.h"
 #include "spec/scene_error.h"
 
@@ -14,44 +15,9 @@ namespace kerf {
 
 namespace pb = google::protobuf;
 
-namespace {
-
-// A JSON key is a field's name or its lowerCamelCase JSON name, as protobuf's reading takes both.
-const pb::FieldDescriptor* field_of_key(const pb::Descriptor* d, const std::string& key) {
-  if (const pb::FieldDescriptor* f = d->FindFieldByName(key)) return f;
-  for (int k = 0; k < d->field_count(); ++k) {
-    if (d->field(k)->json_name() == key) return d->field(k);
-  }
-  return nullptr;
-}
-
-// protobuf's JSON reading would take a choice by its number too, and refuses a bad name without
-// saying which names there are: each choice is checked here first, against its names alone.
-void check_choices(const pb::Value& json, const pb::Descriptor* d, const std::string& prefix) {
-  if (json.kind_case() != pb::Value::kStructValue) return;  // the scene's own reading refuses it
-  for (const auto& [key, value] : json.struct_value().fields()) {
-    const pb::FieldDescriptor* f = field_of_key(d, key);
-    if (f == nullptr || value.kind_case() == pb::Value::kNullValue) continue;
-    const std::string path = prefix + f->name();
-    if (f->message_type() != nullptr) {
-      check_choices(value, f->message_type(), path + ".");
-    } else if (f->enum_type() != nullptr) {
-      if (value.kind_case() == pb::Value::kStringValue) {
-        choice_named(f->enum_type(), value.string_value(), path);
-      } else {
-        std::string shown;
-        (void)pb::util::MessageToJsonString(value, &shown);
-        refuse_choice(f->enum_type(), shown, path);
-      }
-    }
-  }
-}
-
-}  // namespace
-
 kerf::v1::Scene parse_scene_json(std::string_view json, const std::string& source) {
-  if (pb::Value any; pb::util::JsonStringToMessage(std::string(json), &any).ok()) {
-    check_choices(any, kerf::v1::Scene::descriptor(), "");
+  if (const std::optional<ChoiceRefusal> refusal = refused_choice(json)) {
+    throw SceneError(refusal->path, refusal->message);
   }
   kerf::v1::Scene scene;
   pb::util::JsonParseOptions options;

@@ -7,7 +7,7 @@
 
 #include "contact/material.h"
 #include "scene/grit.h"
-#include "spec/choice_names.h"
+#include "scene_json/scene_choices.h"
 #include "spec/number_range.h"
 #include "spec/parameters.h"
 #include "util/format.h"

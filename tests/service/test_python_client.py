@@ -267,6 +267,11 @@ def test_every_grpc_code_is_its_own_exception(client, server, tmp_path):
     with pytest.raises(kerf.SceneError) as typo:
         client.submit({"wire": {"speeed_m_per_s": 3}})
     assert "speeed_m_per_s" in str(typo.value) and typo.value.code == grpc.StatusCode.INVALID_ARGUMENT
+    # A choice by its names alone (not the enum's number), a bad one refused with the names.
+    for value, shown in (("euler", "'euler'"), (1, "1")):
+        with pytest.raises(kerf.SceneError) as choice:
+            client.submit({"numerics": {"integrator": value}})
+        assert choice.value.message == f"scene: numerics.integrator = {shown} is not known; allowed: velocity_verlet, gear5"
 
     with pytest.raises(kerf.NotFound) as missing:
         client.job("job-doesnotexist")

@@ -36,6 +36,29 @@ def default_address():
 
 # --- scenes and overrides -------------------------------------------------------------------
 
+def refused_choice(value, descriptor, prefix=""):
+    """The refusal of the first choice (an enum field) in a scene's JSON value that is not one of
+    its names, or None. protobuf's JSON reading would also take the value's number, and names a
+    bad one without the names allowed; the scene takes its names alone, as kerf-sim does."""
+    if not isinstance(value, dict):
+        return None
+    for key, item in value.items():
+        field = descriptor.fields_by_name.get(key) or next(
+            (f for f in descriptor.fields if f.json_name == key), None)
+        if field is None or item is None:
+            continue  # an unknown key is protobuf's to refuse
+        path = prefix + field.name
+        if field.message_type is not None:
+            refusal = refused_choice(item, field.message_type, path + ".")
+            if refusal:
+                return refusal
+        elif field.enum_type is not None and not (isinstance(item, str) and item in field.enum_type.values_by_name):
+            shown = f"'{item}'" if isinstance(item, str) else json.dumps(item)
+            names = ", ".join(v.name for v in field.enum_type.values)
+            return f"{path} = {shown} is not known; allowed: {names}"
+    return None
+
+
 def scene_message(scene):
     """A kerf.v1.Scene from a dict, a JSON file (str or Path) or a Scene. Unknown keys are a
     SceneError naming the key, found here rather than as a less specific server error."""
@@ -52,6 +75,12 @@ def scene_message(scene):
         where, parse = f"scene {path}", lambda: json_format.Parse(text, scene_pb2.Scene())
     else:
         raise TypeError(f"a scene is a dict, a JSON file path or a kerf.v1.Scene, not {type(scene).__name__}")
+    try:
+        refusal = refused_choice(scene if isinstance(scene, dict) else json.loads(text), scene_pb2.Scene.DESCRIPTOR)
+    except ValueError:
+        refusal = None  # not JSON: protobuf's reading says so below
+    if refusal:
+        raise errors.SceneError(f"{where}: {refusal}")
     try:
         return parse()
     except json_format.ParseError as e:

@@ -34,7 +34,8 @@ class InvalidArgument(KerfError):
 
 
 class SceneError(InvalidArgument):
-    """A scene that is not a kerf.v1.Scene (an unknown key, a wrong type), found before sending."""
+    """A scene that is not a kerf.v1.Scene (an unknown key, a wrong type, a choice that is not one of
+    its names), found before sending."""
 
 
 class NotFound(KerfError):

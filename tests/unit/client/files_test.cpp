@@ -60,6 +60,22 @@ TEST(SceneInput, UnknownKeyNamesTheFileAndProtobufsMessage) {
   EXPECT_THROW(parse_scene_json("{not json", "x.json"), InputError);
 }
 
+// A choice is read by its names alone, as kerf-sim reads it: not by the enum's number.
+TEST(SceneInput, ChoicesByNameOnlyAndABadOneListsTheNames) {
+  EXPECT_EQ(parse_scene_json(R"({"numerics": {"integrator": "gear5"}})", "s.json").numerics().integrator(),
+            kerf::v1::Numerics::Integrator::gear5);
+  for (const char* value : {"\"euler\"", "1"}) {
+    try {
+      parse_scene_json(std::string(R"({"numerics": {"integrator": )") + value + "}}", "my_scene.json");
+      FAIL() << value;
+    } catch (const InputError& error) {
+      EXPECT_EQ(std::string(error.what()),
+                std::string("my_scene.json: numerics.integrator = ") + (value[0] == '"' ? "'euler'" : "1") +
+                    " is not known; allowed: velocity_verlet, gear5");
+    }
+  }
+}
+
 TEST_F(TempDir, SceneFileIsReadAndAMissingOneNamed) {
   const fs::path path = dir_ / "scene.json";
   std::ofstream(path) << R"({"run": {"sim_time_s": 1e-5}})";
