@@ -82,6 +82,7 @@ add_library(kerf_spec STATIC
   spec/canonical_json.cpp
   spec/scene_to_world.cpp
   spec/scene_table.cpp
+  spec/text_choices.cpp
 )
 target_link_libraries(kerf_spec PUBLIC kerf_engine kerf_proto kerf_scene_json)
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "spec/canonical_json.h"
+#include "spec/text_choices.h"
 #include "store/page_token.h"
 #include "store/result_columns.h"
 #include "store/schema.h"
@@ -38,6 +39,7 @@ Message parse_blob(const std::string& bytes, const std::string& path, const std:
     message.append(": ").append(what).append(": the stored message does not parse");
     throw StoreError(message);
   }
+  recover_text_choices(m);  // a job or scene stored while the choices were text
   return m;
 }
 

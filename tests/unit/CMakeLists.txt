@@ -56,6 +56,7 @@ kerf_unit_test(test_world
 kerf_unit_test(test_spec
   spec/spec_test.cpp
   spec/parameters_test.cpp
+  spec/text_choices_test.cpp
 )
 target_link_libraries(test_spec PRIVATE kerf_spec)
 target_compile_definitions(test_spec PRIVATE KERF_SCENES_DIR="${PROJECT_SOURCE_DIR}/engine/scenes")

@@ -24,6 +24,7 @@
 #include "spec/scene_file.h"
 #include "store/page_token.h"
 #include "store/store.h"
+#include "../spec/choices_as_text.h"
 
 namespace kerf::store {
 namespace {
@@ -209,6 +210,42 @@ TEST(StoreFile, ReopenKeepsJobsAndResults) {
   // Submission order goes on where it stopped.
   again.insert_job(make_job("b"));
   EXPECT_EQ(ids(again.jobs_in_states({v1::JobState::QUEUED})), (std::vector<std::string>{"a", "b"}));
+}
+
+// Jobs and results stored while the scene's choices were text read back with their choices: a
+// queued gear5 job must not run with velocity_verlet.
+TEST(StoreFile, JobsAndScenesStoredWhileTheChoicesWereTextKeepThem) {
+  TempDb db;
+  v1::Job job = make_job("a");
+  job.mutable_scene()->mutable_numerics()->set_integrator(v1::Numerics::Integrator::gear5);
+  ResultRecord result = make_result("h1", {"numerics.integrator=gear5", "run.warmup=fixed"});
+  Store store(db.path());
+  store.insert_job(job);
+  store.put_result(result);
+  auto hex = [](google::protobuf::Message& m) {
+    kerf::test_support::write_choices_as_text(m);
+    std::string out;
+    for (const unsigned char c : m.SerializeAsString()) {
+      out.push_back("0123456789abcdef"[c >> 4]);
+      out.push_back("0123456789abcdef"[c & 15]);
+    }
+    return out;
+  };
+  v1::Job old_job = job;
+  v1::Scene old_scene = result.scene;
+  RawDb raw(db.path());
+  raw.exec("UPDATE jobs SET job = X'" + hex(old_job) + "' WHERE job_id = 'a'");
+  raw.exec("UPDATE results SET scene = X'" + hex(old_scene) + "' WHERE hash = 'h1'");
+  ASSERT_FALSE(old_scene.numerics().has_integrator());  // what the bytes hold is no enum
+
+  const std::optional<v1::Job> read_job = store.job("a");
+  ASSERT_TRUE(read_job.has_value());
+  EXPECT_EQ(read_job->scene().numerics().integrator(), v1::Numerics::Integrator::gear5);
+  EXPECT_TRUE(MessageDifferencer::Equals(*read_job, job));
+  const std::optional<ResultRecord> read_result = store.stored_result("h1");
+  ASSERT_TRUE(read_result.has_value());
+  EXPECT_EQ(read_result->scene.run().warmup(), v1::Run::Warmup::fixed);
+  EXPECT_TRUE(MessageDifferencer::Equals(read_result->scene, result.scene));
 }
 
 TEST(StoreFile, NewerSchemaIsRefusedAndLeftAlone) {
