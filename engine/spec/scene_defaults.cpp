@@ -38,7 +38,8 @@ v1::Scene resolve_defaults(v1::Scene s) {
                                  : v1::Grains::SizeDistribution::truncated_lognormal);
   }
 
-  // So many slots per block that the window's length sets the capacity.
+  // 64 slots for each block of the window (why 64: the field's doc in scene.proto), so the
+  // capacity follows the window's length and the blocks' size.
   v1::Surface* surface = s.mutable_surface();
   if (!surface->has_piece_capacity()) {
     const double blocks = std::max(1.0, std::round(s.window().length_um() / surface->block_length_um()));
