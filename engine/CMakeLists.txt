@@ -81,12 +81,22 @@ target_link_libraries(kerf_cases PUBLIC kerf_engine kerf_engine_internals)
 # The scene message (kerf.v1.Scene): reading, defaults, validation, canonical text. Kept out
 # of kerf_engine so that the physics core depends on no serialisation library.
 add_library(kerf_spec STATIC
+  spec/parameters.cpp
+  spec/number_range.cpp
+  spec/choice_names.cpp
+  spec/declared_parameters.cpp
   spec/scene_file.cpp
   spec/scene_defaults.cpp
   spec/canonical_json.cpp
   spec/scene_to_world.cpp
+  spec/scene_table.cpp
+  spec/text_choices.cpp
 )
-target_link_libraries(kerf_spec PUBLIC kerf_engine kerf_proto PRIVATE kerf_engine_internals)
+target_link_libraries(kerf_spec PUBLIC kerf_engine kerf_proto kerf_proto_json PRIVATE kerf_engine_internals)
+
+# docs/scenes.md, printed from scene.proto's (param) options: `kerf-scene-table docs/model.md`.
+add_executable(kerf-scene-table spec/scene_table_main.cpp)
+target_link_libraries(kerf-scene-table PRIVATE kerf_spec kerf_engine_internals)
 
 # Run records: one HDF5 file per run (io/run_record.h). Kept out of kerf_engine so that the
 # physics core depends on no file format library. HDF5::HDF5 is FindHDF5's imported target

@@ -2,10 +2,13 @@
 
 #include <charconv>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include <google/protobuf/util/json_util.h>
 
+#include "kerf/json/scene_choices.h"
+#include "spec/choice_names.h"
 #include "kerf/spec/scene_error.h"
 
 namespace kerf {
@@ -13,6 +16,9 @@ namespace kerf {
 namespace pb = google::protobuf;
 
 kerf::v1::Scene parse_scene_json(std::string_view json, const std::string& source) {
+  if (const std::optional<ChoiceRefusal> refusal = refused_choice(json)) {
+    throw SceneError(refusal->path, refusal->message);
+  }
   kerf::v1::Scene scene;
   pb::util::JsonParseOptions options;
   options.ignore_unknown_fields = false;  // a misspelt key must not be silently dropped
@@ -95,6 +101,7 @@ void apply_override(kerf::v1::Scene& scene, std::string_view assignment) {
         r->SetBool(message, field, value == "true");
         break;
       case pb::FieldDescriptor::CPPTYPE_STRING: r->SetString(message, field, std::string(value)); break;
+      case pb::FieldDescriptor::CPPTYPE_ENUM: r->SetEnum(message, field, &choice_named(field->enum_type(), value, key)); break;
       default:
         throw SceneError(key, "'" + walked + "' is a group of keys; set one of: " +
                                   known_keys(field->message_type()));
