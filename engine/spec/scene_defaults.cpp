@@ -103,6 +103,13 @@ void validate_scene(const v1::Scene& s) {
                     "(with contact_stiffness damping and the clamp, no flat face rebounds slower)"});
   }
 
+  // A time step of its own is one a run can take: 1e-300 s would ask 1e296 steps of a
+  // millisecond's run, and run until someone stops it.
+  const double dt = s.numerics().time_step_s();
+  if (dt != 0.0) {
+    check_in_range("numerics.time_step_s", dt, {1e-12, 1e-6, false, false, "s (or 0: automatic)"});
+  }
+
   // The warm-up must end before the run does.
   const v1::Run& r = s.run();
   check_in_range("run.warmup_s", r.warmup_s(), {0.0, r.sim_time_s(), false, true, "s (below run.sim_time_s)"});

@@ -111,6 +111,24 @@ TEST(Validation, OutOfRangeNamesPathValueAndRange) {
   }
 }
 
+// A time step of its own is 0 (automatic) or one a run can take: a typo cannot ask forever.
+TEST(Validation, ATimeStepOfItsOwnIsAtLeastAPicosecond) {
+  for (const char* accepted : {"numerics.time_step_s=0", "numerics.time_step_s=1e-12", "numerics.time_step_s=1e-6"}) {
+    kerf::v1::Scene s;
+    apply_override(s, accepted);
+    EXPECT_NO_THROW(validate_scene(resolve_defaults(s))) << accepted;
+  }
+  for (const char* refused : {"numerics.time_step_s=1e-300", "numerics.time_step_s=9e-13", "numerics.time_step_s=-1e-9",
+                              "numerics.time_step_s=2e-6", "numerics.time_step_s=nan"}) {
+    kerf::v1::Scene s;
+    apply_override(s, refused);
+    std::string path;
+    const std::string m = error_of([&] { validate_scene(resolve_defaults(s)); }, &path);
+    EXPECT_EQ(path, "numerics.time_step_s") << refused;
+    EXPECT_NE(m.find("[1e-12, 1e-06] s (or 0: automatic)"), std::string::npos) << m;
+  }
+}
+
 TEST(Validation, NamesAndCombinations) {
   std::string path;
   std::string m = error_of([] { validate_scene(resolved(R"({"grains": {"grit": "F12345"}})")); }, &path);
