@@ -27,6 +27,14 @@ int parse_server_options(int argc, char** argv, ServerOptions& o) {
        [&](const std::string& v) { return parse_number_text(v, o.limits.max_grains) && o.limits.max_grains >= 1; }},
       {"--max-sim-time", "SECONDS", "simulated seconds a submitted scene may ask at most", "seconds > 0",
        [&](const std::string& v) { return parse_number_text(v, o.limits.max_sim_time_s) && o.limits.max_sim_time_s > 0.0; }},
+      {"--max-job-steps", "N", "steps a job may take; a run that reaches them fails, naming this (default 1e10)",
+       "a whole number >= 1000",
+       [&](const std::string& v) {
+         double steps = 0.0;
+         if (!parse_number_text(v, steps) || !(steps >= 1000.0 && steps <= 9e18)) return false;
+         o.limits.max_job_steps = static_cast<long long>(steps);
+         return true;
+       }},
       {"--max-query-rows", "N", "rows in one QueryResults or List answer (default 1000; more come in pages)",
        "a whole number >= 1",
        [&](const std::string& v) { return parse_number_text(v, o.limits.max_query_rows) && o.limits.max_query_rows >= 1; }},

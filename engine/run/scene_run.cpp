@@ -340,6 +340,12 @@ RunResult run_scene(const kerf::v1::Scene& scene, const RunControl& control) {
         result.stop_reason = "interrupted";
         break;
       }
+      if (control.max_steps > 0 && world.steps() >= control.max_steps) {
+        result.stop_reason = "step_limit";
+        result.error = "stopped after " + std::to_string(world.steps()) + " steps at t = " +
+                       format_number(world.time()) + " s, this server's limit of steps a job";
+        break;
+      }
       const auto now = std::chrono::steady_clock::now();
       if (wall_limit > 0.0 && wall() >= wall_limit) {
         result.stop_reason = "wall_time_limit";

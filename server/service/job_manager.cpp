@@ -61,7 +61,7 @@ SchedulerConfig scheduler_config(const JobManagerConfig& c) {
 }
 
 LocalExecutorConfig executor_config(const JobManagerConfig& c) {
-  return LocalExecutorConfig{c.local_executors, c.host, c.checkpoint_interval_wall_s};
+  return LocalExecutorConfig{c.local_executors, c.host, c.checkpoint_interval_wall_s, c.limits.max_job_steps};
 }
 
 }  // namespace

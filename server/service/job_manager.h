@@ -101,6 +101,7 @@ class JobManager {
   // stopped without a cancel).
   kerf::v1::Job complete(const kerf::v1::CompleteRequest& request);
   double lease_timeout_s() const { return scheduler_.lease_timeout_s(); }
+  long long max_job_steps() const { return config_.limits.max_job_steps; }
 
   // The latest checkpoint of a job's earlier attempts that is of this scene and readable, with
   // the record it is in: where a new attempt goes on from (none: it starts over).

@@ -18,6 +18,9 @@ struct ServerLimits {
   double min_progress_interval_s = 0.1;  // output.progress_interval_s
   std::size_t max_queued = 1000;       // jobs waiting for a worker
   int max_query_rows = 1000;           // rows in one QueryResults or List answer (more come in pages)
+  // Steps a job may take, across its attempts: a guard against a scene that would run for ever
+  // (0.1 s simulated at the reference scene's automatic step is about 2e9).
+  long long max_job_steps = 10'000'000'000LL;
 };
 
 // Throws ServiceError(kOverLimit) for the first limit `resolved` breaks.

@@ -51,6 +51,7 @@ void LocalExecutors::run(const Scheduler::Lease& lease) {
   control.record_path = archive_.current_record_path(job);
   control.checkpoint_interval_wall_s = config_.checkpoint_interval_wall_s;
   control.snapshot_interval_s = job.snapshot_interval_s();
+  control.max_steps = config_.max_job_steps;
   control.on_progress = [&](const RunProgress& p) {
     const kerf::v1::Progress message = to_message(p);
     scheduler_.report(lease.lease_id, &message, nullptr);

@@ -17,6 +17,7 @@ struct LocalExecutorConfig {
   int count = 1;
   std::string host;                          // the job's worker and the result's host
   double checkpoint_interval_wall_s = 30.0;  // checkpoints into a running job's record
+  long long max_job_steps = 0;               // ServerLimits::max_job_steps; 0: none
 };
 
 class LocalExecutors {

@@ -8,6 +8,16 @@
 
 namespace kerf::server {
 
+namespace {
+
+// A run that ended with a result that is not the scene's answer: the stability guard stopped
+// it, or the server's cap on steps. Kept for the record, never a cache answer.
+bool refused_run(const kerf::v1::RunResult& result) {
+  return result.stop_reason() == "unstable" || result.stop_reason() == "step_limit";
+}
+
+}  // namespace
+
 using kerf::v1::Job;
 using kerf::v1::JobState;
 
@@ -250,7 +260,7 @@ std::string Scheduler::store_result(const Job& job, const RunOutcome& outcome) {
   record.job_id = job.job_id();
   record.scene = job.scene();
   record.result = outcome.result;
-  record.succeeded = outcome.result.stop_reason() != "unstable";
+  record.succeeded = !refused_run(outcome.result);
   record.error = outcome.unstable_error;
   record.artifact_path = outcome.record_path;
   std::error_code ignored;
@@ -311,7 +321,7 @@ Job Scheduler::finish(const std::shared_ptr<Active>& active, const RunOutcome& o
     } else if (!not_stored.empty()) {
       done.set_state(JobState::FAILED);
       done.set_error("the result could not be stored: " + not_stored);
-    } else if (outcome.result.stop_reason() == "unstable") {
+    } else if (refused_run(outcome.result)) {
       done.set_state(JobState::FAILED);
       done.set_error(outcome.unstable_error);
     } else {

@@ -33,7 +33,7 @@ namespace kerf::server {
 struct RunOutcome {
   std::string failure;         // the run could not be done: why (then nothing else counts)
   kerf::v1::RunResult result;  // otherwise its result, whatever the stop reason
-  std::string unstable_error;  // the stability guard's message, for stop_reason "unstable"
+  std::string unstable_error;  // why the run was refused, for stop_reason "unstable" or "step_limit"
   std::string record_path;     // the run record it wrote
   std::string host;            // where it ran (the result's host)
 };

@@ -48,6 +48,7 @@ grpc::ServerUnaryReactor* WorkerService::Lease(grpc::CallbackServerContext* cont
           response->set_retry_after_s(kIdleRetryS);
         }
         response->set_lease_timeout_s(timeout_s);
+        response->set_max_steps(manager_.max_job_steps());
         reactor->Finish(grpc::Status::OK);
       });
   return reactor;

@@ -220,6 +220,7 @@ LeaseEnd run_lease(kerf::v1::WorkerService::Stub& stub, const kerf::v1::LeaseRes
   control.record_path = (std::filesystem::path(scratch) /
                          (job.job_id() + "-" + std::to_string(job.attempts()) + ".h5")).string();
   control.snapshot_interval_s = job.snapshot_interval_s();
+  control.max_steps = lease.max_steps();
   const std::string resume_path = control.record_path + ".resume";
   std::error_code ignored;
   {

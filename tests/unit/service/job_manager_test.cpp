@@ -93,6 +93,25 @@ TEST(JobManager, AGuardStoppedJobFailsAndKeepsItsRecord) {
   EXPECT_NE(f.manager.artifact_path(again.job_id()), "");
 }
 
+// The server's cap on a job's steps ends a run that would go on, fails its job with why, and
+// keeps its record; it is never a cache answer.
+TEST(JobManager, AJobThatReachesTheServersStepCapFailsSayingSo) {
+  const std::string dir = fresh_dir("step-cap");
+  store::Store store(dir + "/kerf.db");
+  JobManagerConfig config = Fixture::config(dir, 1);
+  config.limits.max_job_steps = 1000;
+  JobManager manager(store, config);
+  manager.start();
+  const Job first = manager.submit(fluid_job(1e-3));  // far more than 1000 steps
+  const Job done = wait_until(manager, first.job_id(), finished);
+  ASSERT_EQ(done.state(), JobState::FAILED);
+  EXPECT_NE(done.error().find("stopped after 1024 steps"), std::string::npos) << done.error();  // checked every 256
+  EXPECT_NE(done.error().find("this server's limit of steps a job"), std::string::npos) << done.error();
+  EXPECT_EQ(done.progress().steps(), 1024);
+  EXPECT_TRUE(std::filesystem::exists(manager.artifact_path(first.job_id())));
+  EXPECT_FALSE(manager.submit(fluid_job(1e-3)).cached());
+}
+
 TEST(JobManager, RunsAJobThenAnswersTheSamePhysicsFromTheCache) {
   Fixture f("cache");
   kerf::v1::SubmitRequest request = fluid_job(2e-6);

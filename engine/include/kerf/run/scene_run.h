@@ -57,6 +57,10 @@ struct RunControl {
   // cannot be read (one killed while open): the new record starts at the checkpoint, and the
   // result says so in its warnings.
   std::string resume_record;
+  // The most steps the run may reach, counted from t = 0 (a resumed run's earlier steps count);
+  // 0: no cap. A server's guard against a scene that would run for ever: the run then stops
+  // with stop_reason "step_limit" and says so in its error.
+  long long max_steps = 0;
 };
 
 struct RunResult {
