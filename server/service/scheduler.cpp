@@ -49,11 +49,23 @@ void Scheduler::start() {
   // queued again.
   std::vector<Job> recovered;
   try {
-    recovered = store_.jobs_in_states({JobState::CACHE_CHECK, JobState::QUEUED, JobState::RUNNING});
-    for (Job& job : recovered) {
-      if (job.state() == JobState::QUEUED) continue;
-      job.set_state(JobState::QUEUED);
-      store_.update_job(job);
+    for (Job& job : store_.jobs_in_states({JobState::CACHE_CHECK, JobState::QUEUED, JobState::RUNNING})) {
+      if (job.state() == JobState::RUNNING) job.set_server_deaths(job.server_deaths() + 1);
+      if (job.server_deaths() >= kMostServerDeaths) {
+        job.set_state(JobState::FAILED);
+        job.set_finished_unix_s(unix_now_s());
+        job.set_error("a server died while running it " + std::to_string(job.server_deaths()) +
+                      " times: it is not run again (a job that takes its server down on resume would do so for "
+                      "ever); submit it with skip_cache (kerf submit --no-cache) to start it afresh");
+        std::fprintf(stderr, "kerf-server: %s: %s\n", job.job_id().c_str(), job.error().c_str());
+        store_.update_job(job);
+        continue;
+      }
+      if (job.state() != JobState::QUEUED) {
+        job.set_state(JobState::QUEUED);
+        store_.update_job(job);
+      }
+      recovered.push_back(std::move(job));
     }
   } catch (const store::StoreError& e) {
     throw ServiceError(ErrorKind::kInternal, e.what());

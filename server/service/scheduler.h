@@ -60,6 +60,9 @@ class Scheduler {
     std::shared_ptr<const std::atomic<bool>> stop;  // set when the run is to stop: a cancel, the server stopping
   };
 
+  // A job found RUNNING at start-up this many times (its server died with it) fails instead.
+  static constexpr int kMostServerDeaths = 2;
+
   Scheduler(store::Store& store, RecordArchive& archive, SchedulerConfig config);
   ~Scheduler();
   Scheduler(const Scheduler&) = delete;

@@ -302,6 +302,36 @@ TEST(JobManager, ASubmitThatAttachesRaisesTheWaitingJobsPriorityNeverLowersIt) {
   EXPECT_EQ(first_done.attempts(), 1);  // run once, its earlier queue entry skipped
 }
 
+// A job found RUNNING at start-up is one its server died with: the first time it is queued
+// again; the second time it fails, so that a job that kills its server on resume cannot do so
+// for ever.
+TEST(JobManager, AJobWhoseServerDiedWithItTwiceFailsInsteadOfRunningAgain) {
+  const std::string dir = fresh_dir("server-deaths");
+  auto running = [](const std::string& id, int deaths) {
+    Job job;
+    job.set_job_id(id);
+    job.set_hash("hash-" + id);
+    job.set_state(JobState::RUNNING);
+    job.set_attempts(deaths + 1);
+    job.set_server_deaths(deaths);
+    return job;
+  };
+  store::Store store(dir + "/kerf.db");
+  store.insert_job(running("job-00000000000a", 0));
+  store.insert_job(running("job-00000000000b", 1));
+  JobManager manager(store, Fixture::config(dir, 0));  // no executor: nothing runs
+  manager.start();
+  const Job once = manager.get("job-00000000000a");
+  EXPECT_EQ(once.state(), JobState::QUEUED);
+  EXPECT_EQ(once.server_deaths(), 1);
+  const Job twice = manager.get("job-00000000000b");
+  EXPECT_EQ(twice.state(), JobState::FAILED);
+  EXPECT_EQ(twice.server_deaths(), 2);
+  EXPECT_NE(twice.error().find("a server died while running it 2 times"), std::string::npos) << twice.error();
+  EXPECT_EQ(store.job("job-00000000000b")->state(), JobState::FAILED);  // in the store, not only in memory
+  EXPECT_EQ(manager.queued(), 1u);
+}
+
 TEST(JobManager, ARestartRunsQueuedJobsAndResumesRunningOnesToTheSameState) {
   const std::string dir = fresh_dir("restart");
   kerf::v1::SubmitRequest long_job = fluid_job(1.5e-4);
