@@ -50,9 +50,9 @@ void guarded(Connection& connection, const Request& request, Body&& body) {
   try {
     body();
   } catch (const ServiceError& e) {
-    send_error(connection, request, http_status(e.kind()), e.what());
+    send_error(connection, request, http_status(e.kind()), bounded_message(e.what()));
   } catch (const std::exception& e) {
-    send_error(connection, request, 500, e.what());
+    send_error(connection, request, 500, bounded_message(e.what()));
   }
 }
 

@@ -99,6 +99,7 @@ Job JobManager::submit(const kerf::v1::SubmitRequest& request) {
   }
   const kerf::v1::Scene scene = resolved_scene(request);
   check_limits(scene, request.snapshot_interval_s(), config_.limits);
+  check_labels(request.labels(), config_.limits);
 
   Job job;
   job.set_job_id(random_id("job-"));

@@ -43,4 +43,25 @@ void check_limits(const kerf::v1::Scene& scene, double stream_snapshot_interval_
   }
 }
 
+void check_labels(const google::protobuf::Map<std::string, std::string>& labels, const ServerLimits& limits) {
+  if (static_cast<int>(labels.size()) > limits.max_labels) {
+    throw ServiceError(ErrorKind::kOverLimit, "labels: " + std::to_string(labels.size()) +
+                                                  " of them is over this server's limit: at most " +
+                                                  std::to_string(limits.max_labels));
+  }
+  for (const auto& [key, value] : labels) {
+    if (key.empty()) throw ServiceError(ErrorKind::kInvalidArgument, "labels: a label's key is empty; name it");
+    if (key.size() > limits.max_label_key_bytes) {
+      throw ServiceError(ErrorKind::kOverLimit, "labels: the key '" + echoed(key) + "' is over this server's limit: at most " +
+                                                    std::to_string(limits.max_label_key_bytes) + " bytes");
+    }
+    if (value.size() > limits.max_label_value_bytes) {
+      throw ServiceError(ErrorKind::kOverLimit, "labels: the value of '" + echoed(key) +
+                                                    "' is over this server's limit: at most " +
+                                                    std::to_string(limits.max_label_value_bytes) + " bytes, it has " +
+                                                    std::to_string(value.size()));
+    }
+  }
+}
+
 }  // namespace kerf::server

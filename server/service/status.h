@@ -35,9 +35,9 @@ grpc::Status guarded(Body&& body, grpc::ServerContextBase* context = nullptr) {
   } catch (const ServiceError& e) {
     const char* refusal = refusal_trailer_value(e.kind());
     if (context != nullptr && refusal != nullptr) context->AddTrailingMetadata(kRefusalTrailer, refusal);
-    return grpc::Status(status_code(e.kind()), e.what());
+    return grpc::Status(status_code(e.kind()), bounded_message(e.what()));
   } catch (const std::exception& e) {
-    return grpc::Status(grpc::StatusCode::INTERNAL, e.what());
+    return grpc::Status(grpc::StatusCode::INTERNAL, bounded_message(e.what()));
   }
 }
 

@@ -257,6 +257,35 @@ TEST(JobManager, RefusesBadScenesAndWorkOverTheLimitsNamingTheField) {
   }
 }
 
+// Labels are free-form but bounded: their count and each key's and value's bytes, refused
+// with the limit, and a long key is echoed only in part.
+TEST(JobManager, RefusesLabelsOverTheLimitsEchoingOnlyTheStartOfWhatWasSent) {
+  Fixture f("labels");
+  kerf::v1::SubmitRequest many = fluid_job(2e-6);
+  for (int k = 0; k < 33; ++k) (*many.mutable_labels())["k" + std::to_string(k)] = "v";
+  expect_refused(f.manager, many, ErrorKind::kOverLimit, "labels: 33 of them is over this server's limit: at most 32");
+  kerf::v1::SubmitRequest long_key = fluid_job(2e-6);
+  (*long_key.mutable_labels())[std::string(100000, 'k')] = "v";
+  try {
+    f.manager.submit(long_key);
+    ADD_FAILURE() << "a 100 kB key was taken";
+  } catch (const ServiceError& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kOverLimit);
+    EXPECT_NE(std::string(e.what()).find("... (100000 bytes)' is over this server's limit: at most 64 bytes"),
+              std::string::npos)
+        << e.what();
+    EXPECT_LT(std::string(e.what()).size(), 200u);
+  }
+  kerf::v1::SubmitRequest long_value = fluid_job(2e-6);
+  (*long_value.mutable_labels())["study"] = std::string(257, 'v');
+  expect_refused(f.manager, long_value, ErrorKind::kOverLimit, "at most 256 bytes, it has 257");
+  kerf::v1::SubmitRequest empty_key = fluid_job(2e-6);
+  (*empty_key.mutable_labels())[""] = "v";
+  expect_refused(f.manager, empty_key, ErrorKind::kInvalidArgument, "a label's key is empty");
+  EXPECT_EQ(bounded_message(std::string(5000, 'x')).size(), kMostErrorBytes + std::string("... (5000 bytes in all)").size());
+  EXPECT_EQ(bounded_message("short"), "short");
+}
+
 TEST(JobManager, RefusesSubmitsOverTheQueueLimit) {
   const std::string dir = fresh_dir("queue");
   store::Store store(dir + "/kerf.db");
