@@ -26,9 +26,8 @@ void sync_path(const std::string& path, int flags, const char* what) {
 void sync_file(const std::string& path) { sync_path(path, O_RDONLY, "file"); }
 
 void sync_directory_of(const std::string& path) {
-  std::string directory = std::filesystem::path(path).parent_path().string();
-  if (directory.empty()) directory = ".";
-  sync_path(directory, O_RDONLY | O_DIRECTORY, "directory");
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  sync_path(parent.empty() ? std::string(".") : parent.string(), O_RDONLY | O_DIRECTORY, "directory");
 }
 
 }  // namespace kerf
