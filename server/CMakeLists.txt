@@ -16,6 +16,7 @@ add_library(kerf_service STATIC
   service/record_archive.cpp
   service/record_pruner.cpp
   service/scheduler.cpp
+  service/service_error.cpp
   service/scheduler_leases.cpp
   service/status.cpp
   service/watch_reactor.cpp

@@ -24,16 +24,10 @@ enum class ErrorKind {
 // saying how long it was. Messages echo what was sent (a value, a key, an id), and what was
 // sent may be megabytes.
 inline constexpr std::size_t kMostErrorBytes = 1024;
-inline std::string bounded_message(std::string_view message) {
-  if (message.size() <= kMostErrorBytes) return std::string(message);
-  return std::string(message.substr(0, kMostErrorBytes)) + "... (" + std::to_string(message.size()) + " bytes in all)";
-}
+std::string bounded_message(std::string_view message);
 
 // The start of a text a client sent, for a message that names it: whole up to `most` bytes.
-inline std::string echoed(std::string_view text, std::size_t most = 64) {
-  if (text.size() <= most) return std::string(text);
-  return std::string(text.substr(0, most)) + "... (" + std::to_string(text.size()) + " bytes)";
-}
+std::string echoed(std::string_view text, std::size_t most = 64);
 
 class ServiceError : public std::runtime_error {
  public:

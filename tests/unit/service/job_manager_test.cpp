@@ -262,7 +262,8 @@ TEST(JobManager, RefusesBadScenesAndWorkOverTheLimitsNamingTheField) {
 TEST(JobManager, RefusesLabelsOverTheLimitsEchoingOnlyTheStartOfWhatWasSent) {
   Fixture f("labels");
   kerf::v1::SubmitRequest many = fluid_job(2e-6);
-  for (int k = 0; k < 33; ++k) (*many.mutable_labels())["k" + std::to_string(k)] = "v";
+  const std::string value = "v";
+  for (int k = 0; k < 33; ++k) (*many.mutable_labels())[std::to_string(k)] = value;
   expect_refused(f.manager, many, ErrorKind::kOverLimit, "labels: 33 of them is over this server's limit: at most 32");
   kerf::v1::SubmitRequest long_key = fluid_job(2e-6);
   (*long_key.mutable_labels())[std::string(100000, 'k')] = "v";
@@ -282,7 +283,10 @@ TEST(JobManager, RefusesLabelsOverTheLimitsEchoingOnlyTheStartOfWhatWasSent) {
   kerf::v1::SubmitRequest empty_key = fluid_job(2e-6);
   (*empty_key.mutable_labels())[""] = "v";
   expect_refused(f.manager, empty_key, ErrorKind::kInvalidArgument, "a label's key is empty");
-  EXPECT_EQ(bounded_message(std::string(5000, 'x')).size(), kMostErrorBytes + std::string("... (5000 bytes in all)").size());
+  const std::string long_error(5000, 'x');
+  const std::string cut = bounded_message(long_error);
+  EXPECT_EQ(cut.size(), kMostErrorBytes + 23);  // "... (5000 bytes in all)"
+  EXPECT_EQ(cut.substr(kMostErrorBytes), "... (5000 bytes in all)");
   EXPECT_EQ(bounded_message("short"), "short");
 }
 
