@@ -95,7 +95,8 @@ class JobManager {
   // Publishes the progress and snapshot (either may be null); true: stop the run.
   bool report(const std::string& lease_id, const kerf::v1::Progress* progress, const kerf::v1::Snapshot* snapshot);
   // Appends a piece of the record at `offset`, which must be the bytes received so far
-  // (kInvalidArgument otherwise); returns the bytes received.
+  // (kInvalidArgument otherwise; a piece received already is answered with the count);
+  // returns the bytes received.
   std::int64_t upload(const std::string& lease_id, std::int64_t offset, std::string_view data);
   // Ends the lease with the run's outcome; the job as it is then (QUEUED again for a run
   // stopped without a cancel).

@@ -118,6 +118,10 @@ std::int64_t RecordArchive::append(const std::string& lease_id, std::int64_t off
   if (up) {
     std::lock_guard piece(up->mutex);
     if (up->open) {
+      // A piece sent again because its answer was lost is here already: the answer is the
+      // count, and the sender goes on from it instead of starting over.
+      const auto size = static_cast<std::int64_t>(data.size());
+      if (offset >= 0 && offset < up->received && offset + size <= up->received) return up->received;
       if (offset != up->received) {
         throw ServiceError(ErrorKind::kInvalidArgument, "offset = " + std::to_string(offset) +
                                                             " is not where the record stands: " +

@@ -54,8 +54,10 @@ class RecordArchive {
   // the record once complete. One upload per lease; pieces of one upload wait for each other
   // only.
   void begin_upload(const std::string& lease_id, const std::string& record_path);
-  // Appends a piece at `offset`, which must be the bytes received so far (kInvalidArgument);
-  // an upload that has ended (kept, discarded, or never begun) is kFailedPrecondition.
+  // Appends a piece at `offset`, which must be the bytes received so far (kInvalidArgument),
+  // and returns the bytes received; a piece wholly among them already (sent again after a lost
+  // answer) is answered with the count and not written. An upload that has ended (kept,
+  // discarded, or never begun) is kFailedPrecondition.
   std::int64_t append(const std::string& lease_id, std::int64_t offset, std::string_view data);
   // Ends the upload: the record is in place when `bytes` arrived ("" then), otherwise why not.
   std::string keep_upload(const std::string& lease_id, std::int64_t bytes);

@@ -232,7 +232,7 @@ std::vector<v1::Job> Store::jobs_in_states(const std::vector<v1::JobState::Value
   return read_jobs(s, path_);
 }
 
-v1::ListResponse Store::list_jobs(const v1::ListRequest& request, int max_rows) {
+v1::ListResponse Store::list_jobs(const v1::ListRequest& request, int max_rows, std::size_t max_bytes) {
   // Checked before the lock and the query: a bad token is an error, not an empty page.
   const bool after_a_page = !request.page_token().empty();
   const std::int64_t after_seq = after_a_page ? decode_job_page_token(request.page_token()) : 0;
@@ -257,12 +257,14 @@ v1::ListResponse Store::list_jobs(const v1::ListRequest& request, int max_rows) 
 
   v1::ListResponse response;
   std::int64_t last_seq = 0;
+  std::size_t bytes = 0;
   while (s.step()) {
-    if (response.jobs_size() == page) {
+    if (response.jobs_size() == page || (response.jobs_size() > 0 && bytes >= max_bytes)) {
       response.set_next_page_token(encode_job_page_token(last_seq));
       break;
     }
     *response.add_jobs() = parse_blob<v1::Job>(s.column_blob(0), path_, "a job");
+    bytes += response.jobs(response.jobs_size() - 1).ByteSizeLong();
     last_seq = s.column_int(1);
   }
   return response;
@@ -318,7 +320,7 @@ std::optional<ResultRecord> Store::result_row(const std::string& hash, bool succ
 }
 
 v1::QueryResultsResponse Store::query(const v1::QueryResultsRequest& request, const std::string& own_version,
-                                      int max_rows) {
+                                      int max_rows, std::size_t max_bytes) {
   Filter filter = query_filter(request, own_version);
   if (!request.page_token().empty()) {
     // After the last row of the previous page, in the order below.
@@ -339,9 +341,10 @@ v1::QueryResultsResponse Store::query(const v1::QueryResultsRequest& request, co
 
   v1::QueryResultsResponse response;
   auto& rows = *response.mutable_rows();
+  std::size_t bytes = 0;
   while (s.step()) {
-    if (rows.size() == page) {
-      const v1::ResultRow& last = rows[page - 1];
+    if (rows.size() == page || (!rows.empty() && bytes >= max_bytes)) {
+      const v1::ResultRow& last = rows[rows.size() - 1];
       response.set_next_page_token(encode_page_token({last.finished_unix_s(), last.hash()}));
       break;
     }
@@ -354,6 +357,7 @@ v1::QueryResultsResponse Store::query(const v1::QueryResultsRequest& request, co
     row.set_host(s.column_text(5));
     row.set_finished_unix_s(s.column_real(6));
     row.set_artifact_bytes(s.column_int(7));
+    bytes += row.ByteSizeLong();
   }
   return response;
 }

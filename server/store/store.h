@@ -77,10 +77,17 @@ class Store {
   std::optional<kerf::v1::Job> job(const std::string& job_id);
   // Jobs in any of `states`, in queue order: priority descending, then submission order.
   std::vector<kerf::v1::Job> jobs_in_states(const std::vector<kerf::v1::JobState::Value>& states);
+  // A page ends once its messages reach this many bytes, whatever its rows (it holds one row at
+  // least): an answer stays far inside gRPC's message limit however large the jobs' scenes and
+  // labels are.
+  static constexpr std::size_t kMostPageBytes = 4 << 20;
+
   // List: states (any, empty = all), labels (all must match), newest first, a page at a time:
   // the jobs after request.page_token, at most request.limit (0: 100) and never more than
-  // `max_rows`. next_page_token is set when more jobs match. Throws QueryError for a bad token.
-  kerf::v1::ListResponse list_jobs(const kerf::v1::ListRequest& request, int max_rows = 1000);
+  // `max_rows` or, once reached, `max_bytes`. next_page_token is set when more jobs match.
+  // Throws QueryError for a bad token.
+  kerf::v1::ListResponse list_jobs(const kerf::v1::ListRequest& request, int max_rows = 1000,
+                                   std::size_t max_bytes = kMostPageBytes);
 
   // Results, keyed by hash (which includes the model version). A succeeded result replaces
   // whatever the hash had; a failed one never replaces a succeeded one.
@@ -99,7 +106,8 @@ class Store {
   // `max_rows`). The answer's next_page_token is set when more rows match. Throws QueryError
   // for an unknown field or a bad token.
   kerf::v1::QueryResultsResponse query(const kerf::v1::QueryResultsRequest& request,
-                                       const std::string& own_version, int max_rows = 1000);
+                                       const std::string& own_version, int max_rows = 1000,
+                                       std::size_t max_bytes = kMostPageBytes);
   // The fields a Range may name (scene paths and result metrics).
   static std::vector<std::string> queryable_fields();
 

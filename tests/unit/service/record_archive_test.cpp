@@ -51,6 +51,10 @@ TEST(RecordArchive, AWholeUploadBecomesTheRecordAndNothingElseStays) {
   EXPECT_EQ(f.archive.append("lease-1", 0, "abc"), 3);
   EXPECT_EQ(refusal([&] { f.archive.append("lease-1", 1, "x"); }), ErrorKind::kInvalidArgument);
   EXPECT_EQ(f.archive.append("lease-1", 3, "defg"), 7);
+  // Its answer lost, the same piece comes again: answered with the count, not written twice.
+  EXPECT_EQ(f.archive.append("lease-1", 3, "defg"), 7);
+  EXPECT_EQ(refusal([&] { f.archive.append("lease-1", 5, "xyz"); }), ErrorKind::kInvalidArgument);  // past the end
+  EXPECT_EQ(refusal([&] { f.archive.append("lease-1", 9, "x"); }), ErrorKind::kInvalidArgument);    // a gap
   EXPECT_EQ(f.archive.keep_upload("lease-1", 7), "");
   EXPECT_EQ(contents(record), "abcdefg");
   EXPECT_FALSE(std::filesystem::exists(record + ".part"));

@@ -153,7 +153,10 @@ TEST(WorkerLease, ALeasedJobEndsAsALocalRunToTheBitsWithItsRecord) {
   EXPECT_GT(f.manager.get(submitted.job_id()).progress().steps(), 0);
   ASSERT_GT(run.record.size(), 1000u);
   upload_all(f.manager, lease->lease_id, run.record);
-  EXPECT_EQ(refusal([&] { f.manager.upload(lease->lease_id, 5, "x"); }), ErrorKind::kInvalidArgument);
+  EXPECT_EQ(refusal([&] { f.manager.upload(lease->lease_id, static_cast<std::int64_t>(run.record.size()) + 5, "x"); }),
+            ErrorKind::kInvalidArgument);  // a gap
+  // A piece sent again (its answer was lost) is answered with what the server has.
+  EXPECT_EQ(f.manager.upload(lease->lease_id, 0, run.record.substr(0, 1)), static_cast<std::int64_t>(run.record.size()));
   const Job done = f.manager.complete(completion(*lease, run));
   EXPECT_EQ(done.state(), JobState::SUCCEEDED) << done.error();
 

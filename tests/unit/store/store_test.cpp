@@ -442,6 +442,28 @@ TEST(StoreJobs, ListPagesFollowOneAnotherToTheEndWithoutRepeatsOrGaps) {
   EXPECT_EQ(tokens.size(), 2u);
 }
 
+// A page ends at its byte budget as well as its rows, with one row at least, and the pages
+// still follow one another to the end.
+TEST(StoreJobs, AListPageEndsAtItsByteBudgetAndThePagesStillCoverEveryJob) {
+  TempDb db;
+  Store store(db.path());
+  for (int k = 0; k < 5; ++k) store.insert_job(make_job(numbered("j", k)));
+  const std::size_t one_job = store.list_jobs({}).jobs(0).ByteSizeLong();
+  v1::ListRequest request;
+  std::vector<std::string> seen;
+  for (int pages = 1;; ++pages) {
+    ASSERT_LE(pages, 5);
+    const v1::ListResponse page = store.list_jobs(request, 1000, 2 * one_job);  // two jobs' worth
+    EXPECT_LE(page.jobs_size(), 2);
+    EXPECT_GE(page.jobs_size(), 1);
+    for (const v1::Job& job : page.jobs()) seen.push_back(job.job_id());
+    if (page.next_page_token().empty()) break;
+    request.set_page_token(page.next_page_token());
+  }
+  EXPECT_EQ(seen, (std::vector<std::string>{"j4", "j3", "j2", "j1", "j0"}));
+  EXPECT_EQ(store.list_jobs({}, 1000, 1).jobs_size(), 1);  // a budget below one job: one a page
+}
+
 TEST(StoreJobs, AJobSubmittedBetweenPagesNeitherRepeatsNorShiftsTheRest) {
   TempDb db;
   Store store(db.path());
@@ -669,6 +691,15 @@ TEST_F(StoreQuery, PagesFollowOneAnotherToTheEndWithoutRepeatsOrGaps) {
   std::vector<std::string> tokens;
   EXPECT_EQ(all_pages(store_, 3, 2, tokens), whole);  // the smaller of limit and page size
   EXPECT_EQ(tokens.size(), 4u);
+}
+
+TEST_F(StoreQuery, APageEndsAtItsByteBudgetWithOneRowAtLeast) {
+  const v1::QueryResultsResponse one = store_.query({}, "m1", 1000, 1);
+  ASSERT_EQ(one.rows_size(), 1);
+  EXPECT_FALSE(one.next_page_token().empty());
+  v1::QueryResultsRequest next;
+  next.set_page_token(one.next_page_token());
+  EXPECT_EQ(store_.query(next, "m1", 1000, 1).rows(0).hash(), query({})[1]);
 }
 
 TEST_F(StoreQuery, AResultStoredBetweenPagesNeitherRepeatsNorShiftsTheRest) {
