@@ -49,7 +49,7 @@ TEST(RecordArchive, AWholeUploadBecomesTheRecordAndNothingElseStays) {
   std::ofstream(record + ".part") << "stale bytes of an earlier upload";
   f.archive.begin_upload("lease-1", record);
   EXPECT_EQ(f.archive.append("lease-1", 0, "abc"), 3);
-  EXPECT_EQ(refusal([&] { f.archive.append("lease-1", 1, "x"); }), ErrorKind::kInvalidArgument);
+  EXPECT_EQ(refusal([&] { f.archive.append("lease-1", 4, "x"); }), ErrorKind::kInvalidArgument);  // a gap
   EXPECT_EQ(f.archive.append("lease-1", 3, "defg"), 7);
   // Its answer lost, the same piece comes again: answered with the count, not written twice.
   EXPECT_EQ(f.archive.append("lease-1", 3, "defg"), 7);
