@@ -37,6 +37,12 @@ add_library(kerf_proto_json STATIC kerf/json/message_json.cpp kerf/json/scene_ch
 target_include_directories(kerf_proto_json PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kerf_proto_json PUBLIC kerf_proto nlohmann_json::nlohmann_json PRIVATE kerf_options)
 
+# A client's channel to kerf-server (kerf/channel/channel.h): TLS and the bearer token, for
+# the kerf CLI and kerf-worker.
+add_library(kerf_channel STATIC kerf/channel/channel.cpp)
+target_include_directories(kerf_channel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(kerf_channel PUBLIC gRPC::grpc++ PRIVATE kerf_options)
+
 # Python messages and stubs for clients/python/kerf, which finds them in <build>/python
 # (kerf/__init__.py adds that folder to the package path).
 set(KERF_PYTHON_OUT ${CMAKE_BINARY_DIR}/python)

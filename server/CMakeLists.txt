@@ -2,9 +2,16 @@
 find_package(gRPC CONFIG REQUIRED)  # imported targets are per directory
 add_subdirectory(store)
 
+# Who may do what: the token file, the loopback rule for a server without one, the log of
+# refused attempts. Shared by the gRPC services and the HTTP gateway.
+add_library(kerf_access STATIC access/access.cpp access/loopback.cpp access/refusal_log.cpp)
+target_include_directories(kerf_access PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(kerf_access PUBLIC kerf_store PRIVATE kerf_options OpenSSL::Crypto)
+
 # The service over the engine's run loop; the gRPC layer is only job_service, the reactors
 # and status. Kept a library so that tests can drive a JobManager without a network.
 add_library(kerf_service STATIC
+  service/caller_check.cpp
   service/download_reactor.cpp
   service/job_feed.cpp
   service/job_journal.cpp
@@ -23,7 +30,7 @@ add_library(kerf_service STATIC
   service/worker_service.cpp
 )
 target_include_directories(kerf_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(kerf_service PUBLIC kerf_store kerf_run kerf_service_proto PRIVATE kerf_options)
+target_link_libraries(kerf_service PUBLIC kerf_access kerf_store kerf_run kerf_service_proto PRIVATE kerf_options)
 
 # The HTTP gateway (--http) and the web dashboard it serves: clients/web's files, built into
 # the server by embed_web_assets.cmake so that it serves them wherever it is installed.
@@ -44,11 +51,11 @@ add_library(kerf_http STATIC http/http_request.cpp http/http_server.cpp http/gat
 target_include_directories(kerf_http PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kerf_http PUBLIC kerf_service PRIVATE kerf_options nlohmann_json::nlohmann_json)
 
-add_executable(kerf-server main.cpp server_options.cpp)
+add_executable(kerf-server main.cpp server_options.cpp server_security.cpp)
 target_link_libraries(kerf-server PRIVATE kerf_service kerf_http gRPC::grpc++_reflection kerf_options CLI11::CLI11)
 
 # kerf-worker: runs a server's queued jobs on another machine (worker.proto), with the engine's
 # run loop and the service's message conversions.
 add_executable(kerf-worker worker/main.cpp worker/worker_options.cpp worker/leased_run.cpp)
 target_include_directories(kerf-worker PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/worker)
-target_link_libraries(kerf-worker PRIVATE kerf_service kerf_options CLI11::CLI11)
+target_link_libraries(kerf-worker PRIVATE kerf_service kerf_channel kerf_options CLI11::CLI11)

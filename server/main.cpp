@@ -24,6 +24,7 @@
 #include "http/gateway.h"
 #include "http/http_server.h"
 #include "server_options.h"
+#include "server_security.h"
 #include "service/job_manager.h"
 #include "service/job_service.h"
 #include "service/worker_service.h"
@@ -61,6 +62,19 @@ int main(int argc, char** argv) {
   sigaddset(&stop_signals, SIGHUP);  // a closed terminal or a service manager's reload: stop cleanly too
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
 
+  kerf::server::Access access;
+  std::shared_ptr<grpc::ServerCredentials> credentials;
+  try {
+    access = kerf::server::load_access(options);
+    for (const std::string& warning : kerf::server::check_exposure(options, access)) {
+      std::fprintf(stderr, "kerf-server: warning: %s\n", warning.c_str());
+    }
+    credentials = kerf::server::grpc_credentials(options);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "kerf-server: %s\n", e.what());
+    return 2;
+  }
+
   // One server per database: a second one would run the same queue twice.
   const std::string lock_path = options.db_path + ".lock";
   const int lock_fd = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
@@ -96,24 +110,43 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "kerf-server: --data-dir %s: %s\n", options.data_dir.c_str(), e.what());
     return 2;
   }
-  kerf::server::JobService service(*manager);
-  kerf::server::WorkerService workers(*manager);  // remote kerf-worker processes pull from here
+  kerf::server::JobService service(*manager, access);
+  kerf::server::WorkerService workers(*manager, access);  // remote kerf-worker processes pull from here
 
   grpc::EnableDefaultHealthCheckService(true);
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
-  grpc::ServerBuilder builder;
-  int port = 0;
-  builder.AddListeningPort(options.listen, grpc::InsecureServerCredentials(), &port);
-  builder.RegisterService(&service);
-  builder.RegisterService(&workers);
   // A scene is a few kB: a request far larger is a mistake or an attack. Answers (a query of
   // a thousand rows, a 1 MiB artifact chunk) fit well inside the send limit.
-  builder.SetMaxReceiveMessageSize(1 << 20);
-  builder.SetMaxSendMessageSize(32 << 20);
+  const auto limit_sizes = [](grpc::ServerBuilder& builder) {
+    builder.SetMaxReceiveMessageSize(1 << 20);
+    builder.SetMaxSendMessageSize(32 << 20);
+  };
+  grpc::ServerBuilder builder;
+  int port = 0;
+  builder.AddListeningPort(options.listen, credentials, &port);
+  builder.RegisterService(&service);
+  if (options.worker_listen.empty()) builder.RegisterService(&workers);
+  limit_sizes(builder);
   std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
   if (!server || port == 0) {
     std::fprintf(stderr, "kerf-server: --listen %s: cannot listen there\n", options.listen.c_str());
     return 2;
+  }
+  // Workers on a port of their own, when asked: a firewall can then let the cluster's nodes
+  // reach it, and only them.
+  std::unique_ptr<grpc::Server> worker_server;
+  int worker_port = 0;
+  if (!options.worker_listen.empty()) {
+    grpc::ServerBuilder worker_builder;
+    worker_builder.AddListeningPort(options.worker_listen, credentials, &worker_port);
+    worker_builder.RegisterService(&workers);
+    limit_sizes(worker_builder);
+    worker_server = worker_builder.BuildAndStart();
+    if (!worker_server || worker_port == 0) {
+      std::fprintf(stderr, "kerf-server: --worker-listen %s: cannot listen there\n", options.worker_listen.c_str());
+      server->Shutdown();
+      return 2;
+    }
   }
   // The dashboard's gateway, only when asked for: a server without --http opens no second port.
   std::unique_ptr<kerf::server::http::Gateway> gateway;
@@ -139,8 +172,18 @@ int main(int argc, char** argv) {
     dashboard = ", dashboard http://" + options.http_listen.substr(0, options.http_listen.rfind(':')) + ":" +
                 std::to_string(http->port()) + "/";
   }
-  std::printf("kerf-server: listening on %s:%d, %d workers, database %s, data %s%s\n", host.c_str(), port,
-              manager->local_executors(), options.db_path.c_str(), options.data_dir.c_str(), dashboard.c_str());
+  std::string worker_port_text;
+  if (worker_server) {
+    worker_port_text = ", workers on " + options.worker_listen.substr(0, options.worker_listen.rfind(':')) + ":" +
+                       std::to_string(worker_port);
+  }
+  const std::string access_text =
+      access.open() ? std::string("open (loopback only)") : std::to_string(access.token_count()) + " tokens";
+  // The dashboard's address ends the line: scripts take it from there to the end.
+  std::printf("kerf-server: listening on %s:%d%s, %d workers, database %s, data %s, access %s%s%s\n", host.c_str(),
+              port, worker_port_text.c_str(), manager->local_executors(), options.db_path.c_str(),
+              options.data_dir.c_str(), access_text.c_str(), options.tls_cert_file.empty() ? "" : ", TLS",
+              dashboard.c_str());
   std::fflush(stdout);
 
   // The first stop signal stops cleanly; a second one, while that is under way (a run slow to
@@ -166,7 +209,9 @@ int main(int argc, char** argv) {
     server->GetHealthCheckService()->SetServingStatus(false);
     manager->shutdown();  // closes the job feeds: event streams end with `closed`
     if (http) http->stop();
-    server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(5));
+    const auto deadline = std::chrono::system_clock::now() + std::chrono::seconds(5);
+    if (worker_server) worker_server->Shutdown(deadline);
+    server->Shutdown(deadline);
     stopped = true;
     forcer.join();
   });

@@ -1,6 +1,7 @@
 #include "server_options.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <thread>
 #include <vector>
 
@@ -58,6 +59,18 @@ int parse_server_options(int argc, char** argv, ServerOptions& o) {
        }},
       {"--http", "HOST:PORT", "also serve the web dashboard and its read-only JSON API there (default: not)", "HOST:PORT",
        [&](const std::string& v) { o.http_listen = v; return !v.empty(); }},
+      {"--worker-listen", "HOST:PORT",
+       "serve kerf-workers (the WorkerService) there, and not on --listen (default: on --listen)", "HOST:PORT",
+       [&](const std::string& v) { o.worker_listen = v; return v.rfind(':') != std::string::npos; }},
+      {"--token-file", "FILE",
+       "who may do what: lines of NAME ROLE TOKEN, role submit, read or worker (default: none, and then "
+       "loopback addresses only)",
+       "a file",
+       [&](const std::string& v) { o.token_file = v; return !v.empty(); }},
+      {"--tls-cert", "FILE", "serve gRPC and HTTP over TLS with this certificate chain (PEM; with --tls-key)",
+       "a file", [&](const std::string& v) { o.tls_cert_file = v; return !v.empty(); }},
+      {"--tls-key", "FILE", "the private key of --tls-cert (PEM)", "a file",
+       [&](const std::string& v) { o.tls_key_file = v; return !v.empty(); }},
       {"--worker-timeout", "SECONDS",
        "a kerf-worker's job goes back to the queue when the worker has not reported for this long (default 30)",
        "seconds in [1, 3600]",
@@ -72,6 +85,10 @@ int parse_server_options(int argc, char** argv, ServerOptions& o) {
              "second one stops it at once; its running jobs go on from their last periodic checkpoint.");
   app.get_formatter()->column_width(26);
   if (const int code = parse_checked(app, options, argc, argv, "kerf-server"); code >= 0) return code;
+  if (o.tls_cert_file.empty() != o.tls_key_file.empty()) {
+    std::fprintf(stderr, "kerf-server: --tls-cert and --tls-key go together: give both, or neither\n");
+    return 2;
+  }
   if (o.workers < 0) o.workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   return -1;
 }

@@ -16,6 +16,10 @@ struct ServerOptions {
   double worker_timeout_s = 30.0;  // a remote worker's lease expires after this long unheard
   double checkpoint_interval_s = 30.0;
   std::string http_listen;  // --http HOST:PORT; empty: no HTTP gateway
+  std::string worker_listen;  // --worker-listen HOST:PORT; empty: the WorkerService on --listen
+  std::string token_file;  // --token-file; empty: open, loopback addresses only (access/access.h)
+  std::string tls_cert_file;  // --tls-cert and --tls-key: PEM files, for gRPC and HTTP alike
+  std::string tls_key_file;
   std::uintmax_t max_record_bytes = 0;  // --max-record-gb, in bytes; 0: no limit
   bool db_sync_full = true;  // --db-sync full (the default) or normal: store/store.h
   ServerLimits limits;

@@ -28,7 +28,7 @@ add_library(kerf_client STATIC
   watch_stream.cpp
 )
 target_include_directories(kerf_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(kerf_client PUBLIC kerf_service_proto kerf_proto_json PRIVATE kerf_options CLI11::CLI11)
+target_link_libraries(kerf_client PUBLIC kerf_service_proto kerf_proto_json kerf_channel PRIVATE kerf_options CLI11::CLI11)
 
 add_executable(kerf main.cpp)
 target_link_libraries(kerf PRIVATE kerf_client kerf_options)

@@ -10,7 +10,7 @@ namespace kerf::client {
 int run_cancel(const Command& command) {
   constexpr std::string_view kVerb = "cancel";
   Connection connection;
-  if (const grpc::Status status = connect(command.server, connection); !status.ok()) {
+  if (const grpc::Status status = connect(command, connection); !status.ok()) {
     return report_error(kVerb, status);
   }
   grpc::ClientContext context;

@@ -54,7 +54,7 @@ class InterruptCleanup {
 int run_download(const Command& command) {
   constexpr std::string_view kVerb = "download";
   Connection connection;
-  if (const grpc::Status status = connect(command.server, connection); !status.ok()) {
+  if (const grpc::Status status = connect(command, connection); !status.ok()) {
     return report_error(kVerb, status);
   }
   try {

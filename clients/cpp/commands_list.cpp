@@ -18,7 +18,7 @@ int run_list(const Command& command) {
   for (const auto& [key, value] : command.list.labels) (*request.mutable_labels())[key] = value;
 
   Connection connection;
-  if (const grpc::Status status = connect(command.server, connection); !status.ok()) {
+  if (const grpc::Status status = connect(command, connection); !status.ok()) {
     return report_error(kVerb, status);
   }
   // The server answers a page at a time: follow the pages to --limit jobs, or to the end.

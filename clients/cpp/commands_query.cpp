@@ -25,7 +25,7 @@ int run_query(const Command& command) {
   request.set_model_version(command.query.model_version);
 
   Connection connection;
-  if (const grpc::Status status = connect(command.server, connection); !status.ok()) {
+  if (const grpc::Status status = connect(command, connection); !status.ok()) {
     return report_error(kVerb, status);
   }
   // The server answers a page at a time: follow the pages to --limit rows, or to the end.

@@ -29,7 +29,7 @@ int run_submit(const Command& command) {
   request.set_skip_cache(options.skip_cache);
 
   Connection connection;
-  if (const grpc::Status status = connect(command.server, connection); !status.ok()) {
+  if (const grpc::Status status = connect(command, connection); !status.ok()) {
     return report_error(kVerb, status);
   }
   grpc::ClientContext context;

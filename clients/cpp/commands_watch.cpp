@@ -23,7 +23,7 @@ int print_outcome(const Command& command, const JobOutcome& outcome) {
 int run_watch(const Command& command) {
   constexpr std::string_view kVerb = "watch";
   Connection connection;
-  if (const grpc::Status status = connect(command.server, connection); !status.ok()) {
+  if (const grpc::Status status = connect(command, connection); !status.ok()) {
     return report_error(kVerb, status);
   }
   JobOutcome outcome;
@@ -37,7 +37,7 @@ int run_watch(const Command& command) {
 int run_result(const Command& command) {
   constexpr std::string_view kVerb = "result";
   Connection connection;
-  if (const grpc::Status status = connect(command.server, connection); !status.ok()) {
+  if (const grpc::Status status = connect(command, connection); !status.ok()) {
     return report_error(kVerb, status);
   }
   grpc::ClientContext context;

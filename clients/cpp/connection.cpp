@@ -1,13 +1,21 @@
 #include "connection.h"
 
+#include "kerf/channel/channel.h"
+
 namespace kerf::client {
 
-grpc::Status connect(const std::string& server, Connection& connection) {
+grpc::Status connect(const Command& command, Connection& connection) {
+  const std::string& server = command.server;
+  kerf::channel::ChannelSecurity security;
+  try {
+    security = kerf::channel::channel_security(command.token_file, command.ca_file);
+  } catch (const std::exception& e) {
+    return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, e.what());
+  }
   grpc::ChannelArguments arguments;
   // A query of many rows, each with its scene and result JSON, can pass gRPC's 4 MB default.
   arguments.SetMaxReceiveMessageSize(256 * 1024 * 1024);
-  connection.channel =
-      grpc::CreateCustomChannel(server, grpc::InsecureChannelCredentials(), arguments);
+  connection.channel = kerf::channel::open_channel(server, security, arguments);
   if (!connection.channel->WaitForConnected(std::chrono::system_clock::now() + kConnectTimeout)) {
     std::string message = "no kerf-server answers at ";
     message.append(server)

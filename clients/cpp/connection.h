@@ -10,6 +10,7 @@
 #include <string>
 
 #include "kerf/v1/service.grpc.pb.h"
+#include "options.h"
 
 namespace kerf::client {
 
@@ -21,9 +22,11 @@ struct Connection {
   std::unique_ptr<kerf::v1::JobService::Stub> stub;
 };
 
-// Opens an insecure channel to `server` (HOST:PORT, or any gRPC target) and waits for it.
-// UNAVAILABLE, naming the server, when it does not connect within kConnectTimeout.
-grpc::Status connect(const std::string& server, Connection& connection);
+// Opens a channel to the command's server (HOST:PORT, or any gRPC target), with its token and
+// CA (kerf/channel/channel.h), and waits for it. UNAVAILABLE, naming the server, when it does
+// not connect within kConnectTimeout; INVALID_ARGUMENT naming a token or CA file that cannot be
+// read.
+grpc::Status connect(const Command& command, Connection& connection);
 
 // Sets the deadline of a unary call.
 void set_unary_deadline(grpc::ClientContext& context);

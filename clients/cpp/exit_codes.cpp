@@ -10,6 +10,8 @@ ExitCode exit_code_for(grpc::StatusCode code) {
     case grpc::StatusCode::UNAVAILABLE:
     case grpc::StatusCode::DEADLINE_EXCEEDED: return kExitUnreachable;
     case grpc::StatusCode::RESOURCE_EXHAUSTED: return kExitExhausted;
+    case grpc::StatusCode::UNAUTHENTICATED:
+    case grpc::StatusCode::PERMISSION_DENIED: return kExitNotAllowed;
     default: return kExitOther;
   }
 }

@@ -18,6 +18,8 @@ enum ExitCode : int {
   kExitNotFinished = 6,  // the job is still queued or running (kerf result, kerf download)
   kExitOther = 7,        // any other error, on either side
   kExitOverLimit = 8,    // RESOURCE_EXHAUSTED, over a limit of the server: never passes as it is
+  kExitNotAllowed = 9,   // UNAUTHENTICATED or PERMISSION_DENIED: no token, an unknown one, or
+                         // one whose role (or owner) does not allow the request
 };
 
 // The exit code for a failed call. A deadline counts as unreachable: the client only gives up

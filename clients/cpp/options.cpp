@@ -29,6 +29,7 @@ struct OptionSpec {
 // What a value option given without its value needs, for the error.
 std::string what_it_needs(std::string_view option) {
   if (option == "--server") return "HOST:PORT";
+  if (option == "--token-file" || option == "--ca") return "a file";
   if (option == "--out") return "a file name";
   if (option == "--grit") return "a grit name (F500)";
   return "a value";
@@ -253,6 +254,9 @@ Command parse(const std::vector<std::string>& args, std::optional<std::string> e
   app.add_flag("-h,--help", help);
   // --server belongs before the verb, but is taken after it too (people append it).
   app.add_option("--server", servers)->take_all()->allow_extra_args(false);
+  std::vector<std::string> token_files, ca_files;
+  app.add_option("--token-file", token_files)->take_all()->allow_extra_args(false);
+  app.add_option("--ca", ca_files)->take_all()->allow_extra_args(false);
   // `kerf help [VERB]` reads as `kerf [VERB] --help`.
   CLI::App* help_verb = app.add_subcommand("help");
   std::vector<std::string> help_about;
@@ -289,6 +293,14 @@ Command parse(const std::vector<std::string>& args, std::optional<std::string> e
   for (const std::string& server : servers) {
     if (server.empty()) throw UsageError("--server needs HOST:PORT");
     command.server = server;
+  }
+  for (const std::string& file : token_files) {
+    if (file.empty()) throw UsageError("--token-file needs a file");
+    command.token_file = file;
+  }
+  for (const std::string& file : ca_files) {
+    if (file.empty()) throw UsageError("--ca needs a file");
+    command.ca_file = file;
   }
   command.help = help;
   const std::optional<std::size_t> v = verb_parsed();

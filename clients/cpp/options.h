@@ -46,6 +46,8 @@ struct QueryOptions {
 
 struct Command {
   std::string server;                   // --server, else $KERF_SERVER, else kDefaultServer
+  std::string token_file;               // --token-file; else $KERF_TOKEN, $KERF_TOKEN_FILE
+  std::string ca_file;                  // --ca (TLS); else $KERF_CA; none: plain TCP
   std::optional<Verb> verb;             // none: `kerf --help`
   bool help = false;
   OutputFormat format = OutputFormat::kText;

@@ -5,10 +5,11 @@ namespace kerf::client {
 namespace {
 
 constexpr std::string_view kOverview =
-    "usage: kerf [--server HOST:PORT] VERB [options]\n"
+    "usage: kerf [--server HOST:PORT] [--token-file FILE] [--ca FILE] VERB [options]\n"
     "\n"
     "The client of kerf-server. The server is --server, else $KERF_SERVER, else\n"
-    "127.0.0.1:50051.\n"
+    "127.0.0.1:50051. A server with tokens takes --token-file, else $KERF_TOKEN, else\n"
+    "the file $KERF_TOKEN_FILE; one serving TLS is checked against --ca, else $KERF_CA.\n"
     "\n"
     "verbs:\n"
     "  submit SCENE.json   submit a scene; --watch follows it to the end\n"
@@ -22,7 +23,7 @@ constexpr std::string_view kOverview =
     "\n"
     "exit codes: 0 ok (job succeeded), 1 job failed or cancelled, 2 usage error or bad\n"
     "scene, 3 not found, 4 server unreachable, 5 server out of resources, 6 job not\n"
-    "finished, 7 any other error.\n";
+    "finished, 7 any other error, 8 over a limit of the server, 9 not allowed (token).\n";
 
 constexpr std::string_view kSubmit =
     "usage: kerf [--server HOST:PORT] submit SCENE.json [options]\n"

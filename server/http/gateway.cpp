@@ -30,6 +30,8 @@ int http_status(ErrorKind kind) {
     case ErrorKind::kOverLimit:
     case ErrorKind::kQueueFull: return 429;
     case ErrorKind::kUnavailable: return 503;
+    case ErrorKind::kUnauthenticated: return 401;
+    case ErrorKind::kPermissionDenied: return 403;
     case ErrorKind::kInternal: return 500;
   }
   return 500;

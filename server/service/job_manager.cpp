@@ -93,7 +93,7 @@ std::optional<store::ResultRecord> JobManager::stored_result(const Job& job) {
   return from_store([&] { return store_.cached_result(job.hash()); });
 }
 
-Job JobManager::submit(const kerf::v1::SubmitRequest& request) {
+Job JobManager::submit(const kerf::v1::SubmitRequest& request, const std::string& owner) {
   if (scheduler_.stopping()) {
     throw ServiceError(ErrorKind::kUnavailable, "the server is shutting down; submit again after it restarts");
   }
@@ -105,6 +105,7 @@ Job JobManager::submit(const kerf::v1::SubmitRequest& request) {
   job.set_job_id(random_id("job-"));
   job.set_hash(store::cache_key(scene, kModelVersion));
   job.set_model_version(kModelVersion);
+  job.set_owner(owner);
   job.set_priority(request.priority());
   *job.mutable_labels() = request.labels();
   job.set_snapshot_interval_s(request.snapshot_interval_s());
@@ -160,6 +161,15 @@ std::optional<Job> JobManager::cancel(const std::string& job_id, CancelAnswer an
     case Scheduler::CancelReply::kAnswered: break;
   }
   return std::nullopt;
+}
+
+std::optional<Job> JobManager::cancel(const std::string& job_id, const Caller& caller, CancelAnswer answer) {
+  const std::string owner = get(job_id).owner();
+  if (!caller.may_cancel_job_of(owner)) {
+    throw ServiceError(ErrorKind::kPermissionDenied,
+                       "job '" + job_id + "' was submitted by '" + owner + "'; a token cancels only its own jobs");
+  }
+  return cancel(job_id, std::move(answer));
 }
 
 Job JobManager::cancel(const std::string& job_id) {

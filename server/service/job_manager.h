@@ -17,6 +17,7 @@
 #include <string>
 #include <string_view>
 
+#include "access/access.h"
 #include "kerf/v1/worker.pb.h"
 #include "service/job_feed.h"
 #include "service/limits.h"
@@ -56,7 +57,10 @@ class JobManager {
   // live feeds, joins the local executors. Idempotent.
   void shutdown();
 
-  kerf::v1::Job submit(const kerf::v1::SubmitRequest& request);
+  // `owner`: the name of the submitting token (empty on a server without tokens); a new job
+  // keeps it, and only its owner may cancel it. A submit that joins a queued or running job of
+  // the same hash leaves that job's owner as it was.
+  kerf::v1::Job submit(const kerf::v1::SubmitRequest& request, const std::string& owner = {});
   kerf::v1::Job get(const std::string& job_id);
   // A page of jobs (Store::list_jobs), running ones as they are now; a bad page token is
   // kInvalidArgument.
@@ -69,6 +73,8 @@ class JobManager {
   // called before this returns); the worker's next call is refused and it drops the run.
   using CancelAnswer = Scheduler::CancelAnswer;
   std::optional<kerf::v1::Job> cancel(const std::string& job_id, CancelAnswer answer);
+  // The same for `caller`: kPermissionDenied, naming the owner, for another token's job.
+  std::optional<kerf::v1::Job> cancel(const std::string& job_id, const Caller& caller, CancelAnswer answer);
   // The same, waiting for a running job's answer.
   kerf::v1::Job cancel(const std::string& job_id);
   kerf::v1::ResultResponse result(const std::string& job_id);

@@ -1,16 +1,19 @@
 // kerf.v1.JobService on gRPC's callback API, over a JobManager. Handlers only translate:
 // requests to the manager's calls, ServiceError to a grpc::Status with its code; no handler
-// blocks on a simulation (those run on the manager's workers).
+// blocks on a simulation (those run on the manager's workers). Every call first passes the
+// access check (caller_check.h): reads need a read or submit token, Submit and Cancel a
+// submit token.
 #pragma once
 
 #include "kerf/v1/service.grpc.pb.h"
+#include "access/access.h"
 #include "service/job_manager.h"
 
 namespace kerf::server {
 
 class JobService final : public kerf::v1::JobService::CallbackService {
  public:
-  explicit JobService(JobManager& manager) : manager_(manager) {}
+  JobService(JobManager& manager, const Access& access) : manager_(manager), access_(access) {}
 
   grpc::ServerUnaryReactor* Submit(grpc::CallbackServerContext* context, const kerf::v1::SubmitRequest* request,
                                    kerf::v1::Job* response) override;
@@ -33,6 +36,7 @@ class JobService final : public kerf::v1::JobService::CallbackService {
 
  private:
   JobManager& manager_;
+  const Access& access_;
 };
 
 }  // namespace kerf::server

@@ -17,6 +17,8 @@ enum class ErrorKind {
   kQueueFull,           // the queue is at its limit: the same request passes once jobs finish
   kFailedPrecondition,  // the job is not in a state that allows it (no result yet)
   kUnavailable,         // the server is shutting down
+  kUnauthenticated,     // no token, or one the server does not know
+  kPermissionDenied,    // a known token whose role, or owner, does not allow the request
   kInternal,            // the store failed
 };
 

@@ -10,6 +10,8 @@ grpc::StatusCode status_code(ErrorKind kind) {
     case ErrorKind::kQueueFull: return grpc::StatusCode::RESOURCE_EXHAUSTED;
     case ErrorKind::kFailedPrecondition: return grpc::StatusCode::FAILED_PRECONDITION;
     case ErrorKind::kUnavailable: return grpc::StatusCode::UNAVAILABLE;
+    case ErrorKind::kUnauthenticated: return grpc::StatusCode::UNAUTHENTICATED;
+    case ErrorKind::kPermissionDenied: return grpc::StatusCode::PERMISSION_DENIED;
     case ErrorKind::kInternal: return grpc::StatusCode::INTERNAL;
   }
   return grpc::StatusCode::UNKNOWN;

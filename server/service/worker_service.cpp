@@ -1,5 +1,6 @@
 #include "service/worker_service.h"
 
+#include "service/caller_check.h"
 #include "service/download_reactor.h"
 #include "service/status.h"
 #include "service/watch_reactor.h"
@@ -21,7 +22,9 @@ grpc::ServerUnaryReactor* WorkerService::Lease(grpc::CallbackServerContext* cont
                                                const kerf::v1::LeaseRequest* request,
                                                kerf::v1::LeaseResponse* response) {
   grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
+  std::string worker = request->worker();
   const grpc::Status refused = guarded([&] {
+    const Caller caller = authorize(*context, access_, Permission::kLease, "Lease");
     if (request->worker().empty()) {
       throw ServiceError(ErrorKind::kInvalidArgument, "worker is empty: a worker names itself (host/pid)");
     }
@@ -29,6 +32,8 @@ grpc::ServerUnaryReactor* WorkerService::Lease(grpc::CallbackServerContext* cont
       throw ServiceError(ErrorKind::kInvalidArgument, "wait_s = " + format_number(request->wait_s()) +
                                                           " is out of range: 0 to 60 s");
     }
+    // The name a worker gives itself is its own word; the token's name is the server's.
+    if (!caller.name.empty()) worker = caller.name + " (" + echoed(request->worker()) + ")";
   });
   if (!refused.ok()) {
     reactor->Finish(refused);
@@ -37,7 +42,7 @@ grpc::ServerUnaryReactor* WorkerService::Lease(grpc::CallbackServerContext* cont
   const double timeout_s = manager_.lease_timeout_s();
   const bool waits = request->wait_s() > 0.0;
   manager_.lease_when_ready(
-      request->worker(), request->wait_s(), [context] { return context->IsCancelled(); },
+      worker, request->wait_s(), [context] { return context->IsCancelled(); },
       [this, reactor, response, timeout_s, waits](std::optional<JobManager::WorkerLease> lease) {
         if (lease) {
           // An earlier attempt's checkpoint, if one can be read, for the worker to go on from.
@@ -58,6 +63,7 @@ grpc::ServerUnaryReactor* WorkerService::Report(grpc::CallbackServerContext* con
                                                 const kerf::v1::ReportRequest* request,
                                                 kerf::v1::ReportResponse* response) {
   return answer(context, [&] {
+    authorize(*context, access_, Permission::kLease, "Report");
     require_lease_id(request->lease_id());
     response->set_stop(manager_.report(request->lease_id(), request->has_progress() ? &request->progress() : nullptr,
                                        request->has_snapshot() ? &request->snapshot() : nullptr));
@@ -68,6 +74,7 @@ grpc::ServerUnaryReactor* WorkerService::UploadRecord(grpc::CallbackServerContex
                                                       const kerf::v1::RecordChunk* request,
                                                       kerf::v1::UploadResponse* response) {
   return answer(context, [&] {
+    authorize(*context, access_, Permission::kLease, "UploadRecord");
     require_lease_id(request->lease_id());
     response->set_received_bytes(manager_.upload(request->lease_id(), request->offset(), request->data()));
   });
@@ -77,6 +84,7 @@ grpc::ServerUnaryReactor* WorkerService::Complete(grpc::CallbackServerContext* c
                                                   const kerf::v1::CompleteRequest* request,
                                                   kerf::v1::CompleteResponse* response) {
   return answer(context, [&] {
+    authorize(*context, access_, Permission::kLease, "Complete");
     require_lease_id(request->lease_id());
     *response->mutable_job() = manager_.complete(*request);
   });
@@ -87,9 +95,10 @@ grpc::ServerUnaryReactor* WorkerService::Complete(grpc::CallbackServerContext* c
 namespace kerf::server {
 
 grpc::ServerWriteReactor<kerf::v1::ArtifactChunk>* WorkerService::DownloadResumeRecord(
-    grpc::CallbackServerContext*, const kerf::v1::ResumeRecordRequest* request) {
+    grpc::CallbackServerContext* context, const kerf::v1::ResumeRecordRequest* request) {
   std::string path;
   const grpc::Status status = guarded([&] {
+    authorize(*context, access_, Permission::kLease, "DownloadResumeRecord");
     require_lease_id(request->lease_id());
     path = manager_.resume_record(request->lease_id());
   });

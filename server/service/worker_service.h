@@ -1,16 +1,18 @@
 // kerf.v1.WorkerService (worker.proto) on gRPC's callback API, over a JobManager's leases:
 // what a kerf-worker calls. Handlers only translate, as JobService's do; none waits (a Lease
-// that waits for work is answered later, from another thread).
+// that waits for work is answered later, from another thread). Every call needs a worker
+// token when the server has tokens (caller_check.h); a client's token cannot lease.
 #pragma once
 
 #include "kerf/v1/worker.grpc.pb.h"
+#include "access/access.h"
 #include "service/job_manager.h"
 
 namespace kerf::server {
 
 class WorkerService final : public kerf::v1::WorkerService::CallbackService {
  public:
-  explicit WorkerService(JobManager& manager) : manager_(manager) {}
+  WorkerService(JobManager& manager, const Access& access) : manager_(manager), access_(access) {}
 
   // How long an idle worker that asked not to wait should wait before it asks again, and the
   // longest a Lease may wait for work.
@@ -30,6 +32,7 @@ class WorkerService final : public kerf::v1::WorkerService::CallbackService {
 
  private:
   JobManager& manager_;
+  const Access& access_;
 };
 
 }  // namespace kerf::server

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "kerf/v1/worker.grpc.pb.h"
+#include "kerf/channel/channel.h"
 #include "leased_run.h"
 #include "worker_options.h"
 
@@ -40,6 +41,16 @@ struct Shared {
   std::condition_variable woken;
   std::atomic<int> taken{0};
   std::vector<grpc::ClientContext*> waiting;  // the slots' long polls, cancelled by the stop
+  std::atomic<bool> signalled{false};  // the stop came by a signal, not from the slots
+  std::atomic<bool> refused{false};    // the server refused this worker's token: exit 2
+
+  // Stops every slot: their long polls are cancelled.
+  void stop() {
+    std::lock_guard lock(mutex);
+    stopping = true;
+    for (grpc::ClientContext* context : waiting) context->TryCancel();
+    woken.notify_all();
+  }
 
   // Sleeps for `seconds` or until the worker stops.
   void pause(double seconds) {
@@ -73,6 +84,16 @@ void slot_loop(const WorkerOptions& options, const std::string& name, const std:
       if (options.max_jobs > 0) shared.taken.fetch_sub(1);
       // A lease given just as the stop came: hand it back at once (Complete as interrupted).
       if (status.ok() && !lease.lease_id().empty()) kerf::worker::run_lease(stub, lease, scratch, shared.stopping);
+      return;
+    }
+    if (status.error_code() == grpc::StatusCode::UNAUTHENTICATED ||
+        status.error_code() == grpc::StatusCode::PERMISSION_DENIED) {
+      // No retry makes a refused token good: say so once and stop, rather than ask for ever.
+      if (!shared.refused.exchange(true)) {
+        std::fprintf(stderr, "kerf-worker: %s refuses this worker: %s\n", options.server.c_str(),
+                     status.error_message().c_str());
+      }
+      shared.stop();
       return;
     }
     if (!status.ok() || lease.lease_id().empty()) {
@@ -126,7 +147,14 @@ int main(int argc, char** argv) {
 
   grpc::ChannelArguments arguments;
   arguments.SetMaxReceiveMessageSize(32 << 20);
-  auto channel = grpc::CreateCustomChannel(options.server, grpc::InsecureChannelCredentials(), arguments);
+  kerf::channel::ChannelSecurity security;
+  try {
+    security = kerf::channel::channel_security(options.token_file, options.ca_file);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "kerf-worker: %s\n", e.what());
+    return 2;
+  }
+  auto channel = kerf::channel::open_channel(options.server, security, arguments);
   auto stub = kerf::v1::WorkerService::NewStub(channel);
   std::printf("kerf-worker: %s pulling jobs from %s, %d slot%s, scratch %s\n", name.c_str(), options.server.c_str(),
               options.slots, options.slots == 1 ? "" : "s", scratch.c_str());
@@ -137,26 +165,22 @@ int main(int argc, char** argv) {
     int signal_number = 0;
     sigwait(&stop_signals, &signal_number);
     if (!shared.stopping) {
+      shared.signalled = true;
       std::fprintf(stderr, "kerf-worker: %s: stopping; running jobs go back to the server's queue\n",
                    signal_number == SIGTERM ? "SIGTERM" : "SIGINT");
     }
-    {
-      std::lock_guard lock(shared.mutex);
-      shared.stopping = true;
-      for (grpc::ClientContext* context : shared.waiting) context->TryCancel();
-    }
-    shared.woken.notify_all();
+    shared.stop();
   });
   std::vector<std::thread> slots;
   for (int s = 0; s < options.slots; ++s) {
     slots.emplace_back([&] { slot_loop(options, name, scratch, *stub, shared); });
   }
   for (std::thread& t : slots) t.join();
-  if (!shared.stopping) {  // --max-jobs done: wake the signal thread to end it
+  if (!shared.signalled) {  // --max-jobs done, or the token refused: wake the signal thread to end it
     shared.stopping = true;
     kill(getpid(), SIGTERM);
   }
   stopper.join();
   if (own_scratch) std::filesystem::remove_all(scratch, made);
-  return 0;
+  return shared.refused ? 2 : 0;
 }

@@ -40,6 +40,12 @@ int parse_worker_options(int argc, char** argv, WorkerOptions& o) {
        "a folder", [&](const std::string& v) { o.scratch = v; return !v.empty(); }},
       {"--slots", "N", "jobs run at once (default 1; one per core this machine gives kerf)",
        "a whole number in [1, 256]", [&](const std::string& v) { return whole_number(v, 1, 256, o.slots); }},
+      {"--token-file", "FILE",
+       "this worker's token, a worker token of the server's --token-file (default $KERF_TOKEN, else the file "
+       "$KERF_TOKEN_FILE)",
+       "a file", [&](const std::string& v) { o.token_file = v; return !v.empty(); }},
+      {"--ca", "FILE", "check a TLS server against this CA (PEM; default $KERF_CA)", "a file",
+       [&](const std::string& v) { o.ca_file = v; return !v.empty(); }},
       {"--max-jobs", "N", "exit after this many jobs (default 0: until stopped)", "a whole number >= 0 (0: no limit)",
        [&](const std::string& v) { return whole_number(v, 0, 1'000'000'000, o.max_jobs); }},
   };

@@ -5,8 +5,9 @@ codes as clients/cpp (README there): 0 ok (for a job: it SUCCEEDED), 1 the job F
 CANCELLED, 2 usage or INVALID_ARGUMENT, 3 NOT_FOUND, 4 unreachable (UNAVAILABLE, a deadline),
 5 RESOURCE_EXHAUSTED with the queue full (the same request passes later), 6 not finished
 (result or download of a queued or running job), 7 any other error, 8 RESOURCE_EXHAUSTED over
-a limit of the server (it never passes as it is). The server is --server, else $KERF_SERVER,
-else 127.0.0.1:50051.
+a limit of the server (it never passes as it is), 9 UNAUTHENTICATED or PERMISSION_DENIED. The
+server is --server, else $KERF_SERVER, else 127.0.0.1:50051; its token --token-file, else
+$KERF_TOKEN, else the file $KERF_TOKEN_FILE; a TLS server's CA --ca, else $KERF_CA.
 """
 import argparse
 import csv
@@ -18,9 +19,10 @@ import time
 from kerf import errors
 
 EXIT_OK, EXIT_JOB_FAILED, EXIT_USAGE, EXIT_NOT_FOUND, EXIT_UNREACHABLE, EXIT_EXHAUSTED = 0, 1, 2, 3, 4, 5
-EXIT_NOT_FINISHED, EXIT_OTHER, EXIT_OVER_LIMIT = 6, 7, 8
+EXIT_NOT_FINISHED, EXIT_OTHER, EXIT_OVER_LIMIT, EXIT_NOT_ALLOWED = 6, 7, 8, 9
 _BY_CODE = {"INVALID_ARGUMENT": EXIT_USAGE, "NOT_FOUND": EXIT_NOT_FOUND, "UNAVAILABLE": EXIT_UNREACHABLE,
-            "DEADLINE_EXCEEDED": EXIT_UNREACHABLE, "RESOURCE_EXHAUSTED": EXIT_EXHAUSTED}
+            "DEADLINE_EXCEEDED": EXIT_UNREACHABLE, "RESOURCE_EXHAUSTED": EXIT_EXHAUSTED,
+            "UNAUTHENTICATED": EXIT_NOT_ALLOWED, "PERMISSION_DENIED": EXIT_NOT_ALLOWED}
 # The query columns of the C++ CLI (clients/cpp/result_columns.cpp), in its order.
 QUERY_COLUMNS = ["hash", "model_version", "job_id", "grains.grit", "grains.count", "wire.speed_m_per_s",
                  "wire.pressure_pa", "sim_time_s", "removal_rate_m_per_s", "removal_rate_stderr_m_per_s", "rz_m",
@@ -391,6 +393,9 @@ def cmd_plot(client, a):
 def parser():
     p = argparse.ArgumentParser(prog="kerf", description="The kerf-server client (python3 -m kerf).")
     p.add_argument("--server", help="HOST:PORT (default $KERF_SERVER, else 127.0.0.1:50051)")
+    p.add_argument("--token-file", default=None, metavar="FILE",
+                   help="the token for a server with tokens (default $KERF_TOKEN, else the file $KERF_TOKEN_FILE)")
+    p.add_argument("--ca", default=None, metavar="FILE", help="check a TLS server against this CA (default $KERF_CA)")
     p.add_argument("--timeout", type=float, default=30.0, help="seconds for each unary call (default 30)")
     verbs = p.add_subparsers(dest="verb", required=True, metavar="VERB")
 
@@ -461,7 +466,7 @@ def main(argv=None):
         if args.verb != "plot":
             from kerf.client import Client
 
-            client = Client(args.server, timeout=args.timeout)
+            client = Client(args.server, timeout=args.timeout, token_file=args.token_file, ca_file=args.ca)
         return args.handler(client, args)
     except Usage as e:
         print(f"kerf: {args.verb}: {e}", file=sys.stderr)

@@ -13,6 +13,7 @@ numpy arrays for geometry), and every failed call is a kerf.errors.KerfError sub
 imported only when a snapshot arrives.
 """
 import base64
+import collections
 import dataclasses
 import json
 import math
@@ -34,6 +35,62 @@ FINISHED = ("SUCCEEDED", "FAILED", "CANCELLED")
 def default_address():
     """$KERF_SERVER, else the loopback default: the C++ CLI's rule."""
     return os.environ.get("KERF_SERVER") or DEFAULT_ADDRESS
+
+
+def default_token(token_file=None):
+    """The token to send: the first line of `token_file`, else $KERF_TOKEN, else the first line
+    of the file $KERF_TOKEN_FILE; None when there is none (a server without tokens). The C++
+    CLI's rule."""
+    path = token_file or (None if os.environ.get("KERF_TOKEN") else os.environ.get("KERF_TOKEN_FILE"))
+    if path:
+        with open(path) as f:
+            token = f.readline().strip()
+        if not token:
+            raise ValueError(f"token file {path}: its first line is empty")
+        return token
+    return os.environ.get("KERF_TOKEN") or None
+
+
+def default_ca(ca_file=None):
+    """The PEM bytes of the CA to check a TLS server against: `ca_file`, else $KERF_CA; None
+    for plain TCP."""
+    path = ca_file or os.environ.get("KERF_CA")
+    if not path:
+        return None
+    with open(path, "rb") as f:
+        return f.read()
+
+
+class _BearerToken(grpc.UnaryUnaryClientInterceptor, grpc.UnaryStreamClientInterceptor):
+    """Adds `authorization: Bearer TOKEN` to every call, so that no call can forget it."""
+
+    def __init__(self, token):
+        self._header = ("authorization", f"Bearer {token}")
+
+    def _with_token(self, details):
+        return _CallDetails(details.method, details.timeout, list(details.metadata or ()) + [self._header],
+                            details.credentials, getattr(details, "wait_for_ready", None),
+                            getattr(details, "compression", None))
+
+    def intercept_unary_unary(self, continuation, details, request):
+        return continuation(self._with_token(details), request)
+
+    def intercept_unary_stream(self, continuation, details, request):
+        return continuation(self._with_token(details), request)
+
+
+class _CallDetails(collections.namedtuple(
+        "_CallDetails", ("method", "timeout", "metadata", "credentials", "wait_for_ready", "compression")),
+        grpc.ClientCallDetails):
+    pass
+
+
+def open_channel(address, token=None, ca=None):
+    """A channel to kerf-server: TLS checked against the CA `ca` (PEM bytes) when given, and
+    `token` sent with every call."""
+    channel = grpc.secure_channel(address, grpc.ssl_channel_credentials(root_certificates=ca)) if ca \
+        else grpc.insecure_channel(address)
+    return grpc.intercept_channel(channel, _BearerToken(token)) if token else channel
 
 
 # --- scenes and overrides -------------------------------------------------------------------
@@ -355,12 +412,13 @@ class Job:
 
 class Client:
     """A connection to one kerf-server. `timeout` (s) bounds each unary call; the streams
-    (watch, download) have none, since a run or a large record may take long."""
+    (watch, download) have none, since a run or a large record may take long. `token_file`
+    and `ca_file` as default_token and default_ca take them (the environment otherwise)."""
 
-    def __init__(self, address=None, timeout=30):
+    def __init__(self, address=None, timeout=30, *, token_file=None, ca_file=None):
         self.address = address or default_address()
         self.timeout = timeout
-        self._channel = grpc.insecure_channel(self.address)
+        self._channel = open_channel(self.address, default_token(token_file), default_ca(ca_file))
         self._stub = service_pb2_grpc.JobServiceStub(self._channel)
 
     def close(self):

@@ -95,7 +95,16 @@ class JobCancelled(KerfError):
         self.job = job
 
 
+class NotAllowed(KerfError):
+    """UNAUTHENTICATED (no token, or one the server does not know) or PERMISSION_DENIED (the
+    token's role, or the job's owner, does not allow the call); `.code` says which."""
+
+    code_name = "UNAUTHENTICATED"
+
+
 _BY_CODE = {
+    "UNAUTHENTICATED": NotAllowed,
+    "PERMISSION_DENIED": NotAllowed,
     "INVALID_ARGUMENT": InvalidArgument,
     "OUT_OF_RANGE": InvalidArgument,
     "NOT_FOUND": NotFound,
