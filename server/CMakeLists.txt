@@ -37,7 +37,17 @@ target_link_libraries(kerf_service PUBLIC kerf_access kerf_store kerf_run kerf_s
 set(KERF_WEB_FILES index.html dashboard.mjs dashboard.css student_t_975.json)
 set(KERF_WEB_ROOT ${PROJECT_SOURCE_DIR}/clients/web)
 list(TRANSFORM KERF_WEB_FILES PREPEND ${KERF_WEB_ROOT}/ OUTPUT_VARIABLE kerf_web_paths)
+# The example scenes too, at /scenes/NAME.json: the dashboard submits from them.
+file(GLOB kerf_scene_paths CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/engine/scenes/*.json)
+set(kerf_scene_entries "")
+foreach(scene IN LISTS kerf_scene_paths)
+  get_filename_component(scene_name ${scene} NAME)
+  list(APPEND kerf_scene_entries "scenes/${scene_name}=${scene}")
+endforeach()
+list(APPEND kerf_web_paths ${kerf_scene_paths})
 list(JOIN KERF_WEB_FILES "," kerf_web_list)
+list(JOIN kerf_scene_entries "," kerf_scene_list)
+string(APPEND kerf_web_list ",${kerf_scene_list}")
 set(kerf_web_cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/web_assets.cpp)
 add_custom_command(
   OUTPUT ${kerf_web_cpp}
@@ -46,7 +56,8 @@ add_custom_command(
   DEPENDS ${kerf_web_paths} ${CMAKE_CURRENT_SOURCE_DIR}/http/embed_web_assets.cmake
   COMMENT "Embedding the web dashboard (clients/web)"
   VERBATIM)
-add_library(kerf_http STATIC http/http_request.cpp http/http_server.cpp http/gateway.cpp http/time_series_json.cpp
+add_library(kerf_http STATIC http/http_request.cpp http/http_server.cpp http/gateway.cpp http/gateway_access.cpp
+  http/gateway_writes.cpp http/sessions.cpp http/time_series_json.cpp
   ${kerf_web_cpp})
 target_include_directories(kerf_http PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kerf_http PUBLIC kerf_service PRIVATE kerf_options nlohmann_json::nlohmann_json)

@@ -152,7 +152,8 @@ int main(int argc, char** argv) {
   std::unique_ptr<kerf::server::http::Gateway> gateway;
   std::unique_ptr<kerf::server::http::Server> http;
   if (!options.http_listen.empty()) {
-    gateway = std::make_unique<kerf::server::http::Gateway>(*manager, kerf::server::http::web_assets());
+    gateway = std::make_unique<kerf::server::http::Gateway>(*manager, kerf::server::http::web_assets(), access,
+                                                             !options.tls_cert_file.empty());
     try {
       http = std::make_unique<kerf::server::http::Server>(
           options.http_listen,

@@ -7,6 +7,8 @@
 
 #include "kerf/io/run_record.h"
 #include "kerf/run/run_messages.h"
+#include "http/gateway_access.h"
+#include "http/gateway_answers.h"
 #include "http/time_series_json.h"
 #include "service/service_error.h"
 #include "kerf/json/json_text.h"
@@ -17,46 +19,6 @@ namespace kerf::server::http {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// kerf's one spelling of a message: the names of kerf-sim --json, every field (a dashboard reads
-// state QUEUED, cached false), counts as numbers, a result as an object.
-std::string to_json(const google::protobuf::Message& message) { return message_json_text(message); }
-
-int http_status(ErrorKind kind) {
-  switch (kind) {
-    case ErrorKind::kInvalidArgument: return 400;
-    case ErrorKind::kNotFound: return 404;
-    case ErrorKind::kFailedPrecondition: return 409;
-    case ErrorKind::kOverLimit:
-    case ErrorKind::kQueueFull: return 429;
-    case ErrorKind::kUnavailable: return 503;
-    case ErrorKind::kUnauthenticated: return 401;
-    case ErrorKind::kPermissionDenied: return 403;
-    case ErrorKind::kInternal: return 500;
-  }
-  return 500;
-}
-
-void send_json(Connection& connection, const Request& request, int status, const std::string& body) {
-  send_response(connection, request, status, "application/json", body + "\n");
-}
-
-void send_error(Connection& connection, const Request& request, int status, std::string_view message,
-                const Headers& extra = {}) {
-  send_response(connection, request, status, "application/json", error_json(message), extra);
-}
-
-// Runs `body`; a ServiceError (or anything else) it throws becomes the error answer.
-template <class Body>
-void guarded(Connection& connection, const Request& request, Body&& body) {
-  try {
-    body();
-  } catch (const ServiceError& e) {
-    send_error(connection, request, http_status(e.kind()), bounded_message(e.what()));
-  } catch (const std::exception& e) {
-    send_error(connection, request, 500, bounded_message(e.what()));
-  }
-}
 
 // A whole number in [low, high] from a query parameter, or kInvalidArgument naming it.
 long long whole_number(const std::string& name, const std::string& text, long long low, long long high) {
@@ -117,24 +79,68 @@ std::string sse(std::string_view event, std::string_view json) {
 
 }  // namespace
 
-void Gateway::handle(const Request& request, Connection& connection) {
-  if (request.method != "GET" && request.method != "HEAD") {
-    send_error(connection, request, 405, request.method + " is not served here: the gateway is read-only (GET, HEAD)",
-               {{"Allow", "GET, HEAD"}});
-    return;
+const Access Gateway::kOpen;
+
+namespace {
+
+void not_allowed(Connection& connection, const Request& request, std::string_view allow) {
+  send_error(connection, request, 405,
+             request.method + " is not served at " + echoed(request.path) + " (" + std::string(allow) + ")",
+             {{"Allow", std::string(allow)}});
+}
+
+bool is_read(const Request& request) { return request.method == "GET" || request.method == "HEAD"; }
+
+}  // namespace
+
+std::optional<Caller> Gateway::admit(const Request& request, Connection& connection, Permission permission) {
+  AccessDecision decision = decide_http(request, access_, sessions_, permission);
+  if (decision.refusal == Refusal::kNone) return std::move(decision.caller);
+  if (decision.refusal == Refusal::kForbidden) {
+    send_error(connection, request, 403, decision.message);
+  } else {
+    send_error(connection, request, 401, decision.message, {{"WWW-Authenticate", "Bearer"}});
   }
+  return std::nullopt;
+}
+
+void Gateway::handle(const Request& request, Connection& connection) {
   const std::string& path = request.path;
   if (path == "/healthz") {
+    if (!is_read(request)) return not_allowed(connection, request, "GET, HEAD");
     send_response(connection, request, 200, "text/plain; charset=utf-8", "ok\n");
+    return;
+  }
+  // A browser sends its cookies with a POST from any page; SameSite=Strict keeps them off
+  // another site's, and this refuses one whose Origin says it came from elsewhere.
+  if (!is_read(request) && !same_origin(request)) {
+    send_error(connection, request, 403, "a request from another site's page is refused");
+    return;
+  }
+  if (path == "/api/session" || path == "/api/session/") {
+    session(request, connection);
+    return;
+  }
+  if (path == "/api/scenes" || path == "/api/scenes/") {
+    if (!is_read(request)) return not_allowed(connection, request, "GET, HEAD");
+    if (admit(request, connection, Permission::kRead)) scene_names(request, connection);
     return;
   }
   const std::string_view api = "/api/jobs";
   if (path == api || path == "/api/jobs/") {
-    list(request, connection);
+    if (request.method == "POST") {
+      if (const std::optional<Caller> caller = admit(request, connection, Permission::kSubmit)) {
+        submit(request, connection, *caller);
+      }
+      return;
+    }
+    if (!is_read(request)) return not_allowed(connection, request, "GET, HEAD, POST");
+    if (admit(request, connection, Permission::kRead)) list(request, connection);
     return;
   }
   if (path == "/api/results" || path == "/api/results/") {
-    results(request, connection);
+    if (!is_read(request)) return not_allowed(connection, request, "GET, HEAD");
+    if (admit(request, connection, Permission::kRead)) results(request, connection);
     return;
   }
   if (path.rfind("/api/jobs/", 0) == 0) {
@@ -142,6 +148,16 @@ void Gateway::handle(const Request& request, Connection& connection) {
     const std::size_t slash = rest.find('/');
     const std::string job_id = rest.substr(0, slash);
     const std::string what = slash == std::string::npos ? "" : rest.substr(slash + 1);
+    if (what == "cancel") {
+      if (request.method != "POST") return not_allowed(connection, request, "POST");
+      if (const std::optional<Caller> caller = admit(request, connection, Permission::kSubmit)) {
+        guarded(connection, request,
+                [&] { send_json(connection, request, 200, to_json(manager_.cancel(job_id, *caller))); });
+      }
+      return;
+    }
+    if (!is_read(request)) return not_allowed(connection, request, "GET, HEAD");
+    if (!admit(request, connection, Permission::kRead)) return;
     if (what.empty()) {
       guarded(connection, request, [&] { send_json(connection, request, 200, to_json(manager_.get(job_id))); });
     } else if (what == "result") {
@@ -167,6 +183,7 @@ void Gateway::handle(const Request& request, Connection& connection) {
     }
     return;
   }
+  if (!is_read(request)) return not_allowed(connection, request, "GET, HEAD");
   const std::string_view file = path == "/" ? std::string_view("/index.html") : std::string_view(path);
   for (const Asset& asset : assets_) {
     if (asset.path == file) {

@@ -172,10 +172,10 @@ std::optional<Job> JobManager::cancel(const std::string& job_id, const Caller& c
   return cancel(job_id, std::move(answer));
 }
 
-Job JobManager::cancel(const std::string& job_id) {
+Job JobManager::cancel(const std::string& job_id, const Caller& caller) {
   std::promise<Job> answered;
   std::future<Job> later = answered.get_future();
-  if (std::optional<Job> now = cancel(job_id, [&answered](const Job& job) { answered.set_value(job); })) {
+  if (std::optional<Job> now = cancel(job_id, caller, [&answered](const Job& job) { answered.set_value(job); })) {
     return *now;
   }
   return later.get();

@@ -76,7 +76,7 @@ class JobManager {
   // The same for `caller`: kPermissionDenied, naming the owner, for another token's job.
   std::optional<kerf::v1::Job> cancel(const std::string& job_id, const Caller& caller, CancelAnswer answer);
   // The same, waiting for a running job's answer.
-  kerf::v1::Job cancel(const std::string& job_id);
+  kerf::v1::Job cancel(const std::string& job_id, const Caller& caller = {});
   kerf::v1::ResultResponse result(const std::string& job_id);
   // A page of the result database (Store::query, pages of limits.max_query_rows at most).
   kerf::v1::QueryResultsResponse query(const kerf::v1::QueryResultsRequest& request);

@@ -125,6 +125,8 @@ else()
 endif()
 # The server's store (server/store): SHA-256, the result-cache key, the SQLite queue and results.
 # The test opens the database itself too (a second connection), hence SQLite here.
+kerf_unit_test(test_access access/access_test.cpp)
+target_link_libraries(test_access PRIVATE kerf_access)
 kerf_unit_test(test_store store/sha256_test.cpp store/cache_key_test.cpp store/store_test.cpp)
 find_package(SQLite3 REQUIRED)
 target_link_libraries(test_store PRIVATE kerf_store SQLite::SQLite3)
