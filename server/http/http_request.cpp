@@ -140,11 +140,71 @@ ParseResult parse_request(std::string_view buffer, std::size_t max_head_bytes) {
     if (colon == std::string_view::npos || colon == 0) return bad("a header line has no name");
     const std::string_view name = lines[k].substr(0, colon);
     if (name.find_first_of(" \t") != std::string_view::npos) return bad("a header name holds white space");
-    r.request.headers[lower(name)] = std::string(trim(lines[k].substr(colon + 1)));
+    const std::string key = lower(name);
+    const std::string_view value = trim(lines[k].substr(colon + 1));
+    auto [at, inserted] = r.request.headers.try_emplace(key, value);
+    if (inserted) continue;
+    if (key == "content-length") {
+      at->second.append(", ").append(value);  // a list, as RFC 9110 section 5.3 combines them
+    } else {
+      at->second.assign(value);
+    }
   }
   r.status = ParseStatus::kComplete;
   r.head_bytes = end + terminator;
   return r;
+}
+
+BodySize body_size(const Request& request, std::size_t max_body_bytes) {
+  BodySize size;
+  const auto refuse = [&size](int status, std::string why) {
+    size.status = status;
+    size.error = std::move(why);
+    return size;
+  };
+  if (request.headers.contains("transfer-encoding")) {
+    return refuse(501, "Transfer-Encoding is not supported: send the body with a Content-Length");
+  }
+  const auto found = request.headers.find("content-length");
+  if (found == request.headers.end()) {
+    if (request.method == "POST" || request.method == "PUT" || request.method == "PATCH") {
+      std::string why = "a ";
+      why.append(request.method).append(" needs a Content-Length");
+      return refuse(411, std::move(why));
+    }
+    return size;
+  }
+  // "5" or, from repeated headers or a list, "5, 5": every item digits, and all the same.
+  std::string_view items = found->second;
+  std::string_view first;
+  while (true) {
+    const std::size_t comma = items.find(',');
+    const std::string_view item = trim(items.substr(0, comma));
+    if (item.empty() || !std::all_of(item.begin(), item.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+      return refuse(400, "the Content-Length is not a number of bytes");
+    }
+    if (first.empty()) {
+      first = item;
+    } else if (item != first) {
+      return refuse(400, "two different Content-Length values");
+    }
+    if (comma == std::string_view::npos) break;
+    items.remove_prefix(comma + 1);
+  }
+  while (first.size() > 1 && first.front() == '0') first.remove_prefix(1);
+  // More than 18 digits is over any cap, and would overflow.
+  std::size_t bytes = 0;
+  const bool huge = first.size() > 18;
+  if (!huge) {
+    for (const char c : first) bytes = bytes * 10 + static_cast<std::size_t>(c - '0');
+  }
+  if (huge || bytes > max_body_bytes) {
+    std::string why = "the request body is over ";
+    why.append(std::to_string(max_body_bytes)).append(" bytes");
+    return refuse(413, std::move(why));
+  }
+  size.bytes = bytes;
+  return size;
 }
 
 }  // namespace kerf::server::http

@@ -81,5 +81,57 @@ TEST(HttpRequest, AHeadOverTheLimitIsTooLargeWhetherOrNotItHasEnded) {
   EXPECT_EQ(parse_request(endless, 1000).status, ParseStatus::kIncomplete);
 }
 
+// The head of `method` with the given header lines (each ending in CRLF), parsed.
+Request request_with(const std::string& method, const std::string& headers) {
+  std::string head = method;
+  head.append(" /api/x HTTP/1.1\r\n").append(headers).append("\r\n");
+  ParseResult r = parse_request(head);
+  EXPECT_EQ(r.status, ParseStatus::kComplete) << head << r.error;
+  return r.request;
+}
+
+TEST(HttpRequest, ABodyIsAsLongAsItsContentLengthWithinTheCap) {
+  EXPECT_EQ(body_size(request_with("POST", "Content-Length: 12\r\n"), 100).bytes, 12u);
+  EXPECT_EQ(body_size(request_with("POST", "Content-Length: 12\r\n"), 100).status, 0);
+  EXPECT_EQ(body_size(request_with("POST", "Content-Length: 0\r\n"), 100).bytes, 0u);
+  EXPECT_EQ(body_size(request_with("POST", "Content-Length: 100\r\n"), 100).status, 0);  // the cap itself
+  // The same value twice, as two headers or a list, is one length.
+  const Request twice = request_with("POST", "Content-Length: 7\r\ncontent-length: 7\r\n");
+  EXPECT_EQ(twice.headers.at("content-length"), "7, 7");
+  EXPECT_EQ(body_size(twice, 100).bytes, 7u);
+  EXPECT_EQ(body_size(request_with("POST", "Content-Length: 007, 7\r\n"), 100).status, 400);
+  // GET and HEAD without one have no body, and need none.
+  EXPECT_EQ(body_size(request_with("GET", ""), 100).status, 0);
+  EXPECT_EQ(body_size(request_with("GET", ""), 100).bytes, 0u);
+  EXPECT_EQ(body_size(request_with("HEAD", ""), 100).status, 0);
+}
+
+TEST(HttpRequest, ABodyWithoutAUsableLengthIsRefusedWithItsStatusAndWhy) {
+  const struct {
+    std::string method, headers;
+    int status;
+    std::string why;
+  } cases[] = {
+      {"POST", "", 411, "POST needs a Content-Length"},
+      {"PUT", "", 411, "PUT needs a Content-Length"},
+      {"POST", "Content-Length: 101\r\n", 413, "over 100 bytes"},
+      {"POST", "Content-Length: 99999999999999999999999\r\n", 413, "over 100 bytes"},
+      {"POST", "Transfer-Encoding: chunked\r\n", 501, "Transfer-Encoding is not supported"},
+      {"POST", "Content-Length: 5\r\nTransfer-Encoding: chunked\r\n", 501, "Transfer-Encoding"},
+      {"POST", "Content-Length: five\r\n", 400, "not a number"},
+      {"POST", "Content-Length: -5\r\n", 400, "not a number"},
+      {"POST", "Content-Length: 5 5\r\n", 400, "not a number"},
+      {"POST", "Content-Length:\r\n", 400, "not a number"},
+      {"POST", "Content-Length: 5,\r\n", 400, "not a number"},
+      {"POST", "Content-Length: 5\r\nContent-Length: 6\r\n", 400, "two different"},
+      {"GET", "Content-Length: 5, 6\r\n", 400, "two different"},
+  };
+  for (const auto& c : cases) {
+    const BodySize size = body_size(request_with(c.method, c.headers), 100);
+    EXPECT_EQ(size.status, c.status) << c.method << " " << c.headers;
+    EXPECT_NE(size.error.find(c.why), std::string::npos) << c.headers << ": " << size.error;
+  }
+}
+
 }  // namespace
 }  // namespace kerf::server::http
