@@ -39,10 +39,13 @@ add_custom_command(
   DEPENDS ${kerf_web_paths} ${CMAKE_CURRENT_SOURCE_DIR}/http/embed_web_assets.cmake
   COMMENT "Embedding the web dashboard (clients/web)"
   VERBATIM)
-add_library(kerf_http STATIC http/http_request.cpp http/http_server.cpp http/gateway.cpp http/time_series_json.cpp
-  ${kerf_web_cpp})
+# TLS is OpenSSL's libssl (the store links its libcrypto), kept PRIVATE: transport.h and
+# tls_context.h only forward-declare its types.
+find_package(OpenSSL REQUIRED COMPONENTS SSL)
+add_library(kerf_http STATIC http/http_request.cpp http/http_server.cpp http/transport.cpp http/tls_context.cpp
+  http/gateway.cpp http/time_series_json.cpp ${kerf_web_cpp})
 target_include_directories(kerf_http PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(kerf_http PUBLIC kerf_service PRIVATE kerf_options nlohmann_json::nlohmann_json)
+target_link_libraries(kerf_http PUBLIC kerf_service PRIVATE kerf_options nlohmann_json::nlohmann_json OpenSSL::SSL)
 
 add_executable(kerf-server main.cpp server_options.cpp)
 target_link_libraries(kerf-server PRIVATE kerf_service kerf_http gRPC::grpc++_reflection kerf_options CLI11::CLI11)
