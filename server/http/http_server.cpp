@@ -1,28 +1,32 @@
 #include "http/http_server.h"
 
+#include <arpa/inet.h>
 #include <netdb.h>
+#include <netinet/in.h>
 #include <poll.h>
+#include <pthread.h>
 #include <sys/socket.h>
-#include <sys/time.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <chrono>
+#include <csignal>
 #include <cstring>
 #include <stdexcept>
 
+#include "http/tls_context.h"
 #include "kerf/json/json_text.h"
 
 namespace kerf::server::http {
 
 namespace {
 
-void set_timeout(int fd, int option, int ms) {
-  timeval tv{};
-  tv.tv_sec = ms / 1000;
-  tv.tv_usec = (ms % 1000) * 1000;
-  setsockopt(fd, SOL_SOCKET, option, &tv, sizeof tv);
-}
+// A refusal over TLS needs a handshake before it can say 503: on a thread of its own, at most
+// this many at once and for at most this long each; past them a connection is closed unanswered.
+constexpr int kMaxTlsRefusals = 8;
+constexpr auto kTlsRefusalDeadline = std::chrono::seconds(2);
 
 [[noreturn]] void cannot_listen(const std::string& address, const std::string& why) {
   throw std::runtime_error("--http " + address + ": " + why);
@@ -67,24 +71,70 @@ int listen_on(const std::string& address, int& port) {
 }
 
 // A short answer for a request that never reaches the handler.
-void refuse(Connection& connection, int status, std::string_view why) {
+void refuse(Transport& transport, int status, std::string_view why) {
   const std::string body = error_json(why);
-  connection.write(response_head(status, "application/json", static_cast<long long>(body.size())) + body);
+  transport.write(response_head(status, "application/json", static_cast<long long>(body.size())) + body);
+}
+
+// The client's address as text, for the per-client cap and the handler's logs: "127.0.0.1",
+// "[::1]"; an IPv4 client of a dual-stack socket as its IPv4 address, so that it counts once.
+std::string address_text(const sockaddr_storage& address) {
+  char text[INET6_ADDRSTRLEN] = "";
+  if (address.ss_family == AF_INET) {
+    inet_ntop(AF_INET, &reinterpret_cast<const sockaddr_in*>(&address)->sin_addr, text, sizeof text);
+    return text;
+  }
+  if (address.ss_family != AF_INET6) return "unknown";
+  const in6_addr& v6 = reinterpret_cast<const sockaddr_in6*>(&address)->sin6_addr;
+  if (IN6_IS_ADDR_V4MAPPED(&v6)) {
+    inet_ntop(AF_INET, &v6.s6_addr[12], text, sizeof text);
+    return text;
+  }
+  inet_ntop(AF_INET6, &v6, text, sizeof text);
+  std::string bracketed = "[";
+  bracketed.append(text).append("]");
+  return bracketed;
+}
+
+// "10 s", or "1500 ms" when it is not whole seconds.
+std::string duration_text(int ms) {
+  std::string text = std::to_string(ms % 1000 == 0 ? ms / 1000 : ms);
+  text.append(ms % 1000 == 0 ? " s" : " ms");
+  return text;
+}
+
+bool wants_continue(const Request& request) {
+  const auto expect = request.headers.find("expect");
+  if (expect == request.headers.end()) return false;
+  std::string value = expect->second;
+  for (char& c : value) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return value == "100-continue";
+}
+
+// A client that closes early makes a write fail with EPIPE; OpenSSL writes with write(2),
+// which would also raise SIGPIPE and end the process. Blocked in the connection's thread, the
+// signal stays pending there, harmless, and goes with the thread.
+void block_sigpipe() {
+  sigset_t pipe;
+  sigemptyset(&pipe);
+  sigaddset(&pipe, SIGPIPE);
+  pthread_sigmask(SIG_BLOCK, &pipe, nullptr);
 }
 
 }  // namespace
 
-bool Connection::write(std::string_view bytes) {
-  while (!broken_ && !bytes.empty()) {
-    const ssize_t sent = send(fd_, bytes.data(), bytes.size(), MSG_NOSIGNAL);
-    if (sent < 0 && errno == EINTR) continue;
-    if (sent <= 0) {
-      broken_ = true;  // gone (EPIPE, ECONNRESET) or stalled past the send timeout (EAGAIN)
-      break;
-    }
-    bytes.remove_prefix(static_cast<std::size_t>(sent));
-  }
-  return !broken_;
+Connection::~Connection() {
+  if (streaming_) streams_.open.fetch_sub(1);
+}
+
+bool Connection::begin_stream() {
+  if (streaming_) return true;
+  int open = streams_.open.load();
+  do {
+    if (open >= streams_.max) return false;
+  } while (!streams_.open.compare_exchange_weak(open, open + 1));
+  streaming_ = true;
+  return true;
 }
 
 std::string error_json(std::string_view message) {
@@ -95,13 +145,18 @@ std::string_view reason_phrase(int status) {
   switch (status) {
     case 200: return "OK";
     case 400: return "Bad Request";
+    case 401: return "Unauthorized";
+    case 403: return "Forbidden";
     case 404: return "Not Found";
     case 405: return "Method Not Allowed";
     case 408: return "Request Timeout";
     case 409: return "Conflict";
+    case 411: return "Length Required";
+    case 413: return "Payload Too Large";
     case 429: return "Too Many Requests";
     case 431: return "Request Header Fields Too Large";
     case 500: return "Internal Server Error";
+    case 501: return "Not Implemented";
     case 503: return "Service Unavailable";
     default: return "Unknown";
   }
@@ -127,7 +182,16 @@ bool send_response(Connection& connection, const Request& request, int status, s
 }
 
 Server::Server(const std::string& address, Handler handler, Options options)
-    : handler_(std::move(handler)), options_(options) {
+    : handler_(std::move(handler)), options_(std::move(options)) {
+  // One connection is always left for a page load, however many streams are open.
+  streams_.max = std::max(0, std::min(options_.max_streams, options_.max_connections - 1));
+  if (options_.tls_cert_file.empty() != options_.tls_key_file.empty()) {
+    throw std::runtime_error("TLS needs both a certificate file and its key file");
+  }
+  // Before listening, so that a bad file leaves no socket open.
+  if (!options_.tls_cert_file.empty()) {
+    tls_ = std::make_unique<TlsContext>(options_.tls_cert_file, options_.tls_key_file);
+  }
   listen_fd_ = listen_on(address, port_);
 }
 
@@ -141,24 +205,35 @@ void Server::stop() {
   close(listen_fd_);  // a stopped server refuses connections rather than leave them waiting
   listen_fd_ = -1;
   std::lock_guard lock(mutex_);
-  // A thread blocked reading or writing returns at once; a stream sees stopping() and ends.
+  // A thread waiting to read or write wakes at once and fails; a stream sees stopping() and ends.
   for (const auto& connection : connections_) shutdown(connection->fd, SHUT_RDWR);
   for (const auto& connection : connections_) {
     connection->thread.join();
     close(connection->fd);
   }
   connections_.clear();
+  serving_ = refusing_ = 0;
+  per_client_.clear();
 }
 
 void Server::reap_finished_locked() {
   for (auto it = connections_.begin(); it != connections_.end();) {
-    if ((*it)->done.load()) {
-      (*it)->thread.join();
-      close((*it)->fd);  // closed only here, after the join: stop() never shuts down a reused fd
-      it = connections_.erase(it);
-    } else {
+    ConnectionThread& connection = **it;
+    if (!connection.done.load()) {
       ++it;
+      continue;
     }
+    connection.thread.join();
+    close(connection.fd);  // closed only here, after the join: stop() never shuts down a reused fd
+    if (connection.peer.empty()) {
+      --refusing_;
+    } else {
+      --serving_;
+      if (const auto count = per_client_.find(connection.peer); count != per_client_.end() && --count->second <= 0) {
+        per_client_.erase(count);
+      }
+    }
+    it = connections_.erase(it);
   }
 }
 
@@ -170,7 +245,11 @@ void Server::accept_loop() {
       reap_finished_locked();
       continue;
     }
-    const int fd = accept4(listen_fd_, nullptr, nullptr, SOCK_CLOEXEC);
+    sockaddr_storage peer_address{};
+    socklen_t length = sizeof peer_address;
+    // Non-blocking: every wait is a poll against the connection's deadline (transport.h).
+    const int fd = accept4(listen_fd_, reinterpret_cast<sockaddr*>(&peer_address), &length,
+                           SOCK_CLOEXEC | SOCK_NONBLOCK);
     if (fd < 0) {
       // Out of descriptors (EMFILE) leaves the connection waiting and poll ready at once: pause
       // rather than spin until one is freed.
@@ -179,51 +258,133 @@ void Server::accept_loop() {
       }
       continue;
     }
-    set_timeout(fd, SO_RCVTIMEO, options_.read_timeout_ms);
-    set_timeout(fd, SO_SNDTIMEO, options_.send_timeout_ms);
+    const Clock::time_point accepted = Clock::now();
+    std::string peer = address_text(peer_address);
     std::lock_guard lock(mutex_);
     reap_finished_locked();
-    if (static_cast<int>(connections_.size()) >= options_.max_connections) {
-      Connection busy(fd, stopping_);
-      refuse(busy, 503, "too many connections: try again shortly");
-      close(fd);
+    if (serving_ >= options_.max_connections) {
+      refuse_connection_locked(fd, "too many connections: try again shortly");
       continue;
     }
-    auto connection = std::make_unique<ConnectionThread>();
-    connection->fd = fd;
-    ConnectionThread* raw = connection.get();
-    connection->thread = std::thread([this, raw] {
-      serve(raw->fd);
-      shutdown(raw->fd, SHUT_WR);
-      raw->done = true;
-    });
-    connections_.push_back(std::move(connection));
+    if (const auto count = per_client_.find(peer);
+        count != per_client_.end() && count->second >= options_.max_connections_per_client) {
+      std::string why = "too many connections from ";
+      why.append(peer).append(": at most ").append(std::to_string(options_.max_connections_per_client));
+      why.append(" at once");
+      refuse_connection_locked(fd, why);
+      continue;
+    }
+    start_connection_locked(fd, std::move(peer), accepted);
   }
 }
 
-void Server::serve(int fd) {
-  Connection connection(fd, stopping_);
+void Server::start_connection_locked(int fd, std::string peer, Clock::time_point accepted) {
+  ++serving_;
+  ++per_client_[peer];
+  auto connection = std::make_unique<ConnectionThread>();
+  connection->fd = fd;
+  connection->peer = std::move(peer);
+  ConnectionThread* raw = connection.get();
+  const Clock::time_point deadline = accepted + std::chrono::milliseconds(options_.head_deadline_ms);
+  connection->thread = std::thread([this, raw, deadline] {
+    serve(raw->fd, raw->peer, deadline);
+    shutdown(raw->fd, SHUT_WR);
+    raw->done = true;
+  });
+  connections_.push_back(std::move(connection));
+}
+
+void Server::refuse_connection_locked(int fd, std::string_view why) {
+  if (!tls_) {
+    // Plain: said at once by this thread. A fresh socket has room for these few bytes; if not,
+    // the write gives up at once rather than hold up the accepting.
+    Transport transport(fd, nullptr, 0);
+    refuse(transport, 503, why);
+    close(fd);
+    return;
+  }
+  if (refusing_ >= kMaxTlsRefusals) {
+    close(fd);
+    return;
+  }
+  ++refusing_;
+  auto connection = std::make_unique<ConnectionThread>();
+  connection->fd = fd;
+  ConnectionThread* raw = connection.get();
+  connection->thread = std::thread([this, raw, why = std::string(why)] {
+    block_sigpipe();
+    Transport transport(raw->fd, tls_->get(), options_.send_timeout_ms);
+    if (transport.handshake(Clock::now() + kTlsRefusalDeadline)) {
+      refuse(transport, 503, why);
+      transport.finish();
+    }
+    shutdown(raw->fd, SHUT_WR);
+    raw->done = true;
+  });
+  connections_.push_back(std::move(connection));
+}
+
+void Server::serve(int fd, const std::string& peer, Clock::time_point deadline) {
+  block_sigpipe();
+  Transport transport(fd, tls_ ? tls_->get() : nullptr, options_.send_timeout_ms);
+  // A client that does not speak TLS, or does not trust the certificate, just goes: there is
+  // nothing to say to it that it could read.
+  if (!transport.handshake(deadline)) return;
+  answer(transport, peer, deadline);
+  transport.finish();
+}
+
+void Server::answer(Transport& transport, const std::string& peer, Clock::time_point deadline) {
   std::string buffer;
   char chunk[4096];
-  for (;;) {
-    const ParseResult parsed = parse_request(buffer, options_.max_head_bytes);
+  ParseResult parsed;
+  for (bool complete = false; !complete;) {
+    parsed = parse_request(buffer, options_.max_head_bytes);
     switch (parsed.status) {
-      case ParseStatus::kComplete: handler_(parsed.request, connection); return;
-      case ParseStatus::kBad: refuse(connection, 400, "malformed request: " + parsed.error); return;
+      case ParseStatus::kComplete: complete = true; continue;
+      case ParseStatus::kBad: refuse(transport, 400, "malformed request: " + parsed.error); return;
       case ParseStatus::kTooLarge:
-        refuse(connection, 431, "the request head is over " + std::to_string(options_.max_head_bytes) + " bytes");
+        refuse(transport, 431, "the request head is over " + std::to_string(options_.max_head_bytes) + " bytes");
         return;
       case ParseStatus::kIncomplete: break;
     }
-    const ssize_t got = recv(fd, chunk, sizeof chunk, 0);
-    if (got < 0 && errno == EINTR) continue;
-    if (got < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {
-      if (!buffer.empty()) refuse(connection, 408, "the request head did not come in time");
-      return;
+    std::size_t got = 0;
+    switch (transport.read(chunk, sizeof chunk, got, deadline)) {
+      case Transport::Read::kData: buffer.append(chunk, got); break;
+      case Transport::Read::kTimedOut:
+        // A client that connected and said nothing is not worth an answer.
+        if (!buffer.empty()) {
+          refuse(transport, 408, "the request head did not all come within " + duration_text(options_.head_deadline_ms));
+        }
+        return;
+      case Transport::Read::kEnd: return;  // closed before a whole request, or stopping
     }
-    if (got <= 0) return;  // closed before a whole request, or stopping
-    buffer.append(chunk, static_cast<std::size_t>(got));
   }
+
+  Request& request = parsed.request;
+  const BodySize size = body_size(request, options_.max_body_bytes);
+  if (size.status != 0) {
+    refuse(transport, size.status, size.error);
+    return;
+  }
+  // What came after the head is the body's start; past the body, nothing is read.
+  request.body = buffer.substr(parsed.head_bytes, std::min(size.bytes, buffer.size() - parsed.head_bytes));
+  if (request.body.size() < size.bytes && wants_continue(request)) {
+    transport.write("HTTP/1.1 100 Continue\r\n\r\n");
+  }
+  while (request.body.size() < size.bytes) {
+    std::size_t got = 0;
+    switch (transport.read(chunk, std::min(sizeof chunk, size.bytes - request.body.size()), got, deadline)) {
+      case Transport::Read::kData: request.body.append(chunk, got); break;
+      case Transport::Read::kTimedOut:
+        refuse(transport, 408, "the request body did not all come within " + duration_text(options_.head_deadline_ms));
+        return;
+      case Transport::Read::kEnd: return;
+    }
+  }
+  request.peer = peer;
+  Connection connection(transport, stopping_, streams_);
+  handler_(request, connection);
 }
 
 }  // namespace kerf::server::http
