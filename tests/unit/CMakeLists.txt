@@ -141,9 +141,12 @@ kerf_unit_test(test_service service/job_feed_test.cpp service/job_journal_test.c
   service/random_id_test.cpp service/record_archive_test.cpp service/worker_lease_test.cpp)
 target_link_libraries(test_service PRIVATE kerf_service)
 target_compile_definitions(test_service PRIVATE KERF_SCENES_DIR="${PROJECT_SOURCE_DIR}/engine/scenes")
-# The HTTP gateway's parser and server, over loopback sockets.
-kerf_unit_test(test_http http/http_request_test.cpp http/http_server_test.cpp http/time_series_json_test.cpp)
-target_link_libraries(test_http PRIVATE kerf_http)
+# The HTTP gateway's parser and server, over loopback sockets; the TLS tests make their
+# certificates and connect with OpenSSL.
+find_package(OpenSSL REQUIRED COMPONENTS SSL)
+kerf_unit_test(test_http http/http_request_test.cpp http/http_server_test.cpp http/http_server_tls_test.cpp
+  http/time_series_json_test.cpp)
+target_link_libraries(test_http PRIVATE kerf_http OpenSSL::SSL)
 # The kerf CLI's pure parts (clients/cpp): options, values, JSON, CSV, tables, exit codes,
 # progress lines, scene files, downloads. No server is needed.
 kerf_unit_test(test_client
