@@ -1,5 +1,8 @@
 # kerf-server: the gRPC job service, its SQLite queue and result store, the worker pool.
 find_package(gRPC CONFIG REQUIRED)  # imported targets are per directory
+# OpenSSL: libcrypto for the token digests (access/), libssl for the HTTP gateway's TLS; both
+# PRIVATE, no header of ours names their types.
+find_package(OpenSSL REQUIRED COMPONENTS Crypto SSL)
 add_subdirectory(store)
 
 # Who may do what: the token file, the loopback rule for a server without one, the log of
@@ -56,11 +59,11 @@ add_custom_command(
   DEPENDS ${kerf_web_paths} ${CMAKE_CURRENT_SOURCE_DIR}/http/embed_web_assets.cmake
   COMMENT "Embedding the web dashboard (clients/web)"
   VERBATIM)
-add_library(kerf_http STATIC http/http_request.cpp http/http_server.cpp http/gateway.cpp http/gateway_access.cpp
-  http/gateway_writes.cpp http/sessions.cpp http/time_series_json.cpp
+add_library(kerf_http STATIC http/http_request.cpp http/http_server.cpp http/transport.cpp http/tls_context.cpp
+  http/gateway.cpp http/gateway_access.cpp http/gateway_writes.cpp http/sessions.cpp http/time_series_json.cpp
   ${kerf_web_cpp})
 target_include_directories(kerf_http PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(kerf_http PUBLIC kerf_service PRIVATE kerf_options nlohmann_json::nlohmann_json)
+target_link_libraries(kerf_http PUBLIC kerf_service PRIVATE kerf_options nlohmann_json::nlohmann_json OpenSSL::SSL)
 
 add_executable(kerf-server main.cpp server_options.cpp server_security.cpp)
 target_link_libraries(kerf-server PRIVATE kerf_service kerf_http gRPC::grpc++_reflection kerf_options CLI11::CLI11)
