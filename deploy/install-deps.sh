@@ -18,7 +18,8 @@ packages=(
   libgrpc++-dev       # kerf-server and the kerf CLI (gRPC 1.51, C++)
   protobuf-compiler-grpc  # grpc_cpp_plugin and grpc_python_plugin, run by the build
   libsqlite3-dev      # the job queue and result store (server/store)
-  libssl-dev          # the result-cache key's SHA-256 (OpenSSL libcrypto, server/store)
+  libssl-dev          # SHA-256 of cache keys and tokens (libcrypto), the HTTP gateway's TLS (libssl)
+  openssl             # the security tests make their CA and server certificate with it
   libcli11-dev        # the command lines of kerf-server, kerf-worker and kerf-sim (CLI11)
   nlohmann-json3-dev  # every JSON kerf writes (results, the gateway, the CLI), but the canonical scene text
   python3-grpcio      # the Python client

@@ -51,7 +51,10 @@ set(kerf_python_generated
     ${KERF_PYTHON_OUT}/kerf/v1/scene_pb2.py
     ${KERF_PYTHON_OUT}/kerf/v1/run_pb2.py
     ${KERF_PYTHON_OUT}/kerf/v1/service_pb2.py
-    ${KERF_PYTHON_OUT}/kerf/v1/service_pb2_grpc.py)
+    ${KERF_PYTHON_OUT}/kerf/v1/service_pb2_grpc.py
+    # The workers' protocol too: the security tests forge leases and uploads with it.
+    ${KERF_PYTHON_OUT}/kerf/v1/worker_pb2.py
+    ${KERF_PYTHON_OUT}/kerf/v1/worker_pb2_grpc.py)
 find_program(KERF_GRPC_PYTHON_PLUGIN grpc_python_plugin REQUIRED)
 add_custom_command(
   OUTPUT ${kerf_python_generated}
@@ -60,8 +63,8 @@ add_custom_command(
           --python_out=${KERF_PYTHON_OUT}
           --grpc_python_out=${KERF_PYTHON_OUT}
           --plugin=protoc-gen-grpc_python=${KERF_GRPC_PYTHON_PLUGIN}
-          kerf/v1/parameter.proto kerf/v1/scene.proto kerf/v1/run.proto kerf/v1/service.proto
-  DEPENDS kerf/v1/parameter.proto kerf/v1/scene.proto kerf/v1/run.proto kerf/v1/service.proto
+          kerf/v1/parameter.proto kerf/v1/scene.proto kerf/v1/run.proto kerf/v1/service.proto kerf/v1/worker.proto
+  DEPENDS kerf/v1/parameter.proto kerf/v1/scene.proto kerf/v1/run.proto kerf/v1/service.proto kerf/v1/worker.proto
   COMMENT "Generating the Python messages and gRPC stubs"
   VERBATIM)
 add_custom_target(kerf_python_proto ALL DEPENDS ${kerf_python_generated})

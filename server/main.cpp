@@ -155,9 +155,13 @@ int main(int argc, char** argv) {
     gateway = std::make_unique<kerf::server::http::Gateway>(*manager, kerf::server::http::web_assets(), access,
                                                              !options.tls_cert_file.empty());
     try {
+      kerf::server::http::Server::Options http_options;
+      http_options.tls_cert_file = options.tls_cert_file;
+      http_options.tls_key_file = options.tls_key_file;
       http = std::make_unique<kerf::server::http::Server>(
           options.http_listen,
-          [&gateway](const kerf::server::http::Request& r, kerf::server::http::Connection& c) { gateway->handle(r, c); });
+          [&gateway](const kerf::server::http::Request& r, kerf::server::http::Connection& c) { gateway->handle(r, c); },
+          http_options);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "kerf-server: %s\n", e.what());
       server->Shutdown();
@@ -170,7 +174,8 @@ int main(int argc, char** argv) {
   const std::string host = options.listen.substr(0, options.listen.rfind(':'));
   std::string dashboard;
   if (http) {
-    dashboard = ", dashboard http://" + options.http_listen.substr(0, options.http_listen.rfind(':')) + ":" +
+    dashboard = std::string(", dashboard ") + (http->tls() ? "https://" : "http://") +
+                options.http_listen.substr(0, options.http_listen.rfind(':')) + ":" +
                 std::to_string(http->port()) + "/";
   }
   std::string worker_port_text;

@@ -22,6 +22,12 @@ if(KERF_BUILD_TESTS)
   set_tests_properties(service.kerf_server PROPERTIES
     ENVIRONMENT "KERF_SERVER_BIN=$<TARGET_FILE:kerf-server>;KERF_CLI=$<TARGET_FILE:kerf>;KERF_SIM=$<TARGET_FILE:kerf-sim>;KERF_WORKER_BIN=$<TARGET_FILE:kerf-worker>;PYTHONPATH=${PROJECT_SOURCE_DIR}/clients/python;KERF_PROTO_PYTHON=${CMAKE_BINARY_DIR}/python"
     TIMEOUT 1200)
+  # Tokens, roles and TLS against a real server, as an attacker would try them.
+  add_test(NAME security.access
+           COMMAND ${KERF_PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/security)
+  set_tests_properties(security.access PROPERTIES
+    ENVIRONMENT "KERF_SERVER_BIN=$<TARGET_FILE:kerf-server>;KERF_CLI=$<TARGET_FILE:kerf>;KERF_SIM=$<TARGET_FILE:kerf-sim>;KERF_WORKER_BIN=$<TARGET_FILE:kerf-worker>;PYTHONPATH=${PROJECT_SOURCE_DIR}/clients/python;KERF_PROTO_PYTHON=${CMAKE_BINARY_DIR}/python"
+    TIMEOUT 900)
   # cmake --install and the systemd unit (deploy/kerf-server.service), from this build.
   add_test(NAME deploy.install
            COMMAND ${KERF_PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/deploy)

@@ -315,6 +315,13 @@ void Gateway::events(const Request& request, Connection& connection, const std::
     found = true;
   });
   if (!found) return;  // answered with the error
+  if (request.method != "HEAD" && !connection.begin_stream()) {
+    // Streams last as long as their jobs: capped apart, so that they never take every
+    // connection and a page load always gets through.
+    send_error(connection, request, 503, "too many event streams are open: try again shortly",
+               {{"Retry-After", "5"}});
+    return;
+  }
   if (!connection.write(response_head(200, "text/event-stream", -1))) return;
   if (request.method == "HEAD") return;
 

@@ -25,6 +25,7 @@ class Server:
         self.proc = None
         self.address = None
         self.http = None  # "HOST:PORT" of the dashboard, when started with --http
+        self.worker_address = None  # "HOST:PORT" of --worker-listen, when given
 
     def start(self):
         self.proc = subprocess.Popen(
@@ -36,8 +37,11 @@ class Server:
             self.proc.kill()
             raise AssertionError(f"kerf-server did not start: {line!r}\n{(self.work / 'server.log').read_text()}")
         self.address = line.split("listening on ")[1].split(",")[0]
-        if ", dashboard http://" in line:
-            self.http = line.split(", dashboard http://")[1].rstrip().rstrip("/")
+        for scheme in ("http", "https"):
+            if f", dashboard {scheme}://" in line:
+                self.http = line.split(f", dashboard {scheme}://")[1].rstrip().rstrip("/")
+        if ", workers on " in line:
+            self.worker_address = line.split(", workers on ")[1].split(",")[0]
         return self
 
     def alive(self):

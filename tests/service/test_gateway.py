@@ -268,7 +268,9 @@ def test_bad_requests_are_refused_and_the_server_keeps_serving(kerf, gateway):
     assert raw(gateway, b"\x16\x03\x01\x02\x00 TLS hello?\r\n\r\n").startswith(b"HTTP/1.1 400 ")
     assert raw(gateway, b"GET / HTTP/1.1\r\nX: " + b"a" * 20000 + b"\r\n\r\n").startswith(b"HTTP/1.1 431 ")
     posted = raw(gateway, b"POST /api/jobs HTTP/1.1\r\nContent-Length: 2\r\n\r\n{}")
-    assert posted.startswith(b"HTTP/1.1 405 ") and b"Allow: GET, HEAD\r\n" in posted and b"read-only" in posted
+    assert posted.startswith(b"HTTP/1.1 400 ") and b"names no scene" in posted
+    put = raw(gateway, b"PUT /api/results HTTP/1.1\r\nContent-Length: 2\r\n\r\n{}")
+    assert put.startswith(b"HTTP/1.1 405 ") and b"Allow: GET, HEAD\r\n" in put
     for path in ("/nothing", "/../../etc/passwd", "/api/jobs/x/y", "/api/jobsx"):
         code, _, body = get(gateway, path)
         assert code == 404, path

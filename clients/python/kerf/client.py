@@ -327,6 +327,8 @@ class Job:
         self.error = message.error
         self.model_version = message.model_version
         self.labels = dict(message.labels)
+        self.owner = message.owner  # the submitting token's name ("" on a server without tokens)
+        self.worker = message.worker
         self.progress = progress_event(message.progress) if message.HasField("progress") else None
 
     @property

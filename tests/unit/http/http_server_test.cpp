@@ -407,7 +407,16 @@ TEST(HttpServer, TheStreamCapAlwaysLeavesAConnectionForAPage) {
   streamer.wait_streaming(1);
   const std::string second = exchange(server.port(), "GET /events HTTP/1.1\r\n\r\n");
   EXPECT_EQ(status_line(second), "HTTP/1.1 503 Service Unavailable") << second;
-  EXPECT_EQ(body_of(exchange(server.port(), "GET /page HTTP/1.1\r\n\r\n")), "GET /page");
+  // The refused stream's connection is counted until its thread has ended, a moment after its
+  // answer was read: a page may have to ask again once, but it gets through while the stream
+  // still holds its connection.
+  std::string page;
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    page = exchange(server.port(), "GET /page HTTP/1.1\r\n\r\n");
+    if (page.find("too many connections") == std::string::npos) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  EXPECT_EQ(body_of(page), "GET /page");
   server.stop();
   close(first);
 }
