@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
+
+#include "kerf/util/format.h"
 
 namespace kerf {
 
@@ -171,15 +174,22 @@ std::vector<double> Gear5Integrator::internal_state() const {
   return state;
 }
 
+void Gear5Integrator::check_internal_state(std::span<const double> state) const {
+  sequence_.check_restore(kind(), state, StepSequence::kHeaderSize + kScalars + kDerivativeArrays * dofs_);
+  const double scaled_dt = state[StepSequence::kHeaderSize];
+  if (!(scaled_dt >= 0.0)) {
+    throw std::invalid_argument("checkpoint: integrator_state[" + std::to_string(StepSequence::kHeaderSize) +
+                                "] (gear5's saved dt) = " + format_number(scaled_dt) +
+                                " s is out of range; allowed [0, inf) (0: not yet scaled)");
+  }
+}
+
 void Gear5Integrator::restore_internal_state(std::span<const double> state) {
+  check_internal_state(state);
   sequence_.on_restore(kind(), state,
                        StepSequence::kHeaderSize + kScalars + kDerivativeArrays * dofs_);
   auto in = state.begin() + StepSequence::kHeaderSize;
-  const double scaled_dt = *in++;
-  if (!(scaled_dt == 0.0 || (std::isfinite(scaled_dt) && scaled_dt > 0.0))) {
-    throw std::invalid_argument("gear5.restore_internal_state: the saved dt is not 0 or > 0");
-  }
-  scaled_dt_ = scaled_dt;
+  scaled_dt_ = *in++;
   last_error_.max_position_correction = *in++;
   last_error_.max_velocity_correction = *in++;
   for (auto* r : {&r2_, &r3_, &r4_, &r5_}) {

@@ -58,6 +58,7 @@ class Gear5Integrator final : public Integrator {
   void restrict_to(DofRanges ranges) override { ranges_ = std::move(ranges); }
   // [header, dt the r_k are scaled with, last error, r2..., r3..., r4..., r5...].
   std::vector<double> internal_state() const override;
+  void check_internal_state(std::span<const double> state) const override;
   void restore_internal_state(std::span<const double> state) override;
 
  private:

@@ -54,6 +54,11 @@ class Integrator {
   // Everything beyond q and v that the next step depends on (Gear's higher derivatives,
   // Verlet's last acceleration), for checkpoints that resume bit-identically.
   virtual std::vector<double> internal_state() const = 0;
+  // Throws std::invalid_argument naming the entry when `state` is not one this integrator
+  // saved (its size, kind, degrees of freedom, a value that is not finite), and changes
+  // nothing: a checkpoint is checked whole before any of it is restored.
+  virtual void check_internal_state(std::span<const double> state) const = 0;
+  // check_internal_state, then the state restored.
   virtual void restore_internal_state(std::span<const double> state) = 0;
 
   // Who runs predict's and correct's loops: by default the caller, over each range whole. A

@@ -58,15 +58,32 @@ class StepSequence {
     out[0] = tag_of(kind);
     out[1] = static_cast<double>(dofs_);
   }
-  void on_restore(IntegratorKind kind, std::span<const double> state, size_t expected_size) {
-    if (state.size() != expected_size || state[0] != tag_of(kind) ||
-        state[1] != static_cast<double>(dofs_)) {
-      std::ostringstream s;
-      s << name_ << ".restore_internal_state: the state (" << state.size()
-        << " values) was not saved by a " << name_ << " integrator of " << dofs_
-        << " degrees of freedom (" << expected_size << " values)";
-      throw std::invalid_argument(s.str());
+  // A saved state's header and size, and that every value is finite (a state is finite while
+  // a run goes: the guard stops a run at the first value that is not); throws
+  // std::invalid_argument naming the entry, and changes nothing.
+  void check_restore(IntegratorKind kind, std::span<const double> state, size_t expected_size) const {
+    std::ostringstream s;
+    s.precision(17);
+    s << "checkpoint: integrator_state";
+    if (state.size() != expected_size) {
+      s << " has " << state.size() << " values; a " << name_ << " integrator of " << dofs_
+        << " degrees of freedom keeps " << expected_size;
+    } else if (state[0] != tag_of(kind)) {
+      s << "[0] = " << state[0] << " is not the tag of a " << name_ << " integrator (" << tag_of(kind) << ")";
+    } else if (state[1] != static_cast<double>(dofs_)) {
+      s << "[1] = " << state[1] << " degrees of freedom; this " << name_ << " integrator has " << dofs_;
+    } else {
+      for (size_t k = kHeaderSize; k < state.size(); ++k) {
+        if (std::isfinite(state[k])) continue;
+        s << "[" << k << "] = " << state[k] << " is not finite";
+        throw std::invalid_argument(s.str());
+      }
+      return;
     }
+    throw std::invalid_argument(s.str());
+  }
+  void on_restore(IntegratorKind kind, std::span<const double> state, size_t expected_size) {
+    check_restore(kind, state, expected_size);
     phase_ = Phase::kReady;
   }
 

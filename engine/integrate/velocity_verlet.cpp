@@ -94,6 +94,10 @@ std::vector<double> VelocityVerletIntegrator::internal_state() const {
   return state;
 }
 
+void VelocityVerletIntegrator::check_internal_state(std::span<const double> state) const {
+  sequence_.check_restore(kind(), state, StepSequence::kHeaderSize + kScalars + dofs_);
+}
+
 void VelocityVerletIntegrator::restore_internal_state(std::span<const double> state) {
   sequence_.on_restore(kind(), state, StepSequence::kHeaderSize + kScalars + dofs_);
   auto in = state.begin() + StepSequence::kHeaderSize;

@@ -36,6 +36,7 @@ class VelocityVerletIntegrator final : public Integrator {
   void restrict_to(DofRanges ranges) override { ranges_ = std::move(ranges); }
   // [header, last error, a_old...].
   std::vector<double> internal_state() const override;
+  void check_internal_state(std::span<const double> state) const override;
   void restore_internal_state(std::span<const double> state) override;
 
  private:
