@@ -38,6 +38,7 @@ add_library(kerf_engine STATIC
   world/step_threads.cpp
   world/time_step.cpp
   world/world.cpp
+  world/world_checkpoint.cpp
   world/world_contacts.cpp
   world/world_pairs.cpp
   physics/fracture/indentation.cpp
@@ -46,6 +47,7 @@ add_library(kerf_engine STATIC
   physics/fracture/fragment.cpp
   physics/fracture/surface_cut.cpp
   physics/fracture/fracture_module.cpp
+  physics/fracture/fracture_module_state.cpp
   scene/standard_normal.cpp
   scene/grit.cpp
   scene/size_sampler.cpp

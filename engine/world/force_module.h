@@ -4,6 +4,8 @@
 #pragma once
 
 #include <span>
+#include <stdexcept>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -47,7 +49,17 @@ class StepObserver {
   virtual void after_step(World& world) = 0;
   // What it remembers between steps, as numbers, for checkpoints (none by default).
   virtual std::vector<double> save_state() const { return {}; }
-  virtual void restore_state(std::span<const double> /*state*/) {}
+  // Throws std::invalid_argument naming the entry when `state` is not one this observer could
+  // have saved in a world like `world` (built from the same scene), and changes nothing: a
+  // checkpoint may come from anywhere, and is checked whole before any of it is restored.
+  virtual void check_state(std::span<const double> state, const World& /*world*/) const {
+    if (!state.empty()) {
+      throw std::invalid_argument("checkpoint: the state of observer '" + std::string(name()) + "' has " +
+                                  std::to_string(state.size()) + " values; it keeps none");
+    }
+  }
+  // check_state, then the state restored.
+  virtual void restore_state(std::span<const double> state, const World& world) { check_state(state, world); }
 };
 
 }  // namespace kerf

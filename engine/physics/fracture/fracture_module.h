@@ -62,8 +62,11 @@ class FractureModule : public StepObserver {
 
   std::string_view name() const override { return "fracture"; }
   void after_step(World& world) override;
+  // The state as numbers (fracture_module_state.cpp): the log, the episodes and the grains'
+  // memories, each checked against the world on restore.
   std::vector<double> save_state() const override;
-  void restore_state(std::span<const double> state) override;
+  void check_state(std::span<const double> state, const World& world) const override;
+  void restore_state(std::span<const double> state, const World& world) override;
 
   const std::vector<RemovalEvent>& events() const { return events_; }
   double removed_area() const { return removed_area_; }
@@ -78,6 +81,15 @@ class FractureModule : public StepObserver {
     Vec2 peak_normal;
     int64_t seen_at = 0;  // the step it was last in contact
   };
+  // A saved state read back and checked, not yet in place.
+  struct SavedState {
+    double removed_area = 0.0;
+    double peak_normal_force = 0.0;
+    std::vector<RemovalEvent> events;
+    std::map<std::pair<int, int>, Episode> episodes;
+    std::vector<std::pair<size_t, GrainEventRule::Memory>> grain_memories;
+  };
+  SavedState read_state(std::span<const double> state, const World& world) const;
   struct Pending {
     int grain;
     double force;
