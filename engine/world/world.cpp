@@ -9,18 +9,13 @@
 
 #include "world/broad_phase.h"
 #include "world/load_control.h"
+#include "world/world_modules.h"
 #include "world/step_threads.h"
 #include "world/time_step.h"
 #include "util/fnv1a.h"
 #include "kerf/util/format.h"
 
 namespace kerf {
-
-struct World::Modules {
-  std::unique_ptr<LoadControl> load_control;  // only when a body is load-controlled
-  std::vector<std::unique_ptr<ForceModule>> physics;  // what the scene asked for
-  std::vector<std::unique_ptr<StepObserver>> observers;
-};
 
 namespace {
 
@@ -322,55 +317,6 @@ void World::step() {
       clock.mark(profile_.observers[k].second);
     }
   }
-}
-
-WorldCheckpoint World::checkpoint() const {
-  WorldCheckpoint c;
-  c.time = time_;
-  c.steps = steps_;
-  c.q = q_;
-  c.v = v_;
-  c.a = a_;
-  c.integrator_state = integrator_->internal_state();
-  c.pairs = pairs_;
-  c.q_at_build = q_at_build_;
-  c.rebuilds = rebuilds_;
-  c.ledger = ledger_;
-  c.max_error = max_error_;
-  c.max_overlap_fraction = max_overlap_fraction_;
-  for (const BodySpec& b : specs_) {
-    c.fixed_shapes.push_back(b.shape);
-    c.active.push_back(b.active);
-  }
-  for (const auto& o : modules_->observers) c.observer_states.push_back(o->save_state());
-  return c;
-}
-
-void World::restore(const WorldCheckpoint& c) {
-  if (c.q.size() != q_.size() || c.fixed_shapes.size() != specs_.size() ||
-      c.observer_states.size() != modules_->observers.size()) {
-    throw std::invalid_argument("checkpoint: it was taken from a world of another scene");
-  }
-  for (int i = 0; i < n_; ++i) {
-    specs_[i].active = c.active[i];
-    if (specs_[i].kind == BodyKind::kFixed) reshape_fixed_body(i, c.fixed_shapes[i]);
-  }
-  time_ = c.time;
-  steps_ = c.steps;
-  q_ = c.q;
-  v_ = c.v;
-  a_ = c.a;
-  integrator_->restore_internal_state(c.integrator_state);
-  pairs_ = c.pairs;
-  note_pair_laws();
-  q_at_build_ = c.q_at_build;
-  rebuilds_ = c.rebuilds;
-  ledger_ = c.ledger;
-  max_error_ = c.max_error;
-  max_overlap_fraction_ = c.max_overlap_fraction;
-  for (size_t k = 0; k < modules_->observers.size(); ++k) modules_->observers[k]->restore_state(c.observer_states[k]);
-  // The turned shapes follow from the angles.
-  for (int i = 0; i < n_; ++i) turn_shape(i);
 }
 
 double World::profile_inside_forces() const {

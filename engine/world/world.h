@@ -189,6 +189,10 @@ class World {
 
   // A checkpoint of the state after the last step, and its restoration into a world built
   // from the same scene; the resumed run is bit-identical to the uninterrupted one (tested).
+  // A checkpoint may come from anywhere (another machine, a disk, a user): restore checks it
+  // whole against this world first (every size, index, flag and number), and throws
+  // std::invalid_argument naming the field, its value and what is allowed, leaving the world
+  // as it was (world_checkpoint.cpp).
   WorldCheckpoint checkpoint() const;
   void restore(const WorldCheckpoint& c);
 
@@ -199,6 +203,7 @@ class World {
  private:
   struct Modules;  // the optional parts of the step loop
   void require_fixed(int i, const char* what) const;
+  void check_checkpoint(const WorldCheckpoint& c) const;  // restore's checks; throws
   double profile_inside_forces() const;
 
   // What the parallel part of the contact evaluation settles of one pair: compactly, every
