@@ -110,6 +110,32 @@ void RemovalRateEstimator::add(double t_s, double surface_y_m) {
   capacity_ *= 2;
 }
 
+std::string RemovalRateEstimator::state_defect() const {
+  if (max_batches_ < kMinMaxBatches || max_batches_ > kMaxMaxBatches || max_batches_ % 2 != 0) {
+    return "max_batches = " + std::to_string(max_batches_) + " is not even and in [" + std::to_string(kMinMaxBatches) +
+           ", " + std::to_string(kMaxMaxBatches) + "]";
+  }
+  // add() merges as soon as every batch is full: fewer than max_batches are ever held.
+  if (full_ < 0 || full_ >= max_batches_) {
+    return "full_batches = " + std::to_string(full_) + " is out of range; allowed [0, " + std::to_string(max_batches_ - 1) + "]";
+  }
+  // The batch size starts at 2 and doubles; 2^52 samples a batch is beyond any run.
+  constexpr std::int64_t kLargestBatch = std::int64_t{1} << 52;
+  if (capacity_ < 2 || capacity_ > kLargestBatch || (capacity_ & (capacity_ - 1)) != 0) {
+    return "batch_size = " + std::to_string(capacity_) + " is not a power of 2 in [2, 2^52]";
+  }
+  const std::int64_t partial = current_.count();
+  if (partial < 0 || partial >= capacity_) {
+    return "the partial batch's " + std::to_string(partial) + " samples are out of range; allowed [0, " +
+           std::to_string(capacity_ - 1) + "]";
+  }
+  if (samples_ != full_ * capacity_ + partial) {
+    return "samples = " + std::to_string(samples_) + " differs from the " + std::to_string(full_) + " full batches of " +
+           std::to_string(capacity_) + " and the partial batch's " + std::to_string(partial);
+  }
+  return {};
+}
+
 RemovalRateEstimate RemovalRateEstimator::batch_means() const {
   RemovalRateEstimate e;
   const int k = full_;

@@ -51,6 +51,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <string>
 
 namespace kerf {
 
@@ -151,6 +152,11 @@ class RemovalRateEstimator {
   // sqrt(s^2 / Stt), s^2 = residual sum of squares / (n - 2): valid only for independent
   // residuals, which a staircase does not have. For comparison; do not report it as the error.
   RemovalRateEstimate ordinary_least_squares() const;
+
+  // Why this state could not have come from the constructor and add() (a count out of its
+  // range, batches that do not add up to the samples), or an empty string: for one read back
+  // from a checkpoint's bytes, before it is used to index its batches.
+  std::string state_defect() const;
 
  private:
   std::array<LeastSquaresSums, kMaxMaxBatches> batches_{};
