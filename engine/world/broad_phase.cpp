@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace kerf {
 
@@ -54,19 +55,31 @@ std::vector<std::pair<int, int>> find_candidate_pairs(std::span<const BroadBox> 
     xhi = std::max(xhi, boxes[i].cx);
   }
   if (!small.empty()) {
-    int ncx;
-    if (window.periodic()) {
-      xlo = window.x_lo;
-      ncx = std::max(1, static_cast<int>(std::floor(window.length / cell)));
-    } else {
-      ncx = std::max(1, static_cast<int>(std::floor((xhi - xlo) / cell)) + 1);
+    if (window.periodic()) xlo = window.x_lo;
+    // The grid's cells along x and y, in doubles: a span may be far beyond an int's cells.
+    const auto cells_x = [&](double size) {
+      return window.periodic() ? std::max(1.0, std::floor(window.length / size)) : std::floor((xhi - xlo) / size) + 1.0;
+    };
+    const auto cells_y = [&](double size) { return std::floor((yhi - ylo) / size) + 1.0; };
+    // At most this many cells: bodies far apart (one flung far away, or placed there by a
+    // checkpoint) make a coarser grid, not a giant one. Larger cells find the same pairs.
+    const double max_cells = 4.0 * static_cast<double>(small.size()) + 4096.0;
+    while (!(cells_x(cell) * cells_y(cell) <= max_cells) && cell < std::numeric_limits<double>::max() / 4.0) {
+      cell *= 2.0;
     }
-    const int ncy = std::max(1, static_cast<int>(std::floor((yhi - ylo) / cell)) + 1);
+    const bool fits = cells_x(cell) * cells_y(cell) <= max_cells;  // else one cell holds them all
+    const int ncx = fits ? static_cast<int>(cells_x(cell)) : 1;
+    const int ncy = fits ? static_cast<int>(cells_y(cell)) : 1;
     const double cell_x = window.periodic() ? window.length / ncx : cell;
+    // A cell index from a coordinate, clamped before the conversion (so never out of an int).
+    const auto index = [](double at, int cells) {
+      const double f = std::floor(at);
+      return !(f > 0.0) ? 0 : f >= cells - 1 ? cells - 1 : static_cast<int>(f);
+    };
     auto cell_of = [&](int i, int& cx, int& cy) {
       const double x = window.periodic() ? window.wrap(boxes[i].cx) : boxes[i].cx;
-      cx = std::clamp(static_cast<int>(std::floor((x - xlo) / cell_x)), 0, ncx - 1);
-      cy = std::clamp(static_cast<int>(std::floor((boxes[i].cy - ylo) / cell)), 0, ncy - 1);
+      cx = index((x - xlo) / cell_x, ncx);
+      cy = index((boxes[i].cy - ylo) / cell, ncy);
     };
     // Counting sort of the small bodies by cell.
     std::vector<int> start(static_cast<size_t>(ncx) * ncy + 1, 0);
