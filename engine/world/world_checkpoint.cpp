@@ -37,8 +37,10 @@ void check_non_negative(const std::string& field, double x) {
   if (!(std::isfinite(x) && x >= 0.0)) refuse(field + " = " + format_number(x) + " is out of range; allowed [0, inf)");
 }
 
+// Steps and rebuilds are counted on from the checkpoint's: far below 2^53, never near overflow.
 void check_count(const char* field, long long x) {
-  if (x < 0) refuse(std::string(field) + " = " + std::to_string(x) + " is out of range; allowed [0, inf)");
+  constexpr long long kLargest = 1ll << 53;
+  if (x < 0 || x > kLargest) refuse(std::string(field) + " = " + std::to_string(x) + " is out of range; allowed [0, 2^53]");
 }
 
 // A pair's constants: numbers >= 0, each finite but the reduced mass of two bodies that never

@@ -37,6 +37,7 @@ kerf_unit_test(test_integrate
 kerf_unit_test(test_world
   world/broad_phase_test.cpp
   world/checkpoint_test.cpp
+  world/checkpoint_bounds_test.cpp
   world/corner_impact_test.cpp
   world/dense_squares_test.cpp
   world/determinism_test.cpp
