@@ -108,6 +108,7 @@ target_link_libraries(kerf-scene-table PRIVATE kerf_spec kerf_engine_internals)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 add_library(kerf_io STATIC
   io/run_record.cpp
+  io/bounded_read.cpp
   io/durable_file.cpp
 )
 target_link_libraries(kerf_io PUBLIC kerf_engine PRIVATE HDF5::HDF5 kerf_engine_internals)

@@ -2,11 +2,14 @@
 
 #include <H5Cpp.h>
 
+#include <algorithm>
 #include <iterator>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <variant>
+
+#include "io/bounded_read.h"
 
 namespace kerf {
 namespace {
@@ -325,52 +328,56 @@ void RunRecorder::set_checkpoint(std::span<const std::uint8_t> bytes, double t) 
   });
 }
 
+namespace {
+
+// The scene: one string (checked to be one before it is read into one pointer). Its bytes are
+// a heap object of the file, which HDF5 reads only as far as the file goes.
+std::string read_scene(const record_io::Source& source, const H5::H5File& file) {
+  const H5::DataSet scene = file.openDataSet("scene");
+  const H5::DataSpace space = scene.getSpace();
+  if (space.getSimpleExtentNpoints() != 1 || scene.getTypeClass() != H5T_STRING) {
+    record_io::malformed(source, "scene is not one string");
+  }
+  const H5::StrType type = utf8_string_type();
+  char* text = nullptr;
+  scene.read(&text, type);
+  std::string out = text != nullptr ? text : "";
+  H5::DataSet::vlenReclaim(&text, type, space);
+  return out;
+}
+
+}  // namespace
+
 RecordedCheckpoint read_recorded_checkpoint(const std::string& path) {
   RecordedCheckpoint out;
   guarded(path, "read_recorded_checkpoint", [&] {
+    const record_io::Source source(path);
     H5::H5File file(path, H5F_ACC_RDONLY);
     if (!file.nameExists("scene") || !file.nameExists("checkpoint")) {
       throw std::runtime_error("run record '" + path + "' has no scene or no checkpoint to resume from");
     }
-    H5::DataSet scene = file.openDataSet("scene");
-    const H5::StrType type = utf8_string_type();
-    char* text = nullptr;
-    scene.read(&text, type);
-    out.scene = text != nullptr ? text : "";
-    H5::DataSet::vlenReclaim(&text, type, H5::DataSpace(H5S_SCALAR));
-    H5::DataSet checkpoint = file.openDataSet("checkpoint");
-    hsize_t size = 0;
-    checkpoint.getSpace().getSimpleExtentDims(&size);
-    out.bytes.resize(size);
-    if (size > 0) checkpoint.read(out.bytes.data(), H5::PredType::NATIVE_UINT8);
-    checkpoint.openAttribute("t").read(H5::PredType::NATIVE_DOUBLE, &out.t);
+    out.scene = read_scene(source, file);
+    const H5::DataSet checkpoint = file.openDataSet("checkpoint");
+    out.bytes = record_io::read_whole<std::uint8_t>(source, checkpoint, "checkpoint", H5::PredType::NATIVE_UINT8, 1);
+    record_io::read_scalar_attribute(source, checkpoint, "checkpoint", "t", H5::PredType::NATIVE_DOUBLE, &out.t);
   });
   return out;
 }
 
 namespace {
 
-template <class T>
-std::vector<T> read_whole(const H5::DataSet& dataset, const H5::DataType& type) {
-  const H5::DataSpace space = dataset.getSpace();
-  std::vector<T> out(static_cast<std::size_t>(space.getSimpleExtentNpoints()));
-  if (!out.empty()) dataset.read(out.data(), type);
-  return out;
-}
-
-std::runtime_error malformed(const std::string& path, const std::string& what) {
-  return std::runtime_error("run record '" + path + "': " + what);
-}
-
 // Rings from a snapshot's vertices [N, 2] and offsets [P + 1] (the layout above).
-std::vector<Ring> read_rings(const std::string& path, const H5::Group& group, const std::string& vertices_name,
+std::vector<Ring> read_rings(const record_io::Source& source, const H5::Group& group, const std::string& vertices_name,
                              const std::string& offsets_name) {
-  const std::vector<double> xy = read_whole<double>(group.openDataSet(vertices_name), float64_type());
-  const std::vector<std::int64_t> offsets = read_whole<std::int64_t>(group.openDataSet(offsets_name), int64_type());
+  const std::string at = group.getObjName() + "/";
+  const std::vector<double> xy =
+      record_io::read_whole<double>(source, group.openDataSet(vertices_name), at + vertices_name, float64_type(), 2, 2);
+  const std::vector<std::int64_t> offsets =
+      record_io::read_whole<std::int64_t>(source, group.openDataSet(offsets_name), at + offsets_name, int64_type(), 1);
   std::vector<Ring> rings;
   for (std::size_t p = 0; p + 1 < offsets.size(); ++p) {
-    if (offsets[p] < 0 || offsets[p + 1] < offsets[p] || 2 * static_cast<std::size_t>(offsets[p + 1]) > xy.size()) {
-      throw malformed(path, group.getObjName() + "/" + offsets_name + " does not fit its vertices");
+    if (offsets[p] < 0 || offsets[p + 1] < offsets[p] || static_cast<std::uint64_t>(offsets[p + 1]) > xy.size() / 2) {
+      record_io::malformed(source, at + offsets_name + " does not fit its vertices");
     }
     Ring& ring = rings.emplace_back();
     for (std::int64_t v = offsets[p]; v < offsets[p + 1]; ++v) ring.push_back({xy[2 * v], xy[2 * v + 1]});
@@ -379,34 +386,69 @@ std::vector<Ring> read_rings(const std::string& path, const H5::Group& group, co
 }
 
 // One /snapshots/<k> group; `t` was read already.
-RecordedSnapshot read_snapshot_group(const std::string& path, const H5::Group& group, double t) {
+RecordedSnapshot read_snapshot_group(const record_io::Source& source, const H5::Group& group, double t) {
   RecordedSnapshot s;
   s.t = t;
-  s.surface = read_rings(path, group, "surface_vertices", "surface_offsets");
-  s.grains = read_rings(path, group, "grain_vertices", "grain_offsets");
-  const std::vector<double> wire = read_whole<double>(group.openDataSet("wire_vertices"), float64_type());
+  s.surface = read_rings(source, group, "surface_vertices", "surface_offsets");
+  s.grains = read_rings(source, group, "grain_vertices", "grain_offsets");
+  const std::vector<double> wire = record_io::read_whole<double>(
+      source, group.openDataSet("wire_vertices"), group.getObjName() + "/wire_vertices", float64_type(), 2, 2);
   for (std::size_t v = 0; v + 1 < wire.size(); v += 2) s.wire.push_back({wire[v], wire[v + 1]});
   return s;
 }
 
-// Rows `rows` (ascending) of a record's time series, every column of TimeSample.
-std::vector<TimeSample> read_sample_rows(const std::string& path, const H5::Group& series,
-                                         const std::vector<std::size_t>& rows) {
-  std::vector<TimeSample> out(rows.size());
-  const std::size_t needed = rows.empty() ? 0 : rows.back() + 1;
+double snapshot_time(const record_io::Source& source, const H5::Group& group) {
+  double t = 0.0;
+  record_io::read_scalar_attribute(source, group, group.getObjName(), "t", float64_type(), &t);
+  return t;
+}
+
+// The number of rows of the time series: t's, once every column is checked to have as many.
+hsize_t time_series_rows(const record_io::Source& source, const H5::Group& series) {
+  hsize_t rows = 0;
+  for (const FieldSpec<TimeSample>& field : kSampleFields) {
+    const std::string name = std::string("time_series/") + field.name;
+    const hsize_t n = record_io::checked_dims(source, series.openDataSet(field.name), name, 1, sizeof(double))[0];
+    if (&field == &kSampleFields[0]) {
+      rows = n;
+    } else if (n != rows) {
+      record_io::malformed(source, name + " has " + std::to_string(n) + " rows; time_series/t has " + std::to_string(rows));
+    }
+  }
+  return rows;
+}
+
+// The rows `pick` of a record's time series (checked by time_series_rows), every column.
+std::vector<TimeSample> read_sample_rows(const H5::Group& series, const record_io::RowPick& pick) {
+  std::vector<TimeSample> out(pick.size());
   for (const FieldSpec<TimeSample>& field : kSampleFields) {
     const H5::DataSet column = series.openDataSet(field.name);
-    const auto pick = [&](const auto& values, auto member) {
-      if (values.size() < needed) throw malformed(path, std::string("time_series/") + field.name + " is short");
-      for (std::size_t i = 0; i < rows.size(); ++i) out[i].*member = values[rows[i]];
+    const auto fill = [&](const auto& values, auto member) {
+      for (std::size_t i = 0; i < out.size(); ++i) out[i].*member = values[i];
     };
     if (const auto* d = std::get_if<double TimeSample::*>(&field.member)) {
-      pick(read_whole<double>(column, float64_type()), *d);
+      fill(record_io::read_rows<double>(column, float64_type(), pick), *d);
     } else {
-      pick(read_whole<std::int64_t>(column, int64_type()), std::get<std::int64_t TimeSample::*>(field.member));
+      fill(record_io::read_rows<std::int64_t>(column, int64_type(), pick), std::get<std::int64_t TimeSample::*>(field.member));
     }
   }
   return out;
+}
+
+// The number of leading rows with t < before_t, reading t a chunk at a time up to the first
+// row at or after it.
+hsize_t rows_before(const H5::Group& series, hsize_t rows, double before_t) {
+  const H5::DataSet t = series.openDataSet("t");
+  hsize_t k = 0;
+  while (k < rows) {
+    const hsize_t block = std::min<hsize_t>(RunRecorder::kRowsPerChunk, rows - k);
+    const std::vector<double> values = record_io::read_rows<double>(t, float64_type(), {k, 1, block});
+    for (const double x : values) {
+      if (!(x < before_t)) return k;
+      ++k;
+    }
+  }
+  return k;
 }
 
 }  // namespace
@@ -414,21 +456,19 @@ std::vector<TimeSample> read_sample_rows(const std::string& path, const H5::Grou
 RecordedHistory read_recorded_history(const std::string& path, double before_t) {
   RecordedHistory out;
   guarded(path, "read_recorded_history", [&] {
+    const record_io::Source source(path);
     H5::H5File file(path, H5F_ACC_RDONLY);
     const H5::Group series = file.openGroup("time_series");
-    const std::vector<double> t = read_whole<double>(series.openDataSet("t"), float64_type());
-    std::vector<std::size_t> rows;
-    while (rows.size() < t.size() && t[rows.size()] < before_t) rows.push_back(rows.size());
-    out.samples = read_sample_rows(path, series, rows);
+    const hsize_t rows = time_series_rows(source, series);
+    out.samples = read_sample_rows(series, {0, 1, rows_before(series, rows, before_t)});
     const H5::Group snapshots = file.openGroup("snapshots");
     for (int k = 0;; ++k) {
       const std::string name = std::to_string(k);
       if (!snapshots.nameExists(name)) break;
       const H5::Group group = snapshots.openGroup(name);
-      double snapshot_t = 0.0;
-      group.openAttribute("t").read(float64_type(), &snapshot_t);
+      const double snapshot_t = snapshot_time(source, group);
       if (!(snapshot_t < before_t)) break;
-      out.snapshots.push_back(read_snapshot_group(path, group, snapshot_t));
+      out.snapshots.push_back(read_snapshot_group(source, group, snapshot_t));
     }
   });
   return out;
@@ -437,15 +477,20 @@ RecordedHistory read_recorded_history(const std::string& path, double before_t) 
 RecordedSnapshotAt read_recorded_snapshot(const std::string& path, std::int64_t index) {
   RecordedSnapshotAt out;
   guarded(path, "read_recorded_snapshot", [&] {
+    const record_io::Source source(path);
     H5::H5File file(path, H5F_ACC_RDONLY);
     const H5::Group snapshots = file.openGroup("snapshots");
-    snapshots.openAttribute("count").read(int64_type(), &out.count);
-    out.index = index < 0 ? out.count + index : index;
+    record_io::read_scalar_attribute(source, snapshots, "snapshots", "count", int64_type(), &out.count);
+    // The count is the number of groups written: no more than the group holds.
+    const auto groups = static_cast<std::int64_t>(snapshots.getNumObjs());
+    if (out.count < 0 || out.count > groups) {
+      record_io::malformed(source, "snapshots attribute count = " + std::to_string(out.count) +
+                                       " is out of range; the group holds " + std::to_string(groups));
+    }
+    out.index = index < 0 ? (index < -out.count ? -1 : out.count + index) : index;
     if (out.index < 0 || out.index >= out.count) return;
     const H5::Group group = snapshots.openGroup(std::to_string(out.index));
-    double t = 0.0;
-    group.openAttribute("t").read(float64_type(), &t);
-    out.snapshot = read_snapshot_group(path, group, t);
+    out.snapshot = read_snapshot_group(source, group, snapshot_time(source, group));
   });
   return out;
 }
@@ -457,17 +502,18 @@ RecordedTimeSeries read_recorded_time_series(const std::string& path, std::int64
   }
   RecordedTimeSeries out;
   guarded(path, "read_recorded_time_series", [&] {
+    const record_io::Source source(path);
     H5::H5File file(path, H5F_ACC_RDONLY);
     const H5::Group series = file.openGroup("time_series");
-    out.count = series.openDataSet("t").getSpace().getSimpleExtentNpoints();
+    out.count = static_cast<std::int64_t>(time_series_rows(source, series));
     if (out.count == 0) return;
     // ceil((count - 1) / (max_rows - 1)) rows a step: the steps below the last row, and the last,
     // make at most max_rows.
     out.stride = out.count <= max_rows ? 1 : (out.count - 1 + max_rows - 2) / (max_rows - 1);
-    std::vector<std::size_t> rows;
-    for (std::int64_t r = 0; r < out.count - 1; r += out.stride) rows.push_back(static_cast<std::size_t>(r));
-    rows.push_back(static_cast<std::size_t>(out.count - 1));
-    out.samples = read_sample_rows(path, series, rows);
+    // Rows 0, stride, ... below the last, then the last.
+    const auto below_last = static_cast<hsize_t>((out.count - 1 + out.stride - 1) / out.stride);
+    out.samples = read_sample_rows(series, {0, static_cast<hsize_t>(out.stride), below_last, true,
+                                            static_cast<hsize_t>(out.count - 1)});
   });
   return out;
 }
