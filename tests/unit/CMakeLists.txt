@@ -104,6 +104,7 @@ kerf_unit_test(test_measure
 # runs the C++ test once more, keeping its file for the Python one.
 kerf_unit_test(test_io
   io/run_record_test.cpp
+  io/crafted_record_test.cpp
 )
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 target_link_libraries(test_io PRIVATE kerf_io HDF5::HDF5)
