@@ -132,7 +132,8 @@ find_package(SQLite3 REQUIRED)
 target_link_libraries(test_store PRIVATE kerf_store SQLite::SQLite3)
 target_compile_definitions(test_store PRIVATE KERF_SCENES_DIR="${PROJECT_SOURCE_DIR}/engine/scenes")
 # The run loop's own files (engine/run).
-kerf_unit_test(test_run run/checkpoint_file_test.cpp run/resumed_record_test.cpp run/reference_scene_test.cpp)
+kerf_unit_test(test_run run/checkpoint_file_test.cpp run/resumed_record_test.cpp run/reference_scene_test.cpp
+  run/run_checkpoint_test.cpp)
 target_link_libraries(test_run PRIVATE kerf_run)
 target_compile_definitions(test_run PRIVATE KERF_SCENES_DIR="${PROJECT_SOURCE_DIR}/engine/scenes")
 # kerf's one JSON spelling of the messages (proto/kerf/json).
