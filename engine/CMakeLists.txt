@@ -38,6 +38,7 @@ add_library(kerf_engine STATIC
   world/step_threads.cpp
   world/time_step.cpp
   world/world.cpp
+  world/world_checkpoint.cpp
   world/world_contacts.cpp
   world/world_pairs.cpp
   physics/fracture/indentation.cpp
@@ -46,6 +47,7 @@ add_library(kerf_engine STATIC
   physics/fracture/fragment.cpp
   physics/fracture/surface_cut.cpp
   physics/fracture/fracture_module.cpp
+  physics/fracture/fracture_module_state.cpp
   scene/standard_normal.cpp
   scene/grit.cpp
   scene/size_sampler.cpp
@@ -106,6 +108,7 @@ target_link_libraries(kerf-scene-table PRIVATE kerf_spec kerf_engine_internals)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 add_library(kerf_io STATIC
   io/run_record.cpp
+  io/bounded_read.cpp
   io/durable_file.cpp
 )
 target_link_libraries(kerf_io PUBLIC kerf_engine PRIVATE HDF5::HDF5 kerf_engine_internals)

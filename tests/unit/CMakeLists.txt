@@ -37,6 +37,7 @@ kerf_unit_test(test_integrate
 kerf_unit_test(test_world
   world/broad_phase_test.cpp
   world/checkpoint_test.cpp
+  world/checkpoint_bounds_test.cpp
   world/corner_impact_test.cpp
   world/dense_squares_test.cpp
   world/determinism_test.cpp
@@ -103,6 +104,7 @@ kerf_unit_test(test_measure
 # runs the C++ test once more, keeping its file for the Python one.
 kerf_unit_test(test_io
   io/run_record_test.cpp
+  io/crafted_record_test.cpp
 )
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 target_link_libraries(test_io PRIVATE kerf_io HDF5::HDF5)
@@ -132,7 +134,8 @@ find_package(SQLite3 REQUIRED)
 target_link_libraries(test_store PRIVATE kerf_store SQLite::SQLite3)
 target_compile_definitions(test_store PRIVATE KERF_SCENES_DIR="${PROJECT_SOURCE_DIR}/engine/scenes")
 # The run loop's own files (engine/run).
-kerf_unit_test(test_run run/checkpoint_file_test.cpp run/resumed_record_test.cpp run/reference_scene_test.cpp)
+kerf_unit_test(test_run run/checkpoint_file_test.cpp run/resumed_record_test.cpp run/reference_scene_test.cpp
+  run/run_checkpoint_test.cpp)
 target_link_libraries(test_run PRIVATE kerf_run)
 target_compile_definitions(test_run PRIVATE KERF_SCENES_DIR="${PROJECT_SOURCE_DIR}/engine/scenes")
 # kerf's one JSON spelling of the messages (proto/kerf/json).
