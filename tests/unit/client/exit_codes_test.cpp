@@ -17,11 +17,13 @@ TEST(ExitCodes, FromStatusCodes) {
   EXPECT_EQ(exit_code_for(StatusCode::UNAVAILABLE), 4);
   EXPECT_EQ(exit_code_for(StatusCode::DEADLINE_EXCEEDED), 4);
   EXPECT_EQ(exit_code_for(StatusCode::RESOURCE_EXHAUSTED), 5);
+  EXPECT_EQ(exit_code_for(StatusCode::UNAUTHENTICATED), 9);
+  EXPECT_EQ(exit_code_for(StatusCode::PERMISSION_DENIED), 9);
   for (const StatusCode code :
        {StatusCode::CANCELLED, StatusCode::UNKNOWN, StatusCode::ALREADY_EXISTS,
-        StatusCode::PERMISSION_DENIED, StatusCode::FAILED_PRECONDITION, StatusCode::ABORTED,
+        StatusCode::FAILED_PRECONDITION, StatusCode::ABORTED,
         StatusCode::OUT_OF_RANGE, StatusCode::UNIMPLEMENTED, StatusCode::INTERNAL,
-        StatusCode::DATA_LOSS, StatusCode::UNAUTHENTICATED}) {
+        StatusCode::DATA_LOSS}) {
     EXPECT_EQ(exit_code_for(code), 7) << status_code_name(code);
   }
 }
