@@ -30,6 +30,7 @@ add_library(kerf_service STATIC
   service/scheduler_leases.cpp
   service/status.cpp
   service/watch_reactor.cpp
+  service/worker_result_check.cpp
   service/worker_service.cpp
 )
 target_include_directories(kerf_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

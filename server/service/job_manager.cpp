@@ -1,6 +1,7 @@
 #include "service/job_manager.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <future>
 
@@ -10,6 +11,7 @@
 #include "kerf/spec/scene_file.h"
 #include "service/unix_time.h"
 #include "service/random_id.h"
+#include "service/worker_result_check.h"
 #include "service/service_error.h"
 #include "store/cache_key.h"
 #include "kerf/util/format.h"
@@ -264,6 +266,11 @@ Job JobManager::complete(const kerf::v1::CompleteRequest& request) {
       archive_.discard_upload(request.lease_id());
     } else if (std::string not_kept = archive_.keep_upload(request.lease_id(), request.record_bytes()); !not_kept.empty()) {
       outcome.failure = std::move(not_kept);
+    } else if (std::string refused = check_worker_result(job, outcome.record_path, request.result()); !refused.empty()) {
+      // Never cached, never served: the job fails saying why, and the log names the worker.
+      std::fprintf(stderr, "kerf-server: %s: the result of worker %s is refused: %s\n", job.job_id().c_str(),
+                   job.worker().c_str(), refused.c_str());
+      outcome.failure = "the worker's result is refused: " + refused;
     } else {
       outcome.result = request.result();
       outcome.unstable_error = request.unstable_error();
