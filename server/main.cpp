@@ -103,6 +103,7 @@ int main(int argc, char** argv) {
   config.checkpoint_interval_wall_s = options.checkpoint_interval_s;
   config.max_record_bytes = options.max_record_bytes;
   config.lease_timeout_s = options.worker_timeout_s;
+  config.verify_fraction = options.verify_fraction;
   std::unique_ptr<kerf::server::JobManager> manager;
   try {
     manager = std::make_unique<kerf::server::JobManager>(*store, config);

@@ -71,6 +71,12 @@ int parse_server_options(int argc, char** argv, ServerOptions& o) {
        "a file", [&](const std::string& v) { o.tls_cert_file = v; return !v.empty(); }},
       {"--tls-key", "FILE", "the private key of --tls-cert (PEM)", "a file",
        [&](const std::string& v) { o.tls_key_file = v; return !v.empty(); }},
+      {"--verify-fraction", "F",
+       "run this share of remote workers' results again here, and fail a job whose digest differs (default 0)",
+       "a number in [0, 1]",
+       [&](const std::string& v) {
+         return parse_number_text(v, o.verify_fraction) && o.verify_fraction >= 0.0 && o.verify_fraction <= 1.0;
+       }},
       {"--worker-timeout", "SECONDS",
        "a kerf-worker's job goes back to the queue when the worker has not reported for this long (default 30)",
        "seconds in [1, 3600]",
@@ -90,6 +96,11 @@ int parse_server_options(int argc, char** argv, ServerOptions& o) {
     return 2;
   }
   if (o.workers < 0) o.workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (o.verify_fraction > 0.0 && o.workers == 0) {
+    std::fprintf(stderr, "kerf-server: --verify-fraction %g needs this server to run jobs itself: --workers 1 or more\n",
+                 o.verify_fraction);
+    return 2;
+  }
   return -1;
 }
 

@@ -20,6 +20,7 @@ struct ServerOptions {
   std::string token_file;  // --token-file; empty: open, loopback addresses only (access/access.h)
   std::string tls_cert_file;  // --tls-cert and --tls-key: PEM files, for gRPC and HTTP alike
   std::string tls_key_file;
+  double verify_fraction = 0.0;  // --verify-fraction: remote results run again here
   std::uintmax_t max_record_bytes = 0;  // --max-record-gb, in bytes; 0: no limit
   bool db_sync_full = true;  // --db-sync full (the default) or normal: store/store.h
   ServerLimits limits;

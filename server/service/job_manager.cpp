@@ -1,6 +1,9 @@
 #include "service/job_manager.h"
 
+#include <sys/random.h>
+
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <future>
@@ -22,6 +25,16 @@ using kerf::v1::Job;
 using kerf::v1::JobState;
 
 namespace {
+
+// Whether this remote result is run again here: a share `fraction` of them, chosen by the
+// operating system's randomness, so that a worker cannot tell which of its results are checked.
+bool chosen_for_verification(double fraction) {
+  if (fraction <= 0.0) return false;
+  if (fraction >= 1.0) return true;
+  std::uint32_t draw = 0;
+  if (getrandom(&draw, sizeof draw, 0) != static_cast<ssize_t>(sizeof draw)) return true;  // in doubt, check
+  return draw < fraction * 4294967296.0;
+}
 
 kerf::v1::Scene resolved_scene(const kerf::v1::SubmitRequest& request) {
   kerf::v1::Scene scene = request.scene();
@@ -274,6 +287,9 @@ Job JobManager::complete(const kerf::v1::CompleteRequest& request) {
     } else {
       outcome.result = request.result();
       outcome.unstable_error = request.unstable_error();
+      if (outcome.result.stop_reason() != "interrupted" && chosen_for_verification(config_.verify_fraction)) {
+        outcome.verify_digest = outcome.result.state_digest();
+      }
     }
     return outcome;
   });

@@ -41,6 +41,10 @@ struct JobManagerConfig {
   // How long a stopping server waits for its remote workers to hand their runs back (each is
   // told to stop in its next report, and sends its record with a checkpoint).
   double stop_grace_s = 10.0;
+  // The share of remote results (after their records passed worker_result_check.h) run again
+  // on the server's own executors, whose digest must then be the worker's (kerf-server
+  // --verify-fraction); 0: none. Needs local_executors >= 1.
+  double verify_fraction = 0.0;
 };
 
 class JobManager {
@@ -109,6 +113,8 @@ class JobManager {
   kerf::v1::Job complete(const kerf::v1::CompleteRequest& request);
   double lease_timeout_s() const { return scheduler_.lease_timeout_s(); }
   long long max_job_steps() const { return config_.limits.max_job_steps; }
+  // A remote worker whose result this server's own run did not repeat (Scheduler::barred).
+  bool barred(const std::string& worker) const { return scheduler_.barred(worker); }
 
   // The latest checkpoint of a job's earlier attempts that is of this scene and readable, with
   // the record it is in: where a new attempt goes on from (none: it starts over).

@@ -60,7 +60,9 @@ void LocalExecutors::run(const Scheduler::Lease& lease) {
     scheduler_.report(lease.lease_id, nullptr, std::make_shared<const kerf::v1::Snapshot>(to_message(s)));
   };
   // A job run before (the server stopped or died) goes on from the latest readable checkpoint.
-  if (std::optional<RecordArchive::ResumePoint> resume = archive_.resume_point(job)) {
+  // A check of a worker's result runs from the start: the earlier attempt is the worker's.
+  if (std::optional<RecordArchive::ResumePoint> resume =
+          job.verify_digest().empty() ? archive_.resume_point(job) : std::nullopt) {
     std::fprintf(stderr, "kerf-server: %s: attempt %d resumes from its checkpoint at t = %s s\n", job.job_id().c_str(),
                  job.attempts(), format_number(resume->checkpoint.t).c_str());
     control.resume_from = std::move(resume->checkpoint.bytes);

@@ -298,14 +298,19 @@ Job Scheduler::finish(const std::shared_ptr<Active>& active, const RunOutcome& o
     job = active->job;
     stopped_for_restart = interrupted && !active->cancel_requested;
   }
+  // A remote result to be run again here: the job goes back to the queue for this server's own
+  // executors. A run that was that check: its digest must be the worker's.
+  const bool to_verify = outcome.failure.empty() && !interrupted && !outcome.verify_digest.empty();
+  const bool verify_failed = outcome.failure.empty() && !interrupted && !job.verify_digest().empty() &&
+                             outcome.result.state_digest() != job.verify_digest();
   job.set_finished_unix_s(unix_now_s());
   // The records are tidied, and the result stored, before the job's end is published, so
   // that whoever sees it done sees them as they stay. This job is still in flight, so its own
   // records are kept. A run stopped for a restart keeps its earlier attempts (a cancel can
   // only make it end instead, and leave them to the budget).
-  if (!stopped_for_restart) archive_.remove_earlier_attempts(job);
+  if (!stopped_for_restart && !to_verify) archive_.remove_earlier_attempts(job);
   archive_.prune([this](const std::string& job_id) { return in_flight(job_id); });
-  const bool has_result = outcome.failure.empty() && !interrupted;
+  const bool has_result = outcome.failure.empty() && !interrupted && !to_verify && !verify_failed;
   // The record is on disk for good before the result that names it is stored.
   std::string not_stored;
   if (has_result && std::filesystem::exists(outcome.record_path)) not_stored = archive_.make_durable(outcome.record_path);
@@ -330,6 +335,18 @@ Job Scheduler::finish(const std::shared_ptr<Active>& active, const RunOutcome& o
       done.set_state(JobState::QUEUED);
       done.set_finished_unix_s(0.0);
       requeued = true;
+    } else if (to_verify) {
+      done.set_state(JobState::QUEUED);
+      done.set_finished_unix_s(0.0);
+      done.set_verify_digest(outcome.verify_digest);
+      done.set_verify_worker(job.worker());
+      requeued = true;
+    } else if (verify_failed) {
+      done.set_state(JobState::FAILED);
+      done.set_error("the worker " + job.verify_worker() + " reported the state digest " + job.verify_digest() +
+                     ", and this server's own run of the job gives " + outcome.result.state_digest() +
+                     ": the worker's result is dropped, and it is given no more jobs");
+      barred_.insert(job.verify_worker());
     } else if (!not_stored.empty()) {
       done.set_state(JobState::FAILED);
       done.set_error("the result could not be stored: " + not_stored);

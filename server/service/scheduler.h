@@ -14,6 +14,7 @@
 #include <deque>
 #include <functional>
 #include <map>
+#include <set>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -36,6 +37,9 @@ struct RunOutcome {
   std::string unstable_error;  // why the run was refused, for stop_reason "unstable" or "step_limit"
   std::string record_path;     // the run record it wrote
   std::string host;            // where it ran (the result's host)
+  // A remote result to be run again on the server's own executors before it is believed: the
+  // digest the worker reported. The job is queued again instead of ending.
+  std::string verify_digest;
 };
 
 struct SchedulerConfig {
@@ -78,6 +82,10 @@ class Scheduler {
   // executors that did not answer) go back to the queue in the store; the feeds close.
   void end_stop();
   bool stopping() const;
+
+  // A remote executor whose result the server's own run did not repeat: it is leased nothing
+  // more until the server restarts.
+  bool barred(const std::string& executor) const;
 
   // A new job (its id, hash, scene and priority set) into the queue, QUEUED; or, if the same
   // hash is in flight, that job, with `attached` set and its priority raised to the job's if it
@@ -187,6 +195,7 @@ class Scheduler {
   std::map<std::string, std::string> in_flight_;           // hash -> job id
   std::vector<QueueEntry> queue_;                          // a heap
   std::map<std::string, std::string> leases_;              // lease id -> job id
+  std::set<std::string> barred_;                           // remote executors given no more work
   std::deque<LeaseWaiter> lease_waiters_;                  // long polls waiting for work, oldest first
   std::condition_variable stop_watch_;                     // wakes lease_watch_loop to stop
   std::condition_variable lease_ended_;                    // a stopping server waits on it

@@ -17,12 +17,29 @@ using Clock = std::chrono::steady_clock;
 
 std::optional<Scheduler::Lease> Scheduler::lease_locked(const std::string& executor, Executor where, Later& later) {
   if (stopping_ || !started_) return std::nullopt;
+  if (where == Executor::kRemote && barred_.count(executor) != 0) return std::nullopt;
+  // Jobs a remote executor may not take (a check the server runs itself) wait aside, and go
+  // back into the queue as they were.
+  std::vector<QueueEntry> kept_for_here;
+  const auto put_back = [&] {
+    for (QueueEntry& entry : kept_for_here) {
+      queue_.push_back(std::move(entry));
+      std::push_heap(queue_.begin(), queue_.end());
+    }
+    kept_for_here.clear();
+  };
   while (!queue_.empty()) {
     std::pop_heap(queue_.begin(), queue_.end());
-    const std::string id = queue_.back().job_id;
+    QueueEntry entry = std::move(queue_.back());
     queue_.pop_back();
+    const std::string id = entry.job_id;
     const auto it = active_.find(id);
     if (it == active_.end() || it->second->running) continue;  // cancelled while queued, or raised
+    if (where == Executor::kRemote && !it->second->job.verify_digest().empty()) {
+      kept_for_here.push_back(std::move(entry));
+      continue;
+    }
+    put_back();
     const std::shared_ptr<Active> active = it->second;
     active->running = true;
     active->job.set_state(JobState::RUNNING);
@@ -43,7 +60,13 @@ std::optional<Scheduler::Lease> Scheduler::lease_locked(const std::string& execu
     // The stop flag lives as long as whoever holds the lease needs it.
     return Lease{active->lease_id, active->job, std::shared_ptr<const std::atomic<bool>>(active, &active->stop)};
   }
+  put_back();
   return std::nullopt;
+}
+
+bool Scheduler::barred(const std::string& executor) const {
+  std::lock_guard lock(mutex_);
+  return barred_.count(executor) != 0;
 }
 
 void Scheduler::lease_when_ready(const std::string& executor, Executor where, double wait_s,

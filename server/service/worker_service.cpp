@@ -34,6 +34,11 @@ grpc::ServerUnaryReactor* WorkerService::Lease(grpc::CallbackServerContext* cont
     }
     // The name a worker gives itself is its own word; the token's name is the server's.
     if (!caller.name.empty()) worker = caller.name + " (" + echoed(request->worker()) + ")";
+    if (manager_.barred(worker)) {
+      throw ServiceError(ErrorKind::kPermissionDenied,
+                         "worker " + worker + " reported a result this server's own run did not repeat: it is given "
+                         "no more jobs until the server restarts");
+    }
   });
   if (!refused.ok()) {
     reactor->Finish(refused);
