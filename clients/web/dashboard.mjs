@@ -1,7 +1,8 @@
 // kerf's web dashboard: the server's jobs, and one job followed live (state, progress, the
 // running removal rate and its curve against time, and the kerf itself from its surface
-// snapshots). It reads the gateway's read-only API (server/http/gateway.h); it submits and
-// cancels nothing.
+// snapshots), and the lab's result database. On a server with tokens it asks for one to sign in;
+// a submit token (or a server without tokens) submits jobs and cancels its own. The API is the
+// gateway's (server/http/gateway.h).
 //
 // The functions above the DOM part are pure, exported, and tested under Node
 // (tests/web/dashboard.test.mjs); the DOM part runs only in a browser.
@@ -290,6 +291,71 @@ export function scatterChart(points, width, height, slope = null, margin = {left
     yTicks: yTicks.map((v) => ({at: py(v), value: v})),
     box, plot, line,
   };
+}
+
+// --- signing in, submitting and cancelling -------------------------------------------------
+
+// The lines of a key=value textarea as [key, value] pairs. Blank lines are skipped and spaces
+// around a line and its '=' dropped; a line splits at its first '=', so that a value may hold
+// one. `what` names the field in an error ("override", "label"), which gives the line's
+// number and text, for a user to find it.
+export function keyValueLines(text, what) {
+  const pairs = [];
+  (text ?? "").split("\n").forEach((raw, k) => {
+    const line = raw.trim();
+    if (!line) return;
+    const eq = line.indexOf("=");
+    if (eq < 0) throw new Error(`${what} line ${k + 1} "${line}" has no '=': write key=value`);
+    const key = line.slice(0, eq).trim();
+    if (!key) throw new Error(`${what} line ${k + 1} "${line}" has no key before its '='`);
+    pairs.push([key, line.slice(eq + 1).trim()]);
+  });
+  return pairs;
+}
+
+// The overrides textarea as POST /api/jobs's ["key=value", ...] (the server checks each key
+// and value, and names the one it refuses).
+export function parseOverrides(text) {
+  return keyValueLines(text, "override").map(([key, value]) => `${key}=${value}`);
+}
+
+// The labels textarea as POST /api/jobs's {key: value}. A key given twice is refused: one of
+// the two would be dropped without a word.
+export function parseLabels(text) {
+  const labels = new Map();
+  for (const [key, value] of keyValueLines(text, "label")) {
+    if (labels.has(key)) throw new Error(`label "${key}" is given twice`);
+    labels.set(key, value);
+  }
+  return Object.fromEntries(labels);
+}
+
+// The body of POST /api/jobs from the submit form: a built-in scene's name, and the two
+// textareas.
+export function submitBody(scene, overridesText, labelsText) {
+  return {scene, overrides: parseOverrides(overridesText), labels: parseLabels(labelsText)};
+}
+
+// Whether the viewer (GET /api/session's answer) may submit: on a server without tokens, or
+// signed in with a submit token.
+export function maySubmit(viewer) {
+  return Boolean(viewer && (viewer.open || viewer.role === "submit"));
+}
+
+// Whether the viewer may cancel a job, as the server decides (Caller::may_cancel_job_of), so
+// that the page offers no button the server would refuse: only a queued or running job; any
+// on a server without tokens; with a submit token its own, and one without an owner
+// (submitted while the server had no tokens).
+export function mayCancel(job, viewer) {
+  if (!job || !["QUEUED", "RUNNING"].includes(job.state) || !viewer) return false;
+  if (viewer.open) return true;
+  return viewer.role === "submit" && (!job.owner || job.owner === viewer.name);
+}
+
+// What a refused request says: the server's {"error"} as it wrote it (it names the field,
+// the value and the range), else the status.
+export function refusalText(status, body) {
+  return typeof body?.error === "string" && body.error ? body.error : `the server answered ${status}`;
 }
 
 // --- the page (browser only) --------------------------------------------------------------

@@ -1,12 +1,12 @@
 // The dashboard's pure functions (clients/web/dashboard.mjs) under Node's test runner: the
-// numbers it prints and the geometry it draws. The page itself is tested in a browser
+// numbers it prints, the geometry it draws, the submit form's parsing and who may do what. The page itself is tested in a browser
 // (tests/browser).
 import assert from "node:assert/strict";
 import {test} from "node:test";
 
-import {appendSample, int64, jobCells, jobProgress, kerfScene, niceTicks, polygonPath, progressFigures, progressFraction, rateChart,
-  rateWithError, resultFigures, resultPoints, sampleFromProgress, samplesFromTimeSeries, scatterChart, si, t975,
-  throughOrigin}
+import {appendSample, int64, jobCells, jobProgress, kerfScene, keyValueLines, mayCancel, maySubmit, niceTicks, parseLabels,
+  parseOverrides, polygonPath, progressFigures, progressFraction, rateChart, rateWithError, refusalText, resultFigures,
+  resultPoints, sampleFromProgress, samplesFromTimeSeries, scatterChart, si, submitBody, t975, throughOrigin}
   from "../../clients/web/dashboard.mjs";
 
 test("si prints three significant digits with the prefix of the value", () => {
@@ -217,4 +217,66 @@ test("the scatter chart maps points, error bars and the fit line into the box", 
     "M80.00 270.00 L530.00 20.00");
   assert.equal(scatterChart(points, 1000, 320).line, "");
   assert.equal(scatterChart([], 1000, 320), null);
+});
+
+test("the overrides textarea is one key=value a line, blank lines and spaces left out", () => {
+  assert.deepEqual(parseOverrides("wire.speed_m_per_s=20\n\n  run.sim_time_s = 1e-4  \n"),
+    ["wire.speed_m_per_s=20", "run.sim_time_s=1e-4"]);
+  assert.deepEqual(parseOverrides(""), []);
+  assert.deepEqual(parseOverrides(" \n\t\n"), []);
+  assert.deepEqual(parseOverrides("a=b=c\r\nd="), ["a=b=c", "d="]);  // split at the first '='; the server judges values
+  assert.deepEqual(keyValueLines("k=v", "override"), [["k", "v"]]);
+});
+
+test("a line without '=' or without a key is refused, naming the field, the line and its text", () => {
+  assert.throws(() => parseOverrides("seed=3\n\nwire.speed_m_per_s 20"),
+    {message: `override line 3 "wire.speed_m_per_s 20" has no '=': write key=value`});
+  assert.throws(() => parseOverrides("=20"), {message: `override line 1 "=20" has no key before its '='`});
+  assert.throws(() => parseLabels("study"), {message: `label line 1 "study" has no '=': write key=value`});
+});
+
+test("the labels textarea is an object, a key given twice refused", () => {
+  assert.deepEqual(parseLabels("study=speed\nwho = ana\n"), {study: "speed", who: "ana"});
+  assert.deepEqual(parseLabels(""), {});
+  assert.throws(() => parseLabels("study=a\nstudy=b"), {message: `label "study" is given twice`});
+  // A key that names a property of every object is a label like any other.
+  assert.equal(JSON.stringify(parseLabels("__proto__=x")), `{"__proto__":"x"}`);
+});
+
+test("the submit body names the scene and carries the parsed fields", () => {
+  assert.deepEqual(submitBody("fluid_only", "run.sim_time_s=2e-6", "from=dashboard"),
+    {scene: "fluid_only", overrides: ["run.sim_time_s=2e-6"], labels: {from: "dashboard"}});
+  assert.throws(() => submitBody("fluid_only", "oops", ""), /override line 1/);
+});
+
+test("who may submit: a server without tokens, or a submit token", () => {
+  assert.equal(maySubmit({name: "", role: "open", open: true}), true);
+  assert.equal(maySubmit({name: "alice", role: "submit", open: false}), true);
+  assert.equal(maySubmit({name: "viewer", role: "read", open: false}), false);
+  assert.equal(maySubmit(null), false);
+});
+
+test("who may cancel: a queued or running job, any without tokens, else a submit token's own or an unowned one", () => {
+  const open = {name: "", role: "open", open: true};
+  const alice = {name: "alice", role: "submit", open: false};
+  const viewer = {name: "viewer", role: "read", open: false};
+  const job = (state, owner) => ({job_id: "job-1", state, owner});
+  assert.equal(mayCancel(job("RUNNING", "bob"), open), true);
+  assert.equal(mayCancel(job("QUEUED", ""), open), true);
+  assert.equal(mayCancel(job("RUNNING", "alice"), alice), true);
+  assert.equal(mayCancel(job("QUEUED", "alice"), alice), true);
+  assert.equal(mayCancel(job("RUNNING", "bob"), alice), false);
+  assert.equal(mayCancel(job("RUNNING", ""), alice), true);  // submitted while the server had no tokens
+  assert.equal(mayCancel({job_id: "job-1", state: "RUNNING"}, alice), true);  // an owner left out is none
+  assert.equal(mayCancel(job("RUNNING", "viewer"), viewer), false);  // a read token cancels nothing
+  for (const state of ["SUCCEEDED", "FAILED", "CANCELLED", undefined]) assert.equal(mayCancel(job(state, ""), open), false);
+  assert.equal(mayCancel(job("RUNNING", ""), null), false);
+  assert.equal(mayCancel(null, open), false);
+});
+
+test("a refusal is shown in the server's words, else by its status", () => {
+  const words = "wire.speed_m_per_s = -1 is out of range: it must be in (0, 100] m/s";
+  assert.equal(refusalText(400, {error: words}), words);
+  assert.equal(refusalText(502, null), "the server answered 502");
+  assert.equal(refusalText(500, {error: ""}), "the server answered 500");
 });
