@@ -421,6 +421,32 @@ function drawRate(samples, source) {
     `${chart.points} points${chart.removed ? "" : "; no material removed (yet)"}`;
 }
 
+// Who views the page: GET /api/session's {name, role, open}; null while signed out (then
+// nothing of the API but the sign-in is asked).
+let viewer = null;
+
+// An API request. A 401 means the sign-in is needed (none yet, or the session has ended):
+// the sign-in form comes back, and the caller's request fails.
+async function api(path, options) {
+  const answer = await fetch(path, options);
+  if (answer.status === 401) {
+    signedOut(refusalText(401, await answer.json().catch(() => null)));
+    throw new Error("not signed in");
+  }
+  return answer;
+}
+
+// The server's words for a refused answer.
+async function refusal(answer) {
+  return refusalText(answer.status, await answer.json().catch(() => null));
+}
+
+function showError(id, text) {
+  const error = document.getElementById(id);
+  error.textContent = text;
+  error.hidden = !text;
+}
+
 let followed = null;  // the job followed: {id, source (its EventSource), result (once it came), samples}
 let recordRequests = 0;  // a slider dragged fast asks many; only the newest answer is drawn
 
@@ -431,9 +457,46 @@ function showJob(job) {
   error.hidden = !job.error;
   error.textContent = job.error ?? "";
   showProgress(jobProgress(job));
+  document.getElementById("job-cancel").hidden = !mayCancel(job, viewer);
   // The table is refreshed every two seconds; the followed job's row follows its stream.
   const row = document.querySelector(`#jobs tr[data-job="${CSS.escape(job.job_id)}"]`);
-  if (row) jobCells(job).forEach((text, k) => { row.cells[k].textContent = text; });
+  if (row) {
+    jobCells(job).forEach((text, k) => { row.cells[k].textContent = text; });
+    row.lastElementChild.replaceWith(actionCell(job));
+  }
+}
+
+// The last cell of a job's row: a cancel button when the viewer may cancel it.
+function actionCell(job) {
+  const cell = element("td");
+  if (mayCancel(job, viewer)) {
+    const button = element("button", {type: "button", class: "cancel"}, "cancel");
+    button.addEventListener("click", (e) => {
+      e.stopPropagation();  // the row's click follows the job; this one only cancels it
+      cancel(job.job_id, "cancel-error");
+    });
+    cell.append(button);
+  }
+  return cell;
+}
+
+// Cancels a job; a refusal is shown in element `errorId`.
+async function cancel(id, errorId) {
+  let answer;
+  try {
+    answer = await api(`/api/jobs/${encodeURIComponent(id)}/cancel`, {method: "POST"});
+  } catch (e) {
+    if (viewer) showError(errorId, `cannot cancel ${id}: ${e.message}`);
+    return;
+  }
+  if (!answer.ok) {
+    showError(errorId, `cannot cancel ${id}: ${await refusal(answer)}`);
+    return;
+  }
+  showError(errorId, "");
+  const job = await answer.json();
+  if (followed?.id === id) showJob(job);
+  refreshJobs();
 }
 
 function showFigures(figures) {
@@ -462,6 +525,8 @@ function follow(id) {
   document.getElementById("record-controls").hidden = true;
   document.getElementById("rate-figure").hidden = true;
   document.getElementById("job-state").textContent = "";
+  document.getElementById("job-cancel").hidden = true;
+  showError("job-cancel-error", "");
   showFigures([]);
   document.getElementById("snapshot-note").hidden = false;
   const source = new EventSource(`/api/jobs/${encodeURIComponent(id)}/events`);
@@ -492,8 +557,9 @@ function follow(id) {
   // A refused stream (an unknown job) is not retried by the browser: say why, in the server's words.
   source.addEventListener("error", async () => {
     if (source.readyState !== EventSource.CLOSED || followed?.source !== source) return;
-    const answer = await fetch(`/api/jobs/${encodeURIComponent(id)}`).catch(() => null);
-    const why = answer && !answer.ok ? (await answer.json()).error : "the server closed the stream";
+    const answer = await api(`/api/jobs/${encodeURIComponent(id)}`).catch(() => null);
+    if (!viewer) return;  // the session ended: the sign-in form says so
+    const why = answer && !answer.ok ? await refusal(answer) : "the server closed the stream";
     const error = document.getElementById("job-error");
     error.textContent = `cannot follow ${id}: ${why}`;
     error.hidden = false;
@@ -504,7 +570,7 @@ function follow(id) {
 // Draws snapshot `index` of a succeeded job's run record and sets the slider to it.
 async function showRecorded(id, index) {
   const ticket = ++recordRequests;
-  const answer = await fetch(`/api/jobs/${encodeURIComponent(id)}/snapshot?index=${index}`).catch(() => null);
+  const answer = await api(`/api/jobs/${encodeURIComponent(id)}/snapshot?index=${index}`).catch(() => null);
   if (!answer || !answer.ok) return;  // no record (deleted over the server's budget): nothing to show
   const {index: at, count, snapshot} = await answer.json();
   if (ticket !== recordRequests || followed?.id !== id) return;  // a newer request, or another job
@@ -519,7 +585,7 @@ async function showRecorded(id, index) {
 // Draws a succeeded job's removal-rate curve from its run record (every row of a short run,
 // an even thinning of a long one), in place of the live one.
 async function showRecordedRate(id) {
-  const answer = await fetch(`/api/jobs/${encodeURIComponent(id)}/time_series?max_points=${WIDTH}`).catch(() => null);
+  const answer = await api(`/api/jobs/${encodeURIComponent(id)}/time_series?max_points=${WIDTH}`).catch(() => null);
   if (!answer || !answer.ok || followed?.id !== id) return;  // no record: the live curve stays
   drawRate(samplesFromTimeSeries(await answer.json()), "record");
 }
@@ -535,8 +601,8 @@ async function loadResults() {
   let rows = [], token = "", pages = 0;
   try {
     do {
-      const answer = await fetch(`/api/results${token ? `?page_token=${encodeURIComponent(token)}` : ""}`);
-      if (!answer.ok) throw new Error((await answer.json()).error);
+      const answer = await api(`/api/results${token ? `?page_token=${encodeURIComponent(token)}` : ""}`);
+      if (!answer.ok) throw new Error(await refusal(answer));
       const page = await answer.json();
       rows = rows.concat(page.rows ?? []);
       token = page.next_page_token ?? "";
@@ -603,15 +669,16 @@ function drawResults() {
 }
 
 async function refreshJobs() {
+  if (!viewer) return;
   const state = document.getElementById("state-filter").value;
   const status = document.getElementById("server-status");
   try {
-    const answer = await fetch(`/api/jobs?limit=50${state ? `&state=${state}` : ""}`);
+    const answer = await api(`/api/jobs?limit=50${state ? `&state=${state}` : ""}`);
     if (!answer.ok) throw new Error(`${answer.status}`);
     const {jobs} = await answer.json();
     const rows = jobs.map((job) => {
       const row = element("tr", {"data-job": job.job_id, "data-state": job.state});
-      row.append(...jobCells(job).map((cell) => element("td", {}, cell)));
+      row.append(...jobCells(job).map((cell) => element("td", {}, cell)), actionCell(job));
       row.classList.toggle("selected", followed?.id === job.job_id);
       row.addEventListener("click", () => follow(job.job_id));
       return row;
@@ -621,8 +688,138 @@ async function refreshJobs() {
     status.dataset.ok = "true";
     status.textContent = `server: ${jobs.length} jobs shown`;
   } catch (e) {
+    if (!viewer) return;  // signed out meanwhile: the sign-in form is up
     status.dataset.ok = "false";
     status.textContent = `server unreachable (${e.message})`;
+  }
+}
+
+// Signing in and out, and submitting.
+
+let wantedJob = null;  // /?job=ID: followed once signed in
+
+// Signed in (or a server without tokens): the views, and the controls the role allows.
+function signedIn(session) {
+  viewer = session;
+  document.getElementById("sign-in-section").hidden = true;
+  document.getElementById("views").hidden = false;
+  const who = document.getElementById("viewer");
+  who.textContent = `signed in as ${session.name} (${session.role})`;
+  who.hidden = session.open;
+  document.getElementById("sign-out").hidden = session.open;
+  document.getElementById("submit-section").hidden = !maySubmit(session);
+  showError("submit-error", "");
+  showError("cancel-error", "");
+  if (maySubmit(session)) loadScenes();
+  refreshJobs();
+  loadResults();
+  // A job followed before the session ended lost its stream: follow it again.
+  const again = followed?.id ?? wantedJob;
+  wantedJob = null;
+  if (again) follow(again);
+}
+
+// Not signed in, or no longer: the sign-in form, with why (a session that ended says so).
+function signedOut(why = "") {
+  viewer = null;
+  if (followed?.source) followed.source.close();
+  document.querySelector("#jobs tbody").replaceChildren();  // not left for whoever signs in next
+  document.getElementById("views").hidden = true;
+  document.getElementById("viewer").hidden = true;
+  document.getElementById("sign-out").hidden = true;
+  document.getElementById("sign-in-section").hidden = false;
+  const status = document.getElementById("server-status");
+  status.dataset.ok = "true";
+  status.textContent = "server: sign in to see its jobs";
+  showError("sign-in-error", why);
+}
+
+async function signIn(event) {
+  event.preventDefault();
+  const input = document.getElementById("sign-in-token");
+  const token = input.value;
+  input.value = "";  // the cookie stands for it from now on: the page keeps no token
+  let answer;
+  try {
+    answer = await fetch("/api/session", {method: "POST", headers: {"Content-Type": "application/json"},
+      body: JSON.stringify({token})});
+  } catch (e) {
+    showError("sign-in-error", `the server could not be reached (${e.message})`);
+    return;
+  }
+  if (!answer.ok) {
+    showError("sign-in-error", await refusal(answer));
+    return;
+  }
+  showError("sign-in-error", "");
+  signedIn(await answer.json());
+}
+
+async function signOut() {
+  await fetch("/api/session", {method: "DELETE"}).catch(() => null);
+  followed = null;  // a job followed is not followed again by whoever signs in next
+  document.getElementById("job-section").hidden = true;
+  signedOut();
+}
+
+// Asks who views the page; a server that cannot be reached is asked again.
+async function start() {
+  const answer = await fetch("/api/session").catch(() => null);
+  if (answer?.ok) {
+    signedIn(await answer.json());
+  } else if (answer?.status === 401) {
+    signedOut();
+  } else {
+    const status = document.getElementById("server-status");
+    status.dataset.ok = "false";
+    status.textContent = `server unreachable (${answer ? answer.status : "no answer"})`;
+    setTimeout(start, 2000);
+  }
+}
+
+// The built-in scenes, for the submit form's select (the reference one chosen at first).
+async function loadScenes() {
+  const select = document.getElementById("submit-scene");
+  if (select.options.length) return;  // they do not change while the server runs
+  try {
+    const answer = await api("/api/scenes");
+    if (!answer.ok) throw new Error(await refusal(answer));
+    const {scenes} = await answer.json();
+    select.replaceChildren(...scenes.map((name) => element("option", {value: name}, name)));
+    if (scenes.includes("reference")) select.value = "reference";
+  } catch (e) {
+    if (viewer) showError("submit-error", `the scenes could not be read: ${e.message}`);
+  }
+}
+
+async function submitJob(event) {
+  event.preventDefault();
+  showError("submit-error", "");  // the last refusal is not this submission's
+  let body;
+  try {
+    body = submitBody(document.getElementById("submit-scene").value, document.getElementById("submit-overrides").value,
+      document.getElementById("submit-labels").value);
+  } catch (e) {
+    showError("submit-error", e.message);
+    return;
+  }
+  const button = document.getElementById("submit-button");
+  button.disabled = true;  // one job a click, however impatient
+  try {
+    const answer = await api("/api/jobs", {method: "POST", headers: {"Content-Type": "application/json"},
+      body: JSON.stringify(body)});
+    if (!answer.ok) {
+      showError("submit-error", await refusal(answer));
+      return;
+    }
+    const job = await answer.json();
+    document.getElementById("state-filter").value = "";  // so that the new job is in the list
+    follow(job.job_id);
+    await refreshJobs();
+  } catch (e) {
+    if (viewer) showError("submit-error", `the job could not be submitted: ${e.message}`);
+  } finally {
+    button.disabled = false;
   }
 }
 
@@ -634,12 +831,14 @@ if (typeof document !== "undefined") {
   fill("results-y", RESULT_Y);
   for (const id of ["results-x", "results-y", "results-grit"]) document.getElementById(id).addEventListener("change", drawResults);
   document.getElementById("results-refresh").addEventListener("click", loadResults);
-  loadResults();
   document.getElementById("snapshot-index").addEventListener("input", (e) => {
     if (followed) showRecorded(followed.id, Number(e.target.value));
   });
-  refreshJobs();
+  document.getElementById("sign-in").addEventListener("submit", signIn);
+  document.getElementById("sign-out").addEventListener("click", signOut);
+  document.getElementById("submit-form").addEventListener("submit", submitJob);
+  document.getElementById("job-cancel").addEventListener("click", () => followed && cancel(followed.id, "job-cancel-error"));
+  wantedJob = new URLSearchParams(location.search).get("job");
+  start();
   setInterval(refreshJobs, 2000);
-  const wanted = new URLSearchParams(location.search).get("job");
-  if (wanted) follow(wanted);
 }

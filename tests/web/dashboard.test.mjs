@@ -275,7 +275,7 @@ test("who may cancel: a queued or running job, any without tokens, else a submit
 });
 
 test("a refusal is shown in the server's words, else by its status", () => {
-  const words = "wire.speed_m_per_s = -1 is out of range: it must be in (0, 100] m/s";
+  const words = "wire.speed_m_per_s = -1 is out of range; allowed (0, 100] m/s";
   assert.equal(refusalText(400, {error: words}), words);
   assert.equal(refusalText(502, null), "the server answered 502");
   assert.equal(refusalText(500, {error: ""}), "the server answered 500");
