@@ -108,6 +108,10 @@ def test_the_rate_curve_grows_live_and_ends_on_the_result(dashboard_server, brow
     assert int(browser.wait_for(f"""const n = Number(document.getElementById('rate-chart').dataset.points);
                                     return n > {first} && n;""", timeout_s=60)) > first
     assert browser.run("return document.getElementById('rate-caption').textContent").count("live") == 1
+    # A server without tokens: no sign-in, and anyone may submit and cancel.
+    assert browser.run("""return ['sign-in-section', 'viewer', 'sign-out', 'submit-section', 'job-cancel']
+                              .map((id) => document.getElementById(id).checkVisibility());""") == [False, False, False, True, True]
+    assert browser.wait_for(f"""return document.querySelector('#jobs tr[data-job="{long}"] button.cancel') !== null""")
     assert kerf(dashboard_server, "cancel", long).returncode == 0
 
     # Finished: a run with removal draws its recorded curve, which ends on the result's rate.
