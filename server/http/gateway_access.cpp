@@ -65,8 +65,8 @@ bool same_origin(const Request& request) {
 
 std::string session_cookie(const std::string& id, bool secure, double max_age_s) {
   std::string cookie = kSessionCookie;
-  cookie.append("=").append(id).append("; Path=/; HttpOnly; SameSite=Strict; Max-Age=");
-  cookie.append(std::to_string(static_cast<long long>(max_age_s)));
+  cookie.append("=").append(id).append("; Path=/; HttpOnly; SameSite=Strict");
+  if (max_age_s >= 0) cookie.append("; Max-Age=").append(std::to_string(static_cast<long long>(max_age_s)));
   if (secure) cookie.append("; Secure");
   return cookie;
 }

@@ -26,7 +26,8 @@ AccessDecision decide_http(const Request& request, const Access& access, Session
 // the session cookie SameSite=Strict this keeps other sites from submitting in a user's name.
 bool same_origin(const Request& request);
 
-// The Set-Cookie value that opens (max_age_s > 0) or ends (0) a session.
+// The Set-Cookie value that opens a session (max_age_s < 0: the browser keeps it until it
+// closes, and the server ends it after Sessions::kIdleS unused) or ends one (0).
 std::string session_cookie(const std::string& id, bool secure, double max_age_s);
 
 }  // namespace kerf::server::http

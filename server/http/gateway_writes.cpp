@@ -53,7 +53,7 @@ void Gateway::session(const Request& request, Connection& connection) {
       }
       const std::string id = sessions_.open(*caller);
       send_response(connection, request, 200, "application/json", caller_json(*caller, false) + "\n",
-                    {{"Set-Cookie", session_cookie(id, tls_, Sessions::kIdleS)}});
+                    {{"Set-Cookie", session_cookie(id, tls_, -1)}});
     });
     return;
   }
