@@ -24,6 +24,7 @@ add_library(kerf_service STATIC
   service/local_executors.cpp
   service/random_id.cpp
   service/record_archive.cpp
+  service/record_bound.cpp
   service/record_pruner.cpp
   service/scheduler.cpp
   service/service_error.cpp

@@ -96,8 +96,10 @@ void RecordArchive::prune(const std::function<bool(const std::string& job_id)>& 
   }
 }
 
-void RecordArchive::begin_upload(const std::string& lease_id, const std::string& record_path) {
+void RecordArchive::begin_upload(const std::string& lease_id, const std::string& record_path,
+                                 std::int64_t most_bytes) {
   auto upload = std::make_shared<Upload>();
+  upload->most_bytes = most_bytes;
   upload->record_path = record_path;
   upload->part_path = record_path + ".part";
   std::lock_guard lock(uploads_mutex_);
@@ -126,6 +128,11 @@ std::int64_t RecordArchive::append(const std::string& lease_id, std::int64_t off
         throw ServiceError(ErrorKind::kInvalidArgument, "offset = " + std::to_string(offset) +
                                                             " is not where the record stands: " +
                                                             std::to_string(up->received) + " bytes received");
+      }
+      if (size > up->most_bytes - up->received) {
+        throw ServiceError(ErrorKind::kOverLimit,
+                           "the record would pass " + std::to_string(up->most_bytes) +
+                               " bytes, more than this job's scene can produce: the upload is refused");
       }
       // The first piece truncates: a file of this name is an earlier upload of the same attempt.
       std::ofstream out(up->part_path, std::ios::binary | (offset == 0 ? std::ios::trunc : std::ios::app));

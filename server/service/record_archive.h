@@ -52,8 +52,8 @@ class RecordArchive {
 
   // A record that arrives in pieces from a remote executor, into `<record>.part` and renamed to
   // the record once complete. One upload per lease; pieces of one upload wait for each other
-  // only.
-  void begin_upload(const std::string& lease_id, const std::string& record_path);
+  // only. A piece that would take the upload past `most_bytes` is refused (kOverLimit).
+  void begin_upload(const std::string& lease_id, const std::string& record_path, std::int64_t most_bytes);
   // Appends a piece at `offset`, which must be the bytes received so far (kInvalidArgument),
   // and returns the bytes received; a piece wholly among them already (sent again after a lost
   // answer) is answered with the count and not written. An upload that has ended (kept,
@@ -71,6 +71,7 @@ class RecordArchive {
     std::string part_path;
     std::string record_path;
     std::int64_t received = 0;
+    std::int64_t most_bytes = 0;
   };
   // The upload of `lease_id`, taken out of the map when `end` (null when there is none).
   std::shared_ptr<Upload> upload(const std::string& lease_id, bool end);

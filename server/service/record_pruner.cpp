@@ -10,7 +10,10 @@ std::vector<RecordFile> list_records(const std::filesystem::path& runs) {
   std::vector<RecordFile> out;
   std::error_code error;
   for (const auto& entry : std::filesystem::directory_iterator(runs, error)) {
-    if (entry.path().extension() != ".h5") continue;
+    // Records, and the pieces of one on its way from a worker: they take the disk too.
+    const std::string name = entry.path().filename().string();
+    const bool part = name.size() > 8 && name.compare(name.size() - 8, 8, ".h5.part") == 0;
+    if (entry.path().extension() != ".h5" && !part) continue;
     RecordFile file{entry.path(), entry.file_size(error), {}};
     if (error) continue;
     file.written = entry.last_write_time(error);

@@ -18,7 +18,7 @@ struct RecordFile {
   std::filesystem::file_time_type written;
 };
 
-// The *.h5 files of `runs`, oldest first (ties by name, so that the order is the same on every
+// The *.h5 files of `runs`, and the *.h5.part pieces of uploads on their way, oldest first (ties by name, so that the order is the same on every
 // call). A file that vanishes while it is listed is left out.
 std::vector<RecordFile> list_records(const std::filesystem::path& runs);
 

@@ -5,6 +5,7 @@
 
 #include "service/unix_time.h"
 #include "service/random_id.h"
+#include "service/record_bound.h"
 #include "service/scheduler.h"
 #include "service/service_error.h"
 #include "kerf/util/format.h"
@@ -53,7 +54,8 @@ std::optional<Scheduler::Lease> Scheduler::lease_locked(const std::string& execu
     active->heard = Clock::now();
     leases_[active->lease_id] = id;
     if (where == Executor::kRemote) {
-      archive_.begin_upload(active->lease_id, archive_.current_record_path(active->job));
+      archive_.begin_upload(active->lease_id, archive_.current_record_path(active->job),
+                            most_record_bytes(active->job.scene()));
       std::fprintf(stderr, "kerf-server: %s: attempt %d leased to worker %s\n", id.c_str(), active->job.attempts(),
                    executor.c_str());
     }

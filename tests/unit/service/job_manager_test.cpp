@@ -520,5 +520,25 @@ TEST(RecordPruner, ListsRecordsOldestFirstAndNothingElse) {
   EXPECT_TRUE(list_records(dir + "/missing").empty());
 }
 
+TEST(RecordPruner, AnUploadOnItsWayCountsInTheBudgetAndIsNeverDeleted) {
+  const std::string dir = fresh_dir("list-parts");
+  for (const char* name : {"job-old-1.h5", "job-up-1.h5.part", "job-up-1.part"}) {
+    std::FILE* f = std::fopen((dir + "/" + name).c_str(), "w");
+    std::fputs("0123456789", f);
+    std::fclose(f);
+  }
+  std::filesystem::last_write_time(dir + "/job-up-1.h5.part", std::filesystem::file_time_type(std::chrono::seconds(100)));
+  std::filesystem::last_write_time(dir + "/job-old-1.h5", std::filesystem::file_time_type(std::chrono::seconds(200)));
+  const std::vector<RecordFile> records = list_records(dir);
+  ASSERT_EQ(records.size(), 2u);  // not "job-up-1.part": no upload's name
+  EXPECT_EQ(records[0].path.filename(), "job-up-1.h5.part");
+  EXPECT_EQ(record_job_id(records[0].path), "job-up");
+  // 20 bytes over a budget of 15: the finished record goes, the upload (its job in flight) stays.
+  const std::vector<RecordFile> doomed =
+      records_over_budget(records, 15, [](const RecordFile& r) { return record_job_id(r.path) == "job-up"; });
+  ASSERT_EQ(doomed.size(), 1u);
+  EXPECT_EQ(doomed[0].path.filename(), "job-old-1.h5");
+}
+
 }  // namespace
 }  // namespace kerf::server

@@ -7,6 +7,7 @@
 #include <iterator>
 
 #include "service/record_archive.h"
+#include "service/record_bound.h"
 #include "service/service_error.h"
 
 namespace kerf::server {
@@ -47,7 +48,7 @@ TEST(RecordArchive, AWholeUploadBecomesTheRecordAndNothingElseStays) {
   const std::string record = (f.dir / "runs" / "job-a-1.h5").string();
   // What an earlier upload of this attempt left: the first piece starts the file afresh.
   std::ofstream(record + ".part") << "stale bytes of an earlier upload";
-  f.archive.begin_upload("lease-1", record);
+  f.archive.begin_upload("lease-1", record, 1 << 20);
   EXPECT_EQ(f.archive.append("lease-1", 0, "abc"), 3);
   EXPECT_EQ(refusal([&] { f.archive.append("lease-1", 4, "x"); }), ErrorKind::kInvalidArgument);  // a gap
   EXPECT_EQ(f.archive.append("lease-1", 3, "defg"), 7);
@@ -66,18 +67,46 @@ TEST(RecordArchive, AWholeUploadBecomesTheRecordAndNothingElseStays) {
 TEST(RecordArchive, AnIncompleteOrDiscardedUploadLeavesNoRecord) {
   Fixture f("incomplete");
   const std::string record = (f.dir / "runs" / "job-b-1.h5").string();
-  f.archive.begin_upload("lease-2", record);
+  f.archive.begin_upload("lease-2", record, 1 << 20);
   f.archive.append("lease-2", 0, "abc");
   EXPECT_EQ(f.archive.keep_upload("lease-2", 10), "the run record arrived incomplete: 3 of 10 bytes");
   EXPECT_FALSE(std::filesystem::exists(record));
   EXPECT_FALSE(std::filesystem::exists(record + ".part"));
 
-  f.archive.begin_upload("lease-3", record);
+  f.archive.begin_upload("lease-3", record, 1 << 20);
   f.archive.append("lease-3", 0, "abc");
   f.archive.discard_upload("lease-3");
   EXPECT_FALSE(std::filesystem::exists(record + ".part"));
   EXPECT_EQ(refusal([&] { f.archive.append("lease-3", 3, "d"); }), ErrorKind::kFailedPrecondition);
   EXPECT_EQ(refusal([&] { f.archive.append("lease-never", 0, "d"); }), ErrorKind::kFailedPrecondition);
+}
+
+TEST(RecordArchive, AnUploadPastWhatItsSceneCanProduceIsRefusedAndWritesNothingMore) {
+  Fixture f("bounded");
+  const std::string record = (f.dir / "runs" / "job-e-1.h5").string();
+  f.archive.begin_upload("lease-4", record, 8);
+  EXPECT_EQ(f.archive.append("lease-4", 0, "abcde"), 5);
+  EXPECT_EQ(refusal([&] { f.archive.append("lease-4", 5, "fghi"); }), ErrorKind::kOverLimit);
+  EXPECT_EQ(contents(record + ".part"), "abcde");
+  EXPECT_EQ(f.archive.append("lease-4", 5, "fgh"), 8);  // up to the bound, exactly
+  EXPECT_EQ(f.archive.keep_upload("lease-4", 8), "");
+  EXPECT_EQ(contents(record), "abcdefgh");
+}
+
+TEST(RecordBound, AnHonestRecordIsFarInsideItAndItGrowsWithTheSceneOnly) {
+  kerf::v1::Scene scene;
+  scene.mutable_grains()->set_count(40);
+  scene.mutable_run()->set_sim_time_s(2e-4);
+  scene.mutable_output()->set_snapshot_interval_s(1e-7);
+  // The reference scene at 20 m/s over these 2e-4 s writes a 30 MB record (2001 snapshots).
+  const std::int64_t reference = most_record_bytes(scene);
+  EXPECT_GT(reference, 4 * 30'000'000LL);
+  EXPECT_LT(reference, 2'000'000'000LL);
+  scene.mutable_output()->set_snapshot_interval_s(0.0);  // no snapshots: only the fixed part
+  EXPECT_LT(most_record_bytes(scene), reference / 2);
+  scene.mutable_output()->set_snapshot_interval_s(1e-7);
+  scene.mutable_grains()->set_count(4000);
+  EXPECT_GT(most_record_bytes(scene), reference);
 }
 
 TEST(RecordArchive, StartUpRemovesUnfinishedUploadsOnly) {
