@@ -104,6 +104,7 @@ int main(int argc, char** argv) {
   config.max_record_bytes = options.max_record_bytes;
   config.lease_timeout_s = options.worker_timeout_s;
   config.verify_fraction = options.verify_fraction;
+  config.keep_jobs_s = options.keep_jobs_s;
   std::unique_ptr<kerf::server::JobManager> manager;
   try {
     manager = std::make_unique<kerf::server::JobManager>(*store, config);

@@ -71,6 +71,16 @@ int parse_server_options(int argc, char** argv, ServerOptions& o) {
        "a file", [&](const std::string& v) { o.tls_cert_file = v; return !v.empty(); }},
       {"--tls-key", "FILE", "the private key of --tls-cert (PEM)", "a file",
        [&](const std::string& v) { o.tls_key_file = v; return !v.empty(); }},
+      {"--keep-jobs", "DAYS",
+       "finished jobs leave the job table this long after they ended; their results stay (default 90; 0: "
+       "for ever)",
+       "days >= 0 (0: for ever)",
+       [&](const std::string& v) {
+         double days = 0.0;
+         if (!parse_number_text(v, days) || !(days >= 0.0 && days <= 1e5)) return false;
+         o.keep_jobs_s = days * 86400.0;
+         return true;
+       }},
       {"--verify-fraction", "F",
        "run this share of remote workers' results again here, and fail a job whose digest differs (default 0)",
        "a number in [0, 1]",

@@ -21,6 +21,7 @@ struct ServerOptions {
   std::string tls_cert_file;  // --tls-cert and --tls-key: PEM files, for gRPC and HTTP alike
   std::string tls_key_file;
   double verify_fraction = 0.0;  // --verify-fraction: remote results run again here
+  double keep_jobs_s = 90 * 86400.0;  // --keep-jobs DAYS: finished jobs leave the job table after
   std::uintmax_t max_record_bytes = 0;  // --max-record-gb, in bytes; 0: no limit
   bool db_sync_full = true;  // --db-sync full (the default) or normal: store/store.h
   ServerLimits limits;

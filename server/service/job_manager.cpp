@@ -72,6 +72,7 @@ SchedulerConfig scheduler_config(const JobManagerConfig& c) {
   s.max_queued = c.limits.max_queued;
   s.lease_timeout_s = c.lease_timeout_s;
   s.stop_grace_s = c.stop_grace_s;
+  s.keep_jobs_s = c.keep_jobs_s;
   return s;
 }
 

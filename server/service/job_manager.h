@@ -45,6 +45,9 @@ struct JobManagerConfig {
   // on the server's own executors, whose digest must then be the worker's (kerf-server
   // --verify-fraction); 0: none. Needs local_executors >= 1.
   double verify_fraction = 0.0;
+  // Finished jobs leave the job table this long after they ended, their results staying
+  // (kerf-server --keep-jobs); 0: kept for ever.
+  double keep_jobs_s = 0.0;
 };
 
 class JobManager {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "kerf/util/format.h"
 #include "service/unix_time.h"
 #include "service/service_error.h"
 
@@ -40,6 +41,21 @@ void Scheduler::settle(Later& later) {
   later.clear();
 }
 
+void Scheduler::forget_old_jobs() {
+  if (config_.keep_jobs_s <= 0.0) return;
+  const double now = unix_now_s();
+  double last = jobs_forgotten_at_.load();
+  if (now - last < 60.0 || !jobs_forgotten_at_.compare_exchange_strong(last, now)) return;
+  try {
+    if (const int gone = store_.forget_finished_jobs(now - config_.keep_jobs_s); gone > 0) {
+      std::fprintf(stderr, "kerf-server: %d jobs finished over --keep-jobs %s days ago left the job table (their "
+                   "results stay)\n", gone, format_number(config_.keep_jobs_s / 86400.0).c_str());
+    }
+  } catch (const store::StoreError& e) {
+    std::fprintf(stderr, "kerf-server: %s\n", e.what());
+  }
+}
+
 void Scheduler::start() {
   {
     std::lock_guard lock(mutex_);
@@ -75,6 +91,7 @@ void Scheduler::start() {
     started_ = true;
     for (const Job& job : recovered) admit_locked(job);
   }
+  forget_old_jobs();
   watch_ = std::thread([this] { lease_watch_loop(); });
 }
 
@@ -310,6 +327,7 @@ Job Scheduler::finish(const std::shared_ptr<Active>& active, const RunOutcome& o
   // only make it end instead, and leave them to the budget).
   if (!stopped_for_restart && !to_verify) archive_.remove_earlier_attempts(job);
   archive_.prune([this](const std::string& job_id) { return in_flight(job_id); });
+  forget_old_jobs();
   const bool has_result = outcome.failure.empty() && !interrupted && !to_verify && !verify_failed;
   // The record is on disk for good before the result that names it is stored.
   std::string not_stored;

@@ -49,6 +49,9 @@ struct SchedulerConfig {
   // How long a stopping server waits for its leases to come back (each executor is told to
   // stop, and completes with its checkpoint).
   double stop_grace_s = 10.0;
+  // Finished jobs leave the job table this long after they ended (their results stay); 0: kept
+  // for ever (kerf-server --keep-jobs).
+  double keep_jobs_s = 0.0;
 };
 
 class Scheduler {
@@ -177,6 +180,8 @@ class Scheduler {
   std::string store_result(const kerf::v1::Job& job, const RunOutcome& outcome);
   void lease_watch_loop();  // expires remote leases, serves the long polls' deadlines
   bool in_flight(const std::string& job_id) const;
+  // Removes the finished jobs past keep_jobs_s from the store, at most once a minute.
+  void forget_old_jobs();
 
   struct LeaseWaiter {
     std::string executor;
@@ -200,6 +205,7 @@ class Scheduler {
   std::condition_variable stop_watch_;                     // wakes lease_watch_loop to stop
   std::condition_variable lease_ended_;                    // a stopping server waits on it
   long long next_seq_ = 0;
+  std::atomic<double> jobs_forgotten_at_{0.0};  // unix time of the last forget_old_jobs
   bool stopping_ = false;
   bool started_ = false;
   bool ended_ = false;

@@ -6,6 +6,7 @@
 
 #include "kerf/json/message_json.h"
 #include "kerf/v1/run.pb.h"
+#include "kerf/v1/service.pb.h"
 #include "store/sqlite_statement.h"
 #include "store/store.h"
 
@@ -103,6 +104,32 @@ void results_as_one_message(sqlite3* db, const std::string& path) {
   }
 }
 
+// Version 3: jobs.finished_unix_s, so that finished jobs past an age can leave the table
+// (kerf-server --keep-jobs) by an indexed query rather than by reading every job's BLOB.
+void jobs_finished_column(sqlite3* db, const std::string& path) {
+  bool has_column = false;  // a database taken back to an older version by hand may have it
+  {
+    Statement columns(db, path, "SELECT 1 FROM pragma_table_info('jobs') WHERE name = 'finished_unix_s'");
+    has_column = columns.step();
+  }
+  if (!has_column) exec(db, path, "ALTER TABLE jobs ADD COLUMN finished_unix_s REAL NOT NULL DEFAULT 0");
+  std::vector<std::pair<std::string, double>> finished;
+  {
+    Statement s(db, path, "SELECT job_id, job FROM jobs");
+    while (s.step()) {
+      kerf::v1::Job job;
+      const std::string blob = s.column_blob(1);
+      if (job.ParseFromString(blob) && job.finished_unix_s() > 0.0) finished.emplace_back(s.column_text(0), job.finished_unix_s());
+    }
+  }
+  for (const auto& [id, t] : finished) {
+    Statement update(db, path, "UPDATE jobs SET finished_unix_s = ? WHERE job_id = ?");
+    update.bind_real(t).bind_text(id);
+    update.run();
+  }
+  exec(db, path, "CREATE INDEX IF NOT EXISTS jobs_by_end ON jobs (state, finished_unix_s)");
+}
+
 // A PRAGMA's single value as text (PRAGMAs take no bound parameters).
 std::string pragma_text(sqlite3* db, const std::string& path, const std::string& pragma) {
   Statement s(db, path, "PRAGMA " + pragma);
@@ -115,6 +142,7 @@ const std::vector<Migration>& migrations() {
   static const std::vector<Migration> steps = {
       [](sqlite3* db, const std::string& path) { exec(db, path, kVersion1); },
       results_as_one_message,
+      jobs_finished_column,
   };
   return steps;
 }

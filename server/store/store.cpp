@@ -180,10 +180,10 @@ void Store::insert_job(const v1::Job& job) {
   // seq: one past the largest, in the same statement, so that it counts submissions even
   // across processes (the write lock is held from BEGIN IMMEDIATE).
   Statement insert(db_, path_,
-                   "INSERT INTO jobs (job_id, hash, state, priority, seq, submitted_unix_s, job) "
-                   "VALUES (?, ?, ?, ?, (SELECT COALESCE(MAX(seq), 0) + 1 FROM jobs), ?, ?)");
+                   "INSERT INTO jobs (job_id, hash, state, priority, seq, submitted_unix_s, finished_unix_s, job) "
+                   "VALUES (?, ?, ?, ?, (SELECT COALESCE(MAX(seq), 0) + 1 FROM jobs), ?, ?, ?)");
   insert.bind_text(job.job_id()).bind_text(job.hash()).bind_int(job.state()).bind_int(job.priority());
-  insert.bind_real(job.submitted_unix_s()).bind_blob(job.SerializeAsString());
+  insert.bind_real(job.submitted_unix_s()).bind_real(job.finished_unix_s()).bind_blob(job.SerializeAsString());
   try {
     insert.run();
   } catch (const StoreError& e) {
@@ -200,9 +200,10 @@ void Store::update_job(const v1::Job& job) {
   std::lock_guard lock(mutex_);
   Transaction transaction(db_, path_);
   Statement update(db_, path_,
-                   "UPDATE jobs SET hash = ?, state = ?, priority = ?, submitted_unix_s = ?, job = ? "
-                   "WHERE job_id = ?");
+                   "UPDATE jobs SET hash = ?, state = ?, priority = ?, submitted_unix_s = ?, finished_unix_s = ?, "
+                   "job = ? WHERE job_id = ?");
   update.bind_text(job.hash()).bind_int(job.state()).bind_int(job.priority()).bind_real(job.submitted_unix_s());
+  update.bind_real(job.finished_unix_s());
   update.bind_blob(job.SerializeAsString()).bind_text(job.job_id());
   update.run();
   if (update.changes() == 0) {
@@ -287,6 +288,16 @@ int Store::forget_artifact(const std::string& artifact_path) {
   std::lock_guard lock(mutex_);
   Statement s(db_, path_, "UPDATE results SET artifact_path = '', artifact_bytes = 0 WHERE artifact_path = ?");
   s.bind_text(artifact_path);
+  s.run();
+  return sqlite3_changes(db_);
+}
+
+int Store::forget_finished_jobs(double before_unix_s) {
+  std::lock_guard lock(mutex_);
+  Statement s(db_, path_,
+              "DELETE FROM jobs WHERE state IN (?, ?, ?) AND finished_unix_s > 0 AND finished_unix_s < ?");
+  s.bind_int(kerf::v1::JobState::SUCCEEDED).bind_int(kerf::v1::JobState::FAILED).bind_int(kerf::v1::JobState::CANCELLED);
+  s.bind_real(before_unix_s);
   s.run();
   return sqlite3_changes(db_);
 }

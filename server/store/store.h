@@ -51,7 +51,7 @@ struct ResultRecord {
 
 class Store {
  public:
-  static constexpr int kSchemaVersion = 2;
+  static constexpr int kSchemaVersion = 3;
   static constexpr int kDefaultListRows = 100;  // jobs in a List answer that asks no limit
 
   // How SQLite syncs a commit. kFull: every commit is on disk before it returns, so a job
@@ -100,6 +100,9 @@ class Store {
   // The run record at `artifact_path` was deleted: the results that named it keep their numbers
   // and lose the path (artifact_path "", artifact_bytes 0). Returns how many rows said it.
   int forget_artifact(const std::string& artifact_path);
+  // Removes the jobs that finished (SUCCEEDED, FAILED, CANCELLED) before `before_unix_s`, with
+  // their labels; their results stay (the cache, QueryResults). Returns how many went.
+  int forget_finished_jobs(double before_unix_s);
   // Succeeded results matching every range and grit, of `model_version` ("" = `own_version`,
   // "*" = all), newest first (ties in hash order), a page at a time: the rows after
   // request.page_token, at most request.limit of them and never more than `max_rows` (limit 0:

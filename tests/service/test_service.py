@@ -239,6 +239,24 @@ def test_a_killed_server_resumes_from_its_last_periodic_checkpoint(kerf, make_se
     assert resumed["result"]["state_digest"] == straight["state_digest"]
 
 
+def test_finished_jobs_past_keep_jobs_leave_the_table_and_their_results_stay(kerf, make_server):
+    first = make_server().start()
+    done = submit(kerf, first, *SHORT, "--set", "seed=71", "--watch")
+    queued_long = submit(kerf, first, *LONG, "--set", "seed=72")
+    assert first.stop() == 0
+    time.sleep(0.5)
+    # 0.2 s: every job that finished before this start is past it; the queued one is not finished.
+    second = make_server(extra=["--keep-jobs", str(0.2 / 86400)]).start()
+    gone = kerf(second, "watch", done["job_id"])
+    assert gone.returncode == 3, gone  # NOT_FOUND: the job left the table
+    assert "left the job table" in (second.work / "server.log").read_text()
+    ids = [j["job_id"] for j in as_json(kerf(second, "list", "--json"))]
+    assert queued_long["job_id"] in ids and done["job_id"] not in ids
+    again = submit(kerf, second, *SHORT, "--set", "seed=71")
+    assert again["cached"]  # its result stayed
+    assert kerf(second, "cancel", queued_long["job_id"]).returncode == 0
+
+
 def test_a_bad_server_option_names_the_flag_its_value_and_what_it_takes(tmp_path):
     from server_process import binary
 

@@ -188,10 +188,10 @@ TEST(StoreFile, FreshFileIsWalAtTheCurrentSchemaVersion) {
   TempDb db;
   Store store(db.path());
   EXPECT_EQ(store.schema_version(), Store::kSchemaVersion);
-  EXPECT_EQ(Store::kSchemaVersion, 2);
+  EXPECT_EQ(Store::kSchemaVersion, 3);
   RawDb raw(db.path());
   EXPECT_EQ(raw.text("PRAGMA journal_mode"), "wal");  // WAL is a property of the file
-  EXPECT_EQ(raw.text("PRAGMA user_version"), "2");
+  EXPECT_EQ(raw.text("PRAGMA user_version"), "3");
   EXPECT_EQ(store.sync(), Store::Sync::kFull);  // a connection's own setting: FULL unless asked
   EXPECT_EQ(Store(db.path(), Store::Sync::kNormal).sync(), Store::Sync::kNormal);
   EXPECT_EQ(raw.text("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name IN ('jobs', 'results')"), "2");
@@ -541,7 +541,7 @@ TEST(StoreFile, SchemaOneResultsBecomeOneMessageAndKeepTheirCacheKey) {
     raw.exec("PRAGMA user_version = 1");
   }
   Store store(db.path());
-  EXPECT_EQ(store.schema_version(), 2);
+  EXPECT_EQ(store.schema_version(), 3);
   const std::optional<ResultRecord> back = store.cached_result("h-old");
   ASSERT_TRUE(back.has_value());
   EXPECT_EQ(back->result.removal_rate_m_per_s(), 1e-9);
@@ -890,6 +890,58 @@ TEST(StoreConcurrency, TwoConnectionsOnOneFileWaitForEachOther) {
   b.join();
   EXPECT_EQ(first.jobs_in_states({v1::JobState::QUEUED}).size(), 2u * kJobsEach);
   EXPECT_EQ(second.jobs_in_states({v1::JobState::QUEUED}).size(), 2u * kJobsEach);
+}
+
+// --- Finished jobs past an age (kerf-server --keep-jobs) ---
+
+TEST(StoreJobs, FinishedJobsPastAnAgeLeaveTheTableAndTheirResultsStay) {
+  TempDb db;
+  Store store(db.path());
+  const auto job_at = [](const std::string& id, v1::JobState::Value state, double finished) {
+    v1::Job job = make_job(id, 0, state, {{"who", "ana"}});
+    job.set_finished_unix_s(finished);
+    return job;
+  };
+  store.insert_job(job_at("old-done", v1::JobState::SUCCEEDED, 100.0));
+  store.insert_job(job_at("old-failed", v1::JobState::FAILED, 150.0));
+  store.insert_job(job_at("new-done", v1::JobState::CANCELLED, 300.0));
+  store.insert_job(job_at("queued", v1::JobState::QUEUED, 0.0));
+  v1::Job running = job_at("running", v1::JobState::RUNNING, 0.0);
+  store.insert_job(running);
+  running.set_finished_unix_s(50.0);  // a stale end time of an earlier attempt: still running
+  store.update_job(running);
+  store.put_result(make_result("h1"));
+  EXPECT_EQ(store.forget_finished_jobs(200.0), 2);
+  EXPECT_FALSE(store.job("old-done").has_value());
+  EXPECT_FALSE(store.job("old-failed").has_value());
+  EXPECT_TRUE(store.job("new-done").has_value());
+  EXPECT_TRUE(store.job("queued").has_value());
+  EXPECT_TRUE(store.job("running").has_value());
+  EXPECT_TRUE(store.cached_result("h1").has_value());
+  RawDb raw(db.path());
+  EXPECT_EQ(raw.text("SELECT count(*) FROM job_labels WHERE job_id LIKE 'old-%'"), "0");  // with their labels
+  EXPECT_EQ(store.forget_finished_jobs(200.0), 0);
+}
+
+TEST(StoreFile, SchemaTwoGainsTheJobsEndTimeFromTheirMessages) {
+  TempDb db;
+  {
+    Store store(db.path());
+    v1::Job done = make_job("done", 0, v1::JobState::SUCCEEDED);
+    done.set_finished_unix_s(1234.5);
+    store.insert_job(done);
+    store.insert_job(make_job("waiting"));
+  }
+  {
+    RawDb raw(db.path());
+    raw.exec("DROP INDEX jobs_by_end; ALTER TABLE jobs DROP COLUMN finished_unix_s; PRAGMA user_version = 2");
+  }
+  Store store(db.path());
+  EXPECT_EQ(store.schema_version(), 3);
+  RawDb raw(db.path());
+  EXPECT_EQ(raw.text("SELECT finished_unix_s FROM jobs WHERE job_id = 'done'"), "1234.5");
+  EXPECT_EQ(raw.text("SELECT finished_unix_s FROM jobs WHERE job_id = 'waiting'"), "0.0");
+  EXPECT_EQ(store.forget_finished_jobs(2000.0), 1);
 }
 
 }  // namespace
