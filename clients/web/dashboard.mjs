@@ -590,29 +590,31 @@ async function showRecordedRate(id) {
   drawRate(samplesFromTimeSeries(await answer.json()), "record");
 }
 
-const RESULTS_HEIGHT = 320, MOST_RESULT_PAGES = 10;
+const RESULTS_HEIGHT = 320;
 const GRIT_COLOURS = [["#1565c0", "blue"], ["#c62828", "red"], ["#2e7d32", "green"], ["#ef6c00", "orange"],
   ["#6a1b9a", "purple"], ["#00838f", "teal"]];
-let resultRows = [], resultsTruncated = false;
+let resultRows = [];
 
-// The result database, every page up to MOST_RESULT_PAGES (the server's page size each).
+// The result database, every page of it (the server's page size each): the chart and its fit
+// are of every run, not of the newest few.
 async function loadResults() {
   const caption = document.getElementById("results-caption");
-  let rows = [], token = "", pages = 0;
+  let rows = [], token = "";
   try {
     do {
       const answer = await api(`/api/results${token ? `?page_token=${encodeURIComponent(token)}` : ""}`);
       if (!answer.ok) throw new Error(await refusal(answer));
       const page = await answer.json();
-      rows = rows.concat(page.rows ?? []);
-      token = page.next_page_token ?? "";
-    } while (token && ++pages < MOST_RESULT_PAGES);
+      const more = page.rows ?? [];
+      rows = rows.concat(more);
+      // A page without rows that names a next one would never end: stop at it.
+      token = more.length > 0 ? page.next_page_token ?? "" : "";
+    } while (token);
   } catch (e) {
     caption.textContent = `the result database could not be read: ${e.message}`;
     return;
   }
   resultRows = rows;
-  resultsTruncated = Boolean(token);
   const grits = [...new Set(rows.map((r) => r.scene?.grains?.grit ?? ""))].sort();
   const select = document.getElementById("results-grit");
   const chosen = select.value;
@@ -658,7 +660,7 @@ function drawResults() {
   Object.assign(view.dataset, {xLow: chart.box.x0, xHigh: chart.box.x1, yLow: chart.box.y0, yHigh: chart.box.y1,
     plotLeft: plot.left, plotTop: plot.top, plotWidth: plot.width, plotHeight: plot.height});
   const legend = grits.map((g) => `${g || "?"} ${colour(g, 1)}`).join(", ");
-  let text = `${yLabel} against ${xLabel}, ${points.length} runs${resultsTruncated ? " (the newest; more in the database)" : ""}: ${legend}`;
+  let text = `${yLabel} against ${xLabel}, ${points.length} runs: ${legend}`;
   if (yKey === "removal_rate_m_per_s") text += "; bars \u00b1 one standard error";
   if (preston) {
     text += `. Preston fit through the origin: kp = ${preston.k.toPrecision(3)} m\u00b2/N` +

@@ -9,7 +9,7 @@ import urllib.request
 
 import pytest
 
-from conftest import SCENES
+from conftest import SCENES, Server
 
 FLUID = str(SCENES / "fluid_only.json")
 FRACTURE = str(SCENES / "fracture_only.json")
@@ -183,3 +183,19 @@ def test_the_results_chart_shows_the_database_and_its_preston_fit(dashboard_serv
     browser.run(f"""document.querySelector('#results-chart g.result[data-job="{ids[1]}"]')
                     .dispatchEvent(new MouseEvent('click', {{bubbles: true}}));""")
     assert browser.wait_for("return document.getElementById('job-id').textContent") == ids[1]
+
+
+def test_the_results_chart_reads_every_page_of_the_database(tmp_path, browser, kerf):
+    # One row a page: twelve runs are twelve pages, more than a chart that stopped at ten would read.
+    server = Server(tmp_path, extra=["--http", "127.0.0.1:0", "--max-query-rows", "1"]).start()
+    try:
+        for seed in range(12):
+            done = kerf(server, "submit", FLUID, "--set", "run.sim_time_s=2e-6", "--set", f"seed={700 + seed}",
+                        "--watch", "--json")
+            assert done.returncode == 0, done.stderr
+        browser.open(f"http://{server.http}/")
+        chart = browser.wait_for("""const c = document.getElementById('results-chart');
+                                    return c.dataset.points === '12' && {...c.dataset};""")
+        assert chart["points"] == "12"
+    finally:
+        server.stop()
