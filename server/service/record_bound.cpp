@@ -13,7 +13,8 @@ namespace {
 constexpr double kSnapshotOverheadBytes = 16e3;    // a group, five datasets, their headers
 constexpr double kBytesPerGrainPerSnapshot = 24 * 16.0;  // 24 vertices of two doubles: more than a grain has
 constexpr double kSurfaceBytesPerSnapshot = 256e3;  // 16384 vertices: a surface cut by thousands of events
-constexpr double kFixedBytes = 256e6;              // the checkpoint, the events, the scene, the file's own
+constexpr double kFixedBytes = 32e6;               // the events, the scene, the file's own
+constexpr double kCheckpointBytesPerGrain = 16e3;  // a grain's state, history and contacts, several times over
 constexpr double kMostSnapshots = 1e5;             // the server's limit on snapshots a run (limits.h)
 
 }  // namespace
@@ -24,7 +25,8 @@ std::int64_t most_record_bytes(const kerf::v1::Scene& resolved) {
   const double snapshots = interval > 0.0 ? std::min(kMostSnapshots, std::ceil(sim_time / interval) + 2.0) : 2.0;
   const double per_snapshot =
       kSnapshotOverheadBytes + kBytesPerGrainPerSnapshot * resolved.grains().count() + kSurfaceBytesPerSnapshot;
-  return static_cast<std::int64_t>(kFixedBytes + snapshots * per_snapshot);
+  return static_cast<std::int64_t>(kFixedBytes + kCheckpointBytesPerGrain * resolved.grains().count() +
+                                   snapshots * per_snapshot);
 }
 
 }  // namespace kerf::server
