@@ -66,7 +66,7 @@ void Scheduler::start() {
   std::vector<Job> recovered;
   try {
     for (Job& job : store_.jobs_in_states({JobState::CACHE_CHECK, JobState::QUEUED, JobState::RUNNING})) {
-      if (job.state() == JobState::RUNNING) job.set_server_deaths(job.server_deaths() + 1);
+      if (job.state() == JobState::RUNNING && job.ran_on_server()) job.set_server_deaths(job.server_deaths() + 1);
       if (job.server_deaths() >= kMostServerDeaths) {
         job.set_state(JobState::FAILED);
         job.set_finished_unix_s(unix_now_s());

@@ -47,6 +47,7 @@ std::optional<Scheduler::Lease> Scheduler::lease_locked(const std::string& execu
     active->job.set_attempts(active->job.attempts() + 1);
     active->job.set_started_unix_s(unix_now_s());
     active->job.set_worker(executor);
+    active->job.set_ran_on_server(where == Executor::kInProcess);
     journal_.record(active->job);
     later.push_back([feed = active->feed, job = active->job] { feed->publish_state(job); });
     active->lease_id = random_id("lease-");

@@ -22,6 +22,11 @@ add_test(NAME bench.kerf_bench_smoke
          COMMAND bash -c "set -o pipefail; \"$0\" --benchmark_min_time=0.001 | tee /dev/stderr | grep body_steps_per_second > /dev/null"
                  $<TARGET_FILE:kerf-bench>)
 set_tests_properties(bench.kerf_bench_smoke PROPERTIES TIMEOUT 300)
+# The load test in miniature (4 clients, 3 s, one remote worker): it runs and loses nothing.
+add_test(NAME bench.load_test_smoke
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/load_test.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} --smoke)
+set_tests_properties(bench.load_test_smoke PROPERTIES TIMEOUT 300
+  ENVIRONMENT "KERF_PROTO_PYTHON=${CMAKE_BINARY_DIR}/python")
 add_test(NAME bench.service_bench_smoke
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/service_bench.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} --smoke)
 set_tests_properties(bench.service_bench_smoke PROPERTIES TIMEOUT 300

@@ -26,10 +26,11 @@ class Server:
         self.address = None
         self.http = None  # "HOST:PORT" of the dashboard, when started with --http
         self.worker_address = None  # "HOST:PORT" of --worker-listen, when given
+        self.listen = "127.0.0.1:0"  # a fixed port, for tests whose clients outlive a restart
 
     def start(self):
         self.proc = subprocess.Popen(
-            [binary("KERF_SERVER_BIN"), "--listen", "127.0.0.1:0", "--db", str(self.work / "kerf.db"),
+            [binary("KERF_SERVER_BIN"), "--listen", self.listen, "--db", str(self.work / "kerf.db"),
              "--data-dir", str(self.work / "data"), "--workers", str(self.workers), *self.extra],
             stdout=subprocess.PIPE, stderr=open(self.work / "server.log", "a"), text=True)
         line = self.proc.stdout.readline()

@@ -340,18 +340,21 @@ TEST(JobManager, ASubmitThatAttachesRaisesTheWaitingJobsPriorityNeverLowersIt) {
 // for ever.
 TEST(JobManager, AJobWhoseServerDiedWithItTwiceFailsInsteadOfRunningAgain) {
   const std::string dir = fresh_dir("server-deaths");
-  auto running = [](const std::string& id, int deaths) {
+  auto running = [](const std::string& id, int deaths, bool here = true) {
     Job job;
     job.set_job_id(id);
     job.set_hash("hash-" + id);
     job.set_state(JobState::RUNNING);
     job.set_attempts(deaths + 1);
     job.set_server_deaths(deaths);
+    job.set_ran_on_server(here);
     return job;
   };
   store::Store store(dir + "/kerf.db");
   store.insert_job(running("job-00000000000a", 0));
   store.insert_job(running("job-00000000000b", 1));
+  // On a remote worker when its server died: that run cannot have caused it, and does not count.
+  store.insert_job(running("job-00000000000c", 1, false));
   JobManager manager(store, Fixture::config(dir, 0));  // no executor: nothing runs
   manager.start();
   const Job once = manager.get("job-00000000000a");
@@ -362,7 +365,10 @@ TEST(JobManager, AJobWhoseServerDiedWithItTwiceFailsInsteadOfRunningAgain) {
   EXPECT_EQ(twice.server_deaths(), 2);
   EXPECT_NE(twice.error().find("a server died while running it 2 times"), std::string::npos) << twice.error();
   EXPECT_EQ(store.job("job-00000000000b")->state(), JobState::FAILED);  // in the store, not only in memory
-  EXPECT_EQ(manager.queued(), 1u);
+  const Job remote = manager.get("job-00000000000c");
+  EXPECT_EQ(remote.state(), JobState::QUEUED);
+  EXPECT_EQ(remote.server_deaths(), 1);
+  EXPECT_EQ(manager.queued(), 2u);
 }
 
 TEST(JobManager, ARestartRunsQueuedJobsAndResumesRunningOnesToTheSameState) {
