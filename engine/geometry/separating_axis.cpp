@@ -14,6 +14,17 @@ constexpr Vec2 outward_normal(Vec2 p, Vec2 q) { return {q.y - p.y, p.x - q.x}; }
 using Pair = double __attribute__((vector_size(16)));
 using PairIndex = long long __attribute__((vector_size(16)));
 
+// Lanes {a[I], b[J]} of the four of a and b (0, 1: a's; 2, 3: b's), in GCC's spelling or in
+// clang's (the fuzz build's compiler): the same shuffle.
+template <int I, int J>
+[[gnu::always_inline]] inline Pair shuffle(Pair a, Pair b) {
+#if defined(__clang__)
+  return __builtin_shufflevector(a, b, I, J);
+#else
+  return __builtin_shuffle(a, b, PairIndex{I, J});
+#endif
+}
+
 // The largest (kLargest) or smallest projection on d of the vertices, two vertices a step:
 // lanes {x_k, x_k+1} and {y_k, y_k+1}, each projection the bits of dot() (x d.x + y d.y).
 // Inlined at every call: out of line, its lanes went through memory (+10 ns a pair).
@@ -24,7 +35,7 @@ template <bool kLargest>
   const auto lanes = [&](int k) {  // vertices k and k + 1 (k again when k is the last)
     const Pair p = {poly[k].x, poly[k].y};
     const Pair q = k + 1 < n ? Pair{poly[k + 1].x, poly[k + 1].y} : p;
-    return __builtin_shuffle(p, q, PairIndex{0, 2}) * dx + __builtin_shuffle(p, q, PairIndex{1, 3}) * dy;
+    return shuffle<0, 2>(p, q) * dx + shuffle<1, 3>(p, q) * dy;
   };
   Pair e = lanes(0);
   for (int k = 2; k < n; k += 2) {

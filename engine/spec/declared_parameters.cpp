@@ -11,7 +11,6 @@
 namespace kerf {
 
 namespace pb = google::protobuf;
-namespace v1 = kerf::v1;
 
 namespace {
 

@@ -14,8 +14,6 @@
 
 namespace kerf {
 
-namespace v1 = kerf::v1;
-
 // The defaults that follow from other fields; every other default is its field's (param)
 // option, filled first, so that these see the window and blocks they depend on.
 v1::Scene resolve_defaults(v1::Scene s) {

@@ -15,7 +15,6 @@
 namespace kerf {
 
 namespace pb = google::protobuf;
-namespace v1 = kerf::v1;
 
 namespace {
 

@@ -5,8 +5,6 @@
 
 namespace kerf {
 
-namespace v1 = kerf::v1;
-
 namespace {
 
 const Material* builtin(const std::string& name, const char* path) {
