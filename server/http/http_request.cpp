@@ -77,6 +77,8 @@ bool percent_decode(std::string_view text, bool plus_is_space, std::string& out)
       i += 2;
     } else if (c == '+' && plus_is_space) {
       c = ' ';
+    } else if (c == '\0') {
+      return false;  // a NUL sent as it is, no more welcome than "%00"
     }
     out.push_back(c);
   }
@@ -129,10 +131,10 @@ ParseResult parse_request(std::string_view buffer, std::size_t max_head_bytes) {
   if (target.empty() || target.front() != '/') return bad("the target is not a path starting with '/'");
   const std::size_t question = target.find('?');
   if (!percent_decode(target.substr(0, question), false, r.request.path)) {
-    return bad("the path has a bad percent escape");
+    return bad("the path has a bad percent escape or a NUL");
   }
   if (question != std::string_view::npos && !parse_query(target.substr(question + 1), r.request)) {
-    return bad("the query has a bad percent escape");
+    return bad("the query has a bad percent escape or a NUL");
   }
 
   for (std::size_t k = 1; k < lines.size(); ++k) {

@@ -56,7 +56,7 @@ struct BodySize {
 BodySize body_size(const Request& request, std::size_t max_body_bytes);
 
 // %XX decoding (and '+' as a space when `plus_is_space`, as in a query). False for a '%' not
-// followed by two hex digits, or a decoded NUL.
+// followed by two hex digits, or a NUL, decoded ("%00") or sent as it is.
 bool percent_decode(std::string_view text, bool plus_is_space, std::string& out);
 
 }  // namespace kerf::server::http

@@ -52,6 +52,21 @@ TEST(HttpRequest, DecodesPercentEscapesInThePathAndPlusOnlyInTheQuery) {
   EXPECT_EQ(out, "\xe2\x82\xac");
 }
 
+// A NUL byte sent as it is in the target (found by tests/fuzz/fuzz_http_request): refused like
+// "%00", in the path and in the query, so that no decoded path or value holds one.
+TEST(HttpRequest, RefusesARawNulInThePathOrTheQuery) {
+  using namespace std::string_literals;
+  std::string out;
+  EXPECT_FALSE(percent_decode("job-1\0x"s, false, out));
+  EXPECT_FALSE(percent_decode("a\0"s, true, out));
+  const ParseResult path = parse_request("GET /api/jobs/job-1\0x HTTP/1.1\r\n\r\n"s);
+  EXPECT_EQ(path.status, ParseStatus::kBad);
+  EXPECT_NE(path.error.find("NUL"), std::string::npos) << path.error;
+  const ParseResult query = parse_request("GET /api/jobs?state=RUNNING&pag\0e_size=20 HTTP/1.1\r\nHost: x\r\n\r\n"s);
+  EXPECT_EQ(query.status, ParseStatus::kBad);
+  EXPECT_NE(query.error.find("NUL"), std::string::npos) << query.error;
+}
+
 TEST(HttpRequest, RefusesWhatIsNotAnHttp1RequestSayingWhy) {
   const std::pair<std::string, std::string> cases[] = {
       {"GET\r\n\r\n", "request line"},
