@@ -8,6 +8,7 @@ option(KERF_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(KERF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(KERF_BUILD_TESTS "Build the unit and integration tests" ON)
 option(KERF_BUILD_BENCH "Build kerf-bench (Google Benchmark)" ON)
+option(KERF_FUZZ "Build the libFuzzer targets (tests/fuzz, clang only), with kerf's libraries instrumented" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -27,6 +28,17 @@ target_compile_options(kerf_options INTERFACE -Wall -Wextra -Wshadow -ffp-contra
                        $<$<BOOL:${KERF_WERROR}>:-Werror>)
 if(KERF_SANITIZE)
   target_compile_options(kerf_options INTERFACE -fsanitize=address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(kerf_options INTERFACE -fsanitize=address,undefined)
+endif()
+# Coverage feedback for libFuzzer in every kerf library, beside the sanitizers that turn a
+# silent memory error into a crash the fuzzer reports. fuzzer-no-link: only the fuzz targets
+# link libFuzzer's main (tests/fuzz); any other program of the build links as with KERF_SANITIZE.
+if(KERF_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "KERF_FUZZ needs clang (libFuzzer): configure with the fuzz preset")
+  endif()
+  target_compile_options(kerf_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined
                          -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(kerf_options INTERFACE -fsanitize=address,undefined)
 endif()
@@ -73,4 +85,7 @@ install(DIRECTORY ${CMAKE_BINARY_DIR}/python/kerf/v1 DESTINATION ${KERF_INSTALL_
 if(KERF_BUILD_TESTS OR KERF_BUILD_BENCH)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(KERF_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
