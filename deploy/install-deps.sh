@@ -29,6 +29,9 @@ packages=(
   chromium-driver     # ... driven over WebDriver (tests/browser/webdriver.py)
   systemd             # systemd-analyze, which checks deploy/kerf-server.service (tests/deploy)
   lammps              # the peer benchmark tests/bench/peer_lammps.sh (its smoke run is a test)
+  clang-14            # the fuzz build's compiler (preset fuzz, tests/fuzz)
+  libclang-rt-14-dev  # ... libFuzzer and the sanitizer runtimes for clang 14 (libclang_rt.fuzzer)
+  llvm-14             # ... llvm-symbolizer, for readable stacks in the fuzzers' reports
 )
 
 missing=()
