@@ -11,7 +11,7 @@ import pytest
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "service"))
 
-from server_process import Server, binary  # noqa: E402
+from server_process import binary, server_factory  # noqa: E402
 
 SCENES = pathlib.Path(__file__).resolve().parents[2] / "engine" / "scenes"
 
@@ -38,17 +38,7 @@ def token_file(tmp_path):
 
 @pytest.fixture
 def make_server(tmp_path):
-    made = []
-
-    def make(workers=1, extra=()):
-        s = Server(tmp_path, workers, extra)
-        made.append(s)
-        return s
-
-    yield make
-    for s in made:
-        if s.alive():
-            s.stop()
+    yield from server_factory(tmp_path)
 
 
 @pytest.fixture(scope="session")

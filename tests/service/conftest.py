@@ -5,7 +5,7 @@ import pathlib
 
 import pytest
 
-from server_process import Server, binary, cli_runner
+from server_process import Server, binary, cli_runner, server_factory
 
 SCENES = pathlib.Path(__file__).resolve().parents[2] / "engine" / "scenes"
 
@@ -21,17 +21,7 @@ def server(tmp_path):
 @pytest.fixture
 def make_server(tmp_path):
     """For tests that start, stop and restart servers themselves."""
-    made = []
-
-    def make(workers=1, extra=()):
-        s = Server(tmp_path, workers, extra)
-        made.append(s)
-        return s
-
-    yield make
-    for s in made:
-        if s.alive():
-            s.stop()
+    yield from server_factory(tmp_path)
 
 
 @pytest.fixture

@@ -61,6 +61,22 @@ class Server:
             self.proc.wait()
 
 
+def server_factory(work):
+    """For a fixture: yields make(workers=1, extra=()) -> Server (not started), and stops
+    every server it made that is still running when the test ends."""
+    made = []
+
+    def make(workers=1, extra=()):
+        s = Server(work, workers, extra)
+        made.append(s)
+        return s
+
+    yield make
+    for s in made:
+        if s.alive():
+            s.stop()
+
+
 def cli_runner():
     """The kerf CLI ($KERF_CLI) as a function: run(server, *args) -> CompletedProcess."""
     path = binary("KERF_CLI")

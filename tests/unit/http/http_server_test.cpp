@@ -2,6 +2,7 @@
 // the connection caps (in all, per client, for streams), request bodies, and a stop that ends
 // open streams.
 #include "http/http_server.h"
+#include "http_test_support.h"
 
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
@@ -25,31 +26,7 @@
 namespace kerf::server::http {
 namespace {
 
-// A client socket connected to 127.0.0.1:port, from `from` (another loopback address: Linux
-// routes all of 127/8 to lo) when it is given.
-int connect_to(int port, const char* from = nullptr) {
-  const int fd = socket(AF_INET, SOCK_STREAM, 0);
-  if (from != nullptr) {
-    sockaddr_in source{};
-    source.sin_family = AF_INET;
-    inet_pton(AF_INET, from, &source.sin_addr);
-    if (bind(fd, reinterpret_cast<sockaddr*>(&source), sizeof source) != 0) {
-      close(fd);
-      throw std::runtime_error("cannot bind the client");
-    }
-  }
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_port = htons(static_cast<uint16_t>(port));
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  if (connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0) {
-    close(fd);
-    throw std::runtime_error("cannot connect");
-  }
-  timeval tv{10, 0};  // a test that hangs fails instead
-  setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
-  return fd;
-}
+using namespace testing_support;
 
 std::string read_to_end(int fd) {
   std::string out;
@@ -69,19 +46,8 @@ std::string exchange(int port, const std::string& bytes) {
 
 void send_all(int fd, const std::string& bytes) { send(fd, bytes.data(), bytes.size(), MSG_NOSIGNAL); }
 
-std::string status_line(const std::string& answer) { return answer.substr(0, answer.find("\r\n")); }
 
-std::string body_of(const std::string& answer) {
-  const std::size_t at = answer.find("\r\n\r\n");
-  return at == std::string::npos ? "" : answer.substr(at + 4);
-}
 
-void echo(const Request& request, Connection& connection) {
-  std::string text = request.method;
-  text.append(" ").append(request.path);
-  if (!request.body.empty()) text.append(" ").append(request.body);
-  send_response(connection, request, 200, "text/plain", text);
-}
 
 // Answers with the client's address as the server saw it.
 void peer(const Request& request, Connection& connection) {

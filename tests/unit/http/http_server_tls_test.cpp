@@ -27,9 +27,12 @@
 #include <thread>
 
 #include "http/http_server.h"
+#include "http_test_support.h"
 
 namespace kerf::server::http {
 namespace {
+
+using namespace testing_support;
 
 namespace fs = std::filesystem;
 
@@ -122,20 +125,6 @@ struct Pki {
   }
 };
 
-int connect_to(int port) {
-  const int fd = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_port = htons(static_cast<uint16_t>(port));
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  if (connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0) {
-    close(fd);
-    throw std::runtime_error("cannot connect");
-  }
-  timeval tv{10, 0};  // a test that hangs fails instead
-  setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
-  return fd;
-}
 
 // What a TLS client saw: whether its handshake (with verification) succeeded, why not, the
 // answer, and whether the server ended it with close_notify.
@@ -180,19 +169,8 @@ TlsExchange tls_exchange(int port, X509* trusted, const std::string& host, const
   return out;
 }
 
-std::string status_line(const std::string& answer) { return answer.substr(0, answer.find("\r\n")); }
 
-std::string body_of(const std::string& answer) {
-  const std::size_t at = answer.find("\r\n\r\n");
-  return at == std::string::npos ? "" : answer.substr(at + 4);
-}
 
-void echo(const Request& request, Connection& connection) {
-  std::string text = request.method;
-  text.append(" ").append(request.path);
-  if (!request.body.empty()) text.append(" ").append(request.body);
-  send_response(connection, request, 200, "text/plain", text);
-}
 
 TEST(HttpServerTls, AnswersAClientThatVerifiesTheCertificateAndTheHostName) {
   Pki pki;
