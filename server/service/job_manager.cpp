@@ -95,7 +95,7 @@ void JobManager::start() {
   scheduler_.start();
   archive_.remove_partial_uploads();
   // A restart with a smaller budget; the jobs to resume are in flight, so kept.
-  archive_.prune([this](const std::string& job_id) { return scheduler_.find(job_id).has_value(); });
+  archive_.prune([this](const std::string& job_id) { return scheduler_.in_flight(job_id); });
   executors_.start();
 }
 
@@ -266,7 +266,7 @@ bool JobManager::report(const std::string& lease_id, const kerf::v1::Progress* p
 }
 
 std::int64_t JobManager::upload(const std::string& lease_id, std::int64_t offset, std::string_view data) {
-  scheduler_.leased_job(lease_id);  // a call on the lease: refused when it is not held, and it keeps it
+  scheduler_.touch(lease_id);  // a call on the lease: refused when it is not held, and it keeps it
   return archive_.append(lease_id, offset, data);
 }
 

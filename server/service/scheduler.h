@@ -102,6 +102,8 @@ class Scheduler {
   // The same for each job of a page read from the store.
   void refresh(kerf::v1::ListResponse& page) const;
   std::shared_ptr<JobFeed> feed(const std::string& job_id) const;  // null: not in flight
+  // Whether the job is queued or running (its records are in use).
+  bool in_flight(const std::string& job_id) const;
   std::size_t queued() const;
   std::size_t running() const;
 
@@ -131,6 +133,9 @@ class Scheduler {
               std::shared_ptr<const kerf::v1::Snapshot> snapshot);
   // The leased job, as the lease's call that keeps it alive.
   kerf::v1::Job leased_job(const std::string& lease_id);
+  // The same call without the copy of the job (a record's piece: the lease is kept, and
+  // kFailedPrecondition when it is not held).
+  void touch(const std::string& lease_id);
   // Ends the lease; `outcome_of` then says, outside the lock and with no more calls on the
   // lease accepted, how the run ended; the job is finished with it. Returns the job then
   // (QUEUED again for a run stopped without a cancel).
@@ -179,7 +184,6 @@ class Scheduler {
   // The result row of a run that ended with a result; "" or why it could not be stored.
   std::string store_result(const kerf::v1::Job& job, const RunOutcome& outcome);
   void lease_watch_loop();  // expires remote leases, serves the long polls' deadlines
-  bool in_flight(const std::string& job_id) const;
   // Removes the finished jobs past keep_jobs_s from the store, at most once a minute.
   void forget_old_jobs();
 

@@ -149,6 +149,11 @@ Job Scheduler::leased_job(const std::string& lease_id) {
   return leased_locked(lease_id)->job;
 }
 
+void Scheduler::touch(const std::string& lease_id) {
+  std::lock_guard lock(mutex_);
+  leased_locked(lease_id);
+}
+
 Job Scheduler::complete(const std::string& lease_id, const std::function<RunOutcome(const Job&)>& outcome_of) {
   std::shared_ptr<Active> active;
   Job job;
