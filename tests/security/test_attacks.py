@@ -167,8 +167,8 @@ def test_the_server_survives_its_attackers_and_loses_nothing(target, tmp_path):
                                    "seed=999", "--json"], capture_output=True, text=True, check=True)
         assert fresh.result()["state_digest"] == json.loads(expected.stdout)["state_digest"]
         deadline = time.time() + 300
-        while any(alice.job(j).state == "QUEUED" for j in accepted):
-            assert time.time() < deadline, "queued jobs were not all run"
+        while not all(alice.job(j).done for j in accepted):
+            assert time.time() < deadline, "the accepted jobs did not all end"
             time.sleep(0.2)
     finally:
         worker.terminate()
